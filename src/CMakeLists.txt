@@ -1,0 +1,11 @@
+# One library per pipeline stage; data flows one way: images -> saliency -> attention -> stereo
+# -> commands. The smart binary (cli/) is a thin layer over them.
+add_subdirectory(core)
+add_subdirectory(head)
+add_subdirectory(sim)
+foreach(stage saliency attention stereo)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
+    add_subdirectory(${stage})
+  endif()
+endforeach()
+add_subdirectory(cli)

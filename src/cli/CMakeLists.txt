@@ -1,0 +1,7 @@
+add_executable(smart
+  main.cc
+  render_command.cc
+  scene_command.cc
+)
+target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
+target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)

@@ -1,0 +1,11 @@
+// The subcommands of `smart`: each register* adds one subcommand and its callback to the app.
+#pragma once
+
+#include <CLI/CLI.hpp>
+
+namespace smart::cli {
+
+void registerRenderCommand(CLI::App& app);
+void registerSceneCommand(CLI::App& app);
+
+}  // namespace smart::cli

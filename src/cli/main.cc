@@ -1,0 +1,30 @@
+// smart: the one binary. Each subcommand lives in its own file (*_command.cc) as a thin layer
+// over the libraries; errors from them end here as one line on stderr and exit code 1.
+#include <CLI/CLI.hpp>
+#include <spdlog/spdlog.h>
+
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/error.h"
+
+int main(int argc, char** argv) {
+  CLI::App app{"SMART: active stereo vision with a stereo saliency map (SMART-v1.0 head)", "smart"};
+  app.require_subcommand(1);
+  app.set_version_flag("--version", std::string("smart ") + SMART_VERSION);
+  smart::cli::registerRenderCommand(app);
+  smart::cli::registerSceneCommand(app);
+  spdlog::set_pattern("[%l] %v");
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const smart::SmartError& e) {
+    std::cerr << "smart: error: " << e.what() << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    std::cerr << "smart: error: " << e.what() << "\n";
+    return 1;
+  }
+  return 0;
+}

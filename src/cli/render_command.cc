@@ -1,0 +1,103 @@
+// `smart render`: renders the head's stereo pair of a scene at given joint angles and writes
+// colour, depth (16-bit mm), segmentation (16-bit object ids) and camera.json.
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "sim/egl_context.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
+
+namespace smart::cli {
+namespace {
+
+struct RenderArgs {
+  std::string scene, out, joints;
+  int width = 320, height = 240;
+  double baseline = 0.12;
+};
+
+nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
+  nlohmann::json rotation = nlohmann::json::array();
+  for (int r = 0; r < 3; ++r)
+    rotation.push_back({pose.linear()(r, 0), pose.linear()(r, 1), pose.linear()(r, 2)});
+  const auto& t = pose.translation();
+  return {{"position", {t.x(), t.y(), t.z()}}, {"rotation", rotation}};
+}
+
+nlohmann::json cameraJson(const EyeImage& eye) {
+  const PinholeCamera& c = eye.camera;
+  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx},
+          {"cy", c.cy}, {"hfov_deg", c.horizontalFov() * 180 / M_PI},
+          {"vfov_deg", c.verticalFov() * 180 / M_PI}, {"world_T_camera", poseJson(eye.world_T_camera)}};
+}
+
+cv::Mat depthMillimetres(const cv::Mat& depth_m) {
+  cv::Mat mm;
+  depth_m.convertTo(mm, CV_16UC1, 1000.0);  // saturates at 65.535 m
+  return mm;
+}
+
+void runRender(const RenderArgs& a) {
+  MujocoHead head(a.scene);
+  head.setBaseline(a.baseline);
+  if (!a.joints.empty()) head.setPose(parseJointVector(a.joints));
+  EglContext gl;
+  StereoRenderer renderer(head, a.width, a.height);
+  StereoFrame frame;
+  renderer.render(frame, kRenderAll);
+
+  namespace fs = std::filesystem;
+  const fs::path out(a.out);
+  for (Eye e : {Eye::Left, Eye::Right}) {
+    const std::string n(kEyeNames[static_cast<int>(e)]);
+    writePngAtomically(out / (n + ".png"), frame.eye(e).color);
+    writePngAtomically(out / (n + "_depth.png"), depthMillimetres(frame.eye(e).depth));
+    writePngAtomically(out / (n + "_seg.png"), frame.eye(e).segmentation);
+  }
+  nlohmann::json joints;
+  const JointVector q = head.jointAngles();
+  for (int i = 0; i < kHeadJointCount; ++i) joints[std::string(kHeadJointNames[i])] = q[i];
+  nlohmann::json objects = nlohmann::json::array();
+  for (const SceneObject& o : head.objects())
+    objects.push_back({{"id", o.id}, {"name", o.name}, {"class", o.object_class}});
+  const nlohmann::json info = {
+      {"scene", a.scene},
+      {"time_s", frame.time},
+      {"baseline_m", head.baseline()},
+      {"joints_rad", joints},
+      {"camera_frame", "x right, y down, z forward (OpenCV); world_T_camera maps camera to world"},
+      {"depth_png", "uint16 millimetres along the optical axis"},
+      {"seg_png", "uint16 object id (see objects); 0 = floor, walls, sky, head"},
+      {"cameras", {{"left", cameraJson(frame.left)}, {"right", cameraJson(frame.right)}}},
+      {"objects", objects}};
+  writeTextAtomically(out / "camera.json", info.dump(2) + "\n");
+  std::cout << "rendered " << a.width << "x" << a.height << " stereo pair of " << a.scene
+            << " (EGL " << gl.platform() << ") into " << out.string()
+            << ": left.png right.png left_depth.png right_depth.png left_seg.png right_seg.png "
+               "camera.json\n";
+}
+
+}  // namespace
+
+void registerRenderCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("render", "Render the head's stereo pair of a scene");
+  auto args = std::make_shared<RenderArgs>();
+  cmd->add_option("--scene", args->scene, "Scene MJCF file (includes models/smart_head.xml)")->required();
+  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--width", args->width, "Image width in pixels")->default_val(320);
+  cmd->add_option("--height", args->height, "Image height in pixels")->default_val(240);
+  cmd->add_option("--joints", args->joints,
+                  "Joint angles in radians: NP,NT,LP,RP or name=rad,... (neck_pan, neck_tilt, "
+                  "left_eye_pan, right_eye_pan)");
+  cmd->add_option("--baseline", args->baseline, "Distance between the eyes, m")->default_val(0.12);
+  cmd->callback([args] { runRender(*args); });
+}
+
+}  // namespace smart::cli

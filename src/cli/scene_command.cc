@@ -1,0 +1,30 @@
+// `smart scene`: writes a procedurally generated cluttered scene (same seed, same file).
+#include <iostream>
+
+#include "cli/commands.h"
+#include "core/atomic_file.h"
+#include "core/image_io.h"
+#include "sim/scene_generator.h"
+
+namespace smart::cli {
+
+void registerSceneCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand("scene", "Write a generated cluttered scene (MJCF) for the head");
+  auto options = std::make_shared<SceneGeneratorOptions>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--seed", options->seed, "Random seed")->default_val(1);
+  cmd->add_option("--objects", options->objects, "Number of objects (1..64)")->default_val(8);
+  cmd->add_option("--min-depth", options->min_depth_m, "Nearest object distance, m")->default_val(0.3);
+  cmd->add_option("--max-depth", options->max_depth_m, "Farthest object distance, m")->default_val(3.0);
+  cmd->add_option("--cards", options->card_fraction, "Share of frontoparallel cards (0..1)")
+      ->default_val(0.3)->check(CLI::Range(0.0, 1.0));
+  cmd->add_option("--out", *out, "Output MJCF file")->required();
+  cmd->callback([options, out] {
+    options->head_include = headIncludePathFor(*out, headModelFile());
+    writeTextAtomically(*out, generateScene(*options));
+    std::cout << "wrote " << *out << " (" << options->objects << " objects, seed "
+              << options->seed << ")\n";
+  });
+}
+
+}  // namespace smart::cli

@@ -1,0 +1,9 @@
+add_library(smart_sim
+  egl_context.cc
+  mujoco_errors.cc
+  mujoco_head.cc
+  stereo_renderer.cc
+  scene_generator.cc
+)
+target_link_libraries(smart_sim PUBLIC smart_core smart_head mujoco::mujoco opencv_core
+                      PRIVATE OpenGL::EGL OpenGL::OpenGL)

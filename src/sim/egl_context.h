@@ -1,0 +1,30 @@
+// EglContext: a desktop-OpenGL context with no window and no display server, for MuJoCo's
+// offscreen renderer. Tries Mesa's surfaceless platform, then the EGL device platform, then
+// the default display; throws SmartError naming each attempt when none works.
+#pragma once
+
+#include <string>
+
+namespace smart {
+
+class EglContext {
+ public:
+  EglContext();
+  ~EglContext();
+  EglContext(const EglContext&) = delete;
+  EglContext& operator=(const EglContext&) = delete;
+
+  // Makes the context current on the calling thread (it is current after construction).
+  void makeCurrent();
+  // "surfaceless", "device" or "default": the platform that worked.
+  const std::string& platform() const { return platform_; }
+  // GL_RENDERER and GL_VERSION, for logs.
+  std::string rendererDescription() const;
+
+ private:
+  void* display_ = nullptr;  // EGLDisplay
+  void* context_ = nullptr;  // EGLContext
+  std::string platform_;
+};
+
+}  // namespace smart

@@ -1,0 +1,218 @@
+#include "sim/mujoco_head.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "sim/mujoco_errors.h"
+
+namespace smart {
+namespace {
+
+constexpr const char* kHeadHint = " (a scene must include models/smart_head.xml)";
+
+int requireId(const mjModel* m, mjtObj type, std::string_view name, const char* what,
+              const std::filesystem::path& file) {
+  const int id = mj_name2id(m, type, std::string(name).c_str());
+  if (id < 0)
+    throw SmartError(file.string() + ": no SMART head: " + what + " '" + std::string(name) +
+                     "' missing" + kHeadHint);
+  return id;
+}
+
+// The data of custom numeric field `name`, which must hold `size` numbers.
+const mjtNum* requireNumeric(const mjModel* m, const char* name, int size,
+                             const std::filesystem::path& file) {
+  const int id = requireId(m, mjOBJ_NUMERIC, name, "custom numeric", file);
+  if (m->numeric_size[id] != size)
+    throw SmartError(file.string() + ": custom numeric '" + name + "' must hold " +
+                     std::to_string(size) + " numbers, has " +
+                     std::to_string(m->numeric_size[id]));
+  return m->numeric_data + m->numeric_adr[id];
+}
+
+}  // namespace
+
+void MujocoHead::ModelDeleter::operator()(mjModel_* m) const { mj_deleteModel(m); }
+void MujocoHead::DataDeleter::operator()(mjData_* d) const { mj_deleteData(d); }
+
+MujocoHead::MujocoHead(const std::filesystem::path& scene_file) : scene_file_(scene_file) {
+  installMujocoErrorHooks();
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(scene_file, ec))
+    throw SmartError(scene_file.string() + ": scene file not found");
+  char error[1024] = "";
+  model_.reset(mj_loadXML(scene_file.c_str(), nullptr, error, sizeof(error)));
+  if (!model_) {
+    std::string message = error;
+    for (char& c : message)
+      if (c == '\n') c = ' ';
+    while (!message.empty() && message.back() == ' ') message.pop_back();
+    throw SmartError(scene_file.string() + ": cannot load MJCF: " + message);
+  }
+  takeMujocoWarnings();  // compile-time notes are not the caller's business
+  data_.reset(mj_makeData(model_.get()));
+  require(data_ != nullptr, scene_file.string() + ": MuJoCo cannot allocate mjData");
+  validateHead();
+  collectObjects();
+  mj_forward(model_.get(), data_.get());
+}
+
+MujocoHead::~MujocoHead() = default;
+
+void MujocoHead::validateHead() {
+  const mjModel* m = model_.get();
+  for (int i = 0; i < kHeadJointCount; ++i) {
+    const int j = requireId(m, mjOBJ_JOINT, kHeadJointNames[i], "joint", scene_file_);
+    if (m->jnt_type[j] != mjJNT_HINGE)
+      throw SmartError(scene_file_.string() + ": joint '" + std::string(kHeadJointNames[i]) +
+                       "' must be a hinge");
+    qpos_adr_[i] = m->jnt_qposadr[j];
+    dof_adr_[i] = m->jnt_dofadr[j];
+    actuator_ids_[i] = requireId(m, mjOBJ_ACTUATOR, kHeadJointNames[i], "actuator", scene_file_);
+    if (m->actuator_trnid[2 * actuator_ids_[i]] != j)
+      throw SmartError(scene_file_.string() + ": actuator '" + std::string(kHeadJointNames[i]) +
+                       "' does not drive joint '" + std::string(kHeadJointNames[i]) + "'");
+    if (m->jnt_limited[j]) {
+      lower_[i] = m->jnt_range[2 * j];
+      upper_[i] = m->jnt_range[2 * j + 1];
+    } else {
+      lower_[i] = -M_PI;
+      upper_[i] = M_PI;
+    }
+  }
+  for (int e = 0; e < 2; ++e) {
+    camera_ids_[e] = requireId(m, mjOBJ_CAMERA, kEyeCameraNames[e], "camera", scene_file_);
+    eye_body_ids_[e] = requireId(m, mjOBJ_BODY, kEyeCameraNames[e], "body", scene_file_);
+  }
+  head_body_id_ = requireId(m, mjOBJ_BODY, "head_base", "body", scene_file_);
+  const int tilt = requireId(m, mjOBJ_SENSOR, "tilt_sensor", "sensor", scene_file_);
+  if (m->sensor_type[tilt] != mjSENS_ACCELEROMETER)
+    throw SmartError(scene_file_.string() + ": sensor 'tilt_sensor' must be an accelerometer");
+  tilt_sensor_adr_ = m->sensor_adr[tilt];
+  encoder_counts_per_rev_ =
+      *requireNumeric(m, "smart_encoder_counts_per_rev", 1, scene_file_);
+  require(encoder_counts_per_rev_ >= 1,
+          scene_file_.string() + ": smart_encoder_counts_per_rev must be at least 1");
+  const mjtNum* v = requireNumeric(m, "smart_velocity_limit", kHeadJointCount, scene_file_);
+  for (int i = 0; i < kHeadJointCount; ++i) {
+    require(v[i] > 0, scene_file_.string() + ": smart_velocity_limit of " +
+                          std::string(kHeadJointNames[i]) + " must be positive");
+    velocity_limits_[i] = v[i];
+  }
+}
+
+void MujocoHead::collectObjects() {
+  const mjModel* m = model_.get();
+  object_index_of_body_.assign(m->nbody, -1);
+  for (int b = 1; b < m->nbody; ++b) {
+    if (m->body_parentid[b] != 0 || b == head_body_id_) continue;
+    const char* name = mj_id2name(m, mjOBJ_BODY, b);
+    if (!name || !*name) continue;
+    SceneObject object{b, name, ""};
+    const std::string custom = "class:" + object.name;
+    const int text = mj_name2id(m, mjOBJ_TEXT, custom.c_str());
+    if (text >= 0) {
+      object.object_class = std::string(m->text_data + m->text_adr[text]);
+    } else {
+      object.object_class = object.name.substr(0, object.name.find('_'));
+    }
+    object_index_of_body_[b] = static_cast<int>(objects_.size());
+    objects_.push_back(std::move(object));
+  }
+}
+
+const SceneObject* MujocoHead::objectOfBody(int body_id) const {
+  if (body_id <= 0 || body_id >= model_->nbody) return nullptr;
+  const int index = object_index_of_body_[model_->body_rootid[body_id]];
+  return index < 0 ? nullptr : &objects_[index];
+}
+
+void MujocoHead::step(int steps) {
+  for (int i = 0; i < steps; ++i) mj_step(model_.get(), data_.get());
+}
+
+double MujocoHead::time() const { return data_->time; }
+double MujocoHead::timestep() const { return model_->opt.timestep; }
+
+void MujocoHead::reset() {
+  mj_resetData(model_.get(), data_.get());
+  mj_forward(model_.get(), data_.get());
+}
+
+JointVector MujocoHead::jointAngles() const {
+  JointVector q;
+  for (int i = 0; i < kHeadJointCount; ++i) q[i] = data_->qpos[qpos_adr_[i]];
+  return q;
+}
+
+JointVector MujocoHead::jointVelocities() const {
+  JointVector v;
+  for (int i = 0; i < kHeadJointCount; ++i) v[i] = data_->qvel[dof_adr_[i]];
+  return v;
+}
+
+JointVector MujocoHead::jointTargets() const {
+  JointVector t;
+  for (int i = 0; i < kHeadJointCount; ++i) t[i] = data_->ctrl[actuator_ids_[i]];
+  return t;
+}
+
+void MujocoHead::setJointTargets(const JointVector& targets) {
+  for (int i = 0; i < kHeadJointCount; ++i) {
+    if (!std::isfinite(targets[i]) || targets[i] < lower_[i] - 1e-9 ||
+        targets[i] > upper_[i] + 1e-9)
+      throw SmartError("joint " + std::string(kHeadJointNames[i]) + ": target " +
+                       std::to_string(targets[i]) + " rad is outside its range [" +
+                       std::to_string(lower_[i]) + ", " + std::to_string(upper_[i]) + "]");
+  }
+  for (int i = 0; i < kHeadJointCount; ++i) data_->ctrl[actuator_ids_[i]] = targets[i];
+}
+
+void MujocoHead::setPose(const JointVector& q) {
+  setJointTargets(q);
+  for (int i = 0; i < kHeadJointCount; ++i) {
+    data_->qpos[qpos_adr_[i]] = q[i];
+    data_->qvel[dof_adr_[i]] = 0;
+  }
+  mj_forward(model_.get(), data_.get());
+}
+
+Eigen::Vector3d MujocoHead::tiltAcceleration() const {
+  const mjtNum* a = data_->sensordata + tilt_sensor_adr_;
+  return {a[0], a[1], a[2]};
+}
+
+Eigen::Isometry3d MujocoHead::cameraPose(Eye eye) const {
+  const int id = cameraId(eye);
+  Eigen::Matrix3d r_world_mj;  // columns: MuJoCo camera axes (+x right, +y up, looks along -z)
+  for (int row = 0; row < 3; ++row)
+    for (int col = 0; col < 3; ++col) r_world_mj(row, col) = data_->cam_xmat[9 * id + 3 * row + col];
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  pose.linear() = r_world_mj * Eigen::Vector3d(1, -1, -1).asDiagonal();
+  pose.translation() = Eigen::Vector3d(data_->cam_xpos[3 * id], data_->cam_xpos[3 * id + 1],
+                                       data_->cam_xpos[3 * id + 2]);
+  return pose;
+}
+
+PinholeCamera MujocoHead::cameraIntrinsics(Eye eye, int width, int height) const {
+  const double fovy_deg = model_->cam_fovy[cameraId(eye)];
+  return PinholeCamera::fromVerticalFov(fovy_deg * M_PI / 180.0, width, height);
+}
+
+double MujocoHead::baseline() const {
+  const mjtNum* l = model_->body_pos + 3 * eye_body_ids_[0];
+  const mjtNum* r = model_->body_pos + 3 * eye_body_ids_[1];
+  return std::abs(l[1] - r[1]);
+}
+
+void MujocoHead::setBaseline(double metres) {
+  require(std::isfinite(metres) && metres >= 0.02 && metres <= 0.5,
+          "baseline " + std::to_string(metres) + " m is outside [0.02, 0.5] m");
+  model_->body_pos[3 * eye_body_ids_[0] + 1] = 0.5 * metres;
+  model_->body_pos[3 * eye_body_ids_[1] + 1] = -0.5 * metres;
+  mj_forward(model_.get(), data_.get());
+}
+
+}  // namespace smart

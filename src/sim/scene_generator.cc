@@ -1,0 +1,173 @@
+#include "sim/scene_generator.h"
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+#include <sstream>
+#include <vector>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+constexpr double kEyeHeight = 1.20;  // models/smart_head.xml: eyes at z = 1.20 m
+
+// Deterministic across standard libraries: mt19937_64 is specified bit for bit, and the
+// mapping to [0,1) is ours rather than std::uniform_real_distribution's.
+class Random {
+ public:
+  explicit Random(uint64_t seed) : engine_(seed) {}
+  double uniform() { return static_cast<double>(engine_() >> 11) * 0x1.0p-53; }
+  double uniform(double lo, double hi) { return lo + (hi - lo) * uniform(); }
+  int integer(int lo, int hi_inclusive) {
+    return lo + static_cast<int>(uniform() * (hi_inclusive - lo + 1));
+  }
+
+ private:
+  std::mt19937_64 engine_;
+};
+
+std::string fmt(double v) {
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.4f", v);
+  return buf;
+}
+
+std::string rgbText(const double rgb[3]) { return fmt(rgb[0]) + " " + fmt(rgb[1]) + " " + fmt(rgb[2]); }
+
+void hsvToRgb(double h, double s, double v, double rgb[3]) {
+  const double c = v * s, hp = std::fmod(h * 6.0, 6.0), x = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
+  double r = 0, g = 0, b = 0;
+  if (hp < 1) { r = c; g = x; } else if (hp < 2) { r = x; g = c; } else if (hp < 3) { g = c; b = x; }
+  else if (hp < 4) { g = x; b = c; } else if (hp < 5) { r = x; b = c; } else { r = c; b = x; }
+  rgb[0] = r + v - c; rgb[1] = g + v - c; rgb[2] = b + v - c;
+}
+
+struct Placed {
+  double azimuth, elevation, angular_radius;
+};
+
+}  // namespace
+
+std::string generateScene(const SceneGeneratorOptions& o) {
+  require(o.objects >= 1 && o.objects <= 64,
+          "scene: --objects must be 1..64, got " + std::to_string(o.objects));
+  require(o.min_depth_m >= 0.2 && o.max_depth_m <= 10 && o.min_depth_m < o.max_depth_m,
+          "scene: depths must satisfy 0.2 <= min < max <= 10 m");
+  Random rng(o.seed);
+  std::ostringstream assets, bodies;
+  static const char* kShapes[] = {"ball", "box", "cylinder", "capsule", "ellipsoid"};
+  std::vector<Placed> placed;
+  int index = 0;
+  for (int attempt = 0; index < o.objects && attempt < 4000; ++attempt) {
+    // Log-uniform depth: near objects as frequent per octave as far ones.
+    const double depth =
+        o.min_depth_m * std::exp(rng.uniform() * std::log(o.max_depth_m / o.min_depth_m));
+    const double az = rng.uniform(-o.max_azimuth_rad, o.max_azimuth_rad);
+    const double el = rng.uniform(-o.max_elevation_rad, o.max_elevation_rad);
+    const double angular_radius = rng.uniform(0.035, 0.085);
+    const bool card = rng.uniform() < o.card_fraction;
+    const int shape = rng.integer(0, 4);
+    double hue = rng.uniform(), sat = rng.uniform(0.35, 1.0), val = rng.uniform(0.35, 1.0);
+    const int texture_kind = rng.integer(0, 2);  // 0 plain, 1 checker, 2 noise
+    const double tex_hue = rng.uniform();
+    const double yaw = rng.uniform(-M_PI, M_PI);
+    bool free = true;
+    for (const Placed& p : placed) {
+      const double sep = std::hypot(p.azimuth - az, p.elevation - el);
+      if (sep < 1.15 * (p.angular_radius + angular_radius)) free = false;
+    }
+    if (!free) continue;
+    placed.push_back({az, el, angular_radius});
+    ++index;
+
+    const double x = depth, y = depth * std::tan(az), z = kEyeHeight + depth * std::tan(el) /
+                                                          std::cos(az);
+    const double r = depth * std::tan(angular_radius);
+    const std::string cls = card ? "card" : kShapes[shape];
+    const std::string name = cls + "_" + std::to_string(index);
+    double rgb[3], rgb2[3];
+    hsvToRgb(hue, sat, val, rgb);
+    hsvToRgb(tex_hue, rng.uniform(0.2, 1.0), rng.uniform(0.2, 1.0), rgb2);
+    std::string material_attr = " rgba=\"" + rgbText(rgb) + " 1\"";
+    if (texture_kind != 0 || card) {
+      // Cards are textured two times out of three: texture lets a landmark be localised finely.
+      const bool noise = texture_kind == 2 || (card && texture_kind == 0 && rng.uniform() < 0.5);
+      assets << "    <texture name=\"tex_" << name << "\" type=\"cube\" builtin=\""
+             << (noise ? "flat" : "checker") << "\" rgb1=\"" << rgbText(rgb) << "\" rgb2=\""
+             << rgbText(rgb2) << "\" width=\"64\" height=\"64\"";
+      if (noise) assets << " mark=\"random\" random=\"" << fmt(rng.uniform(0.15, 0.4))
+                        << "\" markrgb=\"" << rgbText(rgb2) << "\"";
+      assets << "/>\n";
+      assets << "    <material name=\"mat_" << name << "\" texture=\"tex_" << name
+             << "\" texrepeat=\"1 1\" specular=\"0.2\"/>\n";
+      material_attr = " material=\"mat_" + name + "\"";
+    }
+    bodies << "    <body name=\"" << name << "\" pos=\"" << fmt(x) << " " << fmt(y) << " "
+           << fmt(z) << "\"";
+    if (card) {
+      // Frontoparallel: the card's face normal points back at the head's eyes.
+      bodies << " euler=\"0 0 " << fmt(std::atan2(y, x)) << "\">\n";
+      bodies << "      <geom type=\"box\" size=\"0.004 " << fmt(r) << " " << fmt(r * 0.75)
+             << "\"" << material_attr << "/>\n";
+    } else {
+      bodies << " euler=\"0 0 " << fmt(yaw) << "\">\n";
+      switch (shape) {
+        case 0: bodies << "      <geom type=\"sphere\" size=\"" << fmt(r) << "\""; break;
+        case 1:
+          bodies << "      <geom type=\"box\" size=\"" << fmt(r * 0.7) << " " << fmt(r * 0.6)
+                 << " " << fmt(r * 0.75) << "\"";
+          break;
+        case 2: bodies << "      <geom type=\"cylinder\" size=\"" << fmt(r * 0.6) << " " << fmt(r * 0.85) << "\""; break;
+        case 3: bodies << "      <geom type=\"capsule\" size=\"" << fmt(r * 0.45) << " " << fmt(r * 0.5) << "\""; break;
+        default:
+          bodies << "      <geom type=\"ellipsoid\" size=\"" << fmt(r * 0.9) << " " << fmt(r * 0.6)
+                 << " " << fmt(r * 0.75) << "\"";
+      }
+      bodies << material_attr << "/>\n";
+    }
+    bodies << "    </body>\n";
+  }
+  require(index == o.objects, "scene: cannot place " + std::to_string(o.objects) +
+                                  " objects without overlap in the field of view (placed " +
+                                  std::to_string(index) + ")");
+
+  std::ostringstream xml;
+  xml << "<!-- Generated by `smart scene --seed " << o.seed << " --objects " << o.objects
+      << "`: do not edit; regenerate. -->\n"
+      << "<mujoco model=\"generated_" << o.seed << "\">\n"
+      << "  <include file=\"" << o.head_include << "\"/>\n"
+      << "  <asset>\n"
+      << "    <texture name=\"sky\" type=\"skybox\" builtin=\"gradient\" rgb1=\"0.55 0.7 0.9\" "
+         "rgb2=\"0.15 0.2 0.35\" width=\"256\" height=\"256\"/>\n"
+      << "    <texture name=\"floor_tex\" type=\"2d\" builtin=\"checker\" rgb1=\"0.42 0.40 0.38\" "
+         "rgb2=\"0.36 0.34 0.33\" width=\"256\" height=\"256\"/>\n"
+      << "    <material name=\"floor_mat\" texture=\"floor_tex\" texrepeat=\"8 8\"/>\n"
+      << "    <texture name=\"wall_tex\" type=\"2d\" builtin=\"flat\" rgb1=\"0.62 0.60 0.56\" "
+         "width=\"64\" height=\"64\" mark=\"random\" random=\"0.05\" markrgb=\"0.5 0.5 0.5\"/>\n"
+      << "    <material name=\"wall_mat\" texture=\"wall_tex\" texrepeat=\"4 4\"/>\n"
+      << assets.str() << "  </asset>\n"
+      << "  <worldbody>\n"
+      << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 5\" dir=\"0.3 0.2 -1\" "
+         "diffuse=\"0.6 0.6 0.6\" castshadow=\"false\"/>\n"
+      << "    <geom name=\"floor\" type=\"plane\" size=\"8 8 0.1\" material=\"floor_mat\"/>\n"
+      << "    <geom name=\"back_wall\" type=\"box\" pos=\"" << fmt(o.max_depth_m + 1.5)
+      << " 0 1.5\" size=\"0.05 6 1.5\" material=\"wall_mat\"/>\n"
+      << bodies.str() << "  </worldbody>\n"
+      << "</mujoco>\n";
+  return xml.str();
+}
+
+std::string headIncludePathFor(const std::filesystem::path& scene_file,
+                               const std::filesystem::path& head_model_file) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const fs::path dir = fs::absolute(scene_file, ec).parent_path();
+  const fs::path model = fs::weakly_canonical(fs::absolute(head_model_file, ec), ec);
+  fs::path rel = fs::relative(model, fs::weakly_canonical(dir, ec), ec);
+  if (ec || rel.empty()) return model.string();
+  return rel.generic_string();
+}
+
+}  // namespace smart

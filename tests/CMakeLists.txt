@@ -1,0 +1,31 @@
+# Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
+# vergence, hil. Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
+include(GoogleTest)
+
+set(SMART_TEST_ENV
+    "SMART_HOME=${SMART_SOURCE_DIR}"
+    "SMART_BINARY=$<TARGET_FILE:smart>"
+    "LSAN_OPTIONS=suppressions=${SMART_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0"
+    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+# smart_add_test(NAME LABEL source... LIBS lib...)
+function(smart_add_test name label)
+  cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
+  target_include_directories(${name} PRIVATE ${SMART_SOURCE_DIR}/tests)
+  add_dependencies(${name} smart)
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
+                       PROPERTIES LABELS ${label} ENVIRONMENT "${SMART_TEST_ENV}")
+endfunction()
+
+foreach(area core head sim saliency attention stereo controllers hw cli)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
+    add_subdirectory(${area})
+  endif()
+endforeach()
+
+if(SMART_BUILD_BENCH)
+  find_package(benchmark REQUIRED)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,11 @@
+# smart_bench: every speed figure the issues ask for, one Google Benchmark binary.
+# Each stage adds a <stage>_bench.cc here.
+file(GLOB SMART_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
+add_executable(smart_bench ${SMART_BENCH_SOURCES})
+target_link_libraries(smart_bench PRIVATE smart_sim benchmark::benchmark_main)
+foreach(lib smart_saliency smart_attention smart_stereo)
+  if(TARGET ${lib})
+    target_link_libraries(smart_bench PRIVATE ${lib})
+  endif()
+endforeach()
+target_compile_definitions(smart_bench PRIVATE SMART_DEFAULT_DATA_DIR="${SMART_SOURCE_DIR}")

@@ -1,4 +1,4 @@
 add_library(smart_head
   head_joints.cc
 )
-target_link_libraries(smart_head PUBLIC smart_core Eigen3::Eigen)
+target_link_libraries(smart_head PUBLIC smart_core Eigen3::Eigen opencv_core)

@@ -6,28 +6,10 @@
 #include <memory>
 #include <vector>
 
-#include <Eigen/Geometry>
-#include <opencv2/core.hpp>
-
-#include "core/pinhole_camera.h"
+#include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
 
 namespace smart {
-
-struct EyeImage {
-  cv::Mat color;         // CV_8UC3, BGR
-  cv::Mat depth;         // CV_32FC1, metres along the optical axis; the far plane where empty
-  cv::Mat segmentation;  // CV_16UC1, object id (MuJoCo root body id), 0 = world/sky/head
-  PinholeCamera camera;
-  Eigen::Isometry3d world_T_camera = Eigen::Isometry3d::Identity();
-};
-
-struct StereoFrame {
-  EyeImage left, right;
-  double time = 0;  // simulated seconds
-  EyeImage& eye(Eye e) { return e == Eye::Left ? left : right; }
-  const EyeImage& eye(Eye e) const { return e == Eye::Left ? left : right; }
-};
 
 enum RenderChannel : unsigned {
   kRenderColor = 1u,

@@ -1,0 +1,56 @@
+// HeadBackend: the one seam between the controller and a head. The MuJoCo simulation and the
+// serial link to the Atmega128 firmware implement it; the controller cannot tell which it drives.
+// read() the state, write() joint targets, grab() a stereo pair, wait() for time to pass.
+#pragma once
+
+#include <cstdint>
+#include <string>
+
+#include <Eigen/Core>
+
+#include "head/encoder.h"
+#include "head/head_joints.h"
+#include "head/stereo_frame.h"
+
+namespace smart {
+
+struct HeadState {
+  JointVector angles = JointVector::Zero();      // rad, from the encoders
+  CountVector counts = CountVector::Zero();      // raw encoder counts
+  JointVector velocities = JointVector::Zero();  // rad/s
+  Eigen::Vector3d tilt_acceleration = Eigen::Vector3d::Zero();  // m/s^2, head frame
+  uint32_t fault_flags = 0;                       // backend-specific bits, 0 = healthy
+  double time = 0;                                // seconds on the backend's clock
+};
+
+struct JointLimits {
+  JointVector lower = JointVector::Constant(-M_PI);
+  JointVector upper = JointVector::Constant(M_PI);
+  JointVector velocity = JointVector::Constant(1.0);  // rad/s
+  bool contains(const JointVector& q) const {
+    return (q.array() >= lower.array()).all() && (q.array() <= upper.array()).all();
+  }
+  JointVector clamp(const JointVector& q) const { return q.cwiseMax(lower).cwiseMin(upper); }
+};
+
+class HeadBackend {
+ public:
+  virtual ~HeadBackend() = default;
+
+  virtual std::string name() const = 0;  // "sim", "serial"
+  virtual HeadState read() = 0;
+  // Joint targets in radians; throws SmartError for a target outside limits() (never sent).
+  virtual void write(const JointVector& targets) = 0;
+  // The stereo pair seen at the current state.
+  virtual void grab(StereoFrame& frame) = 0;
+  // Lets `seconds` pass on the backend's clock: physics steps in simulation, a wait on hardware.
+  virtual void wait(double seconds) = 0;
+  // Stops every motor where it is (targets := current angles).
+  virtual void stop() = 0;
+  virtual JointLimits limits() const = 0;
+  virtual EncoderCalibration encoder() const = 0;
+  // Distance between the optical centres at zero eye pan, metres.
+  virtual double baseline() const = 0;
+};
+
+}  // namespace smart

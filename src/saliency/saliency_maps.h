@@ -1,0 +1,40 @@
+// SaliencyMaps: the output of SaliencyMapBuilder for one image: the four conspicuity maps
+// I, C, O, S and the saliency map SM, all CV_32FC1 at one common map scale (1/4 of the input).
+#pragma once
+
+#include <opencv2/core.hpp>
+
+#include "saliency/saliency_params.h"
+
+namespace smart {
+
+// The conspicuity maps are the output of Itti's N(.) operator and lie in [0, 1]; they are not
+// re-normalised per image, so their values compare across images (a map with many equal peaks
+// is low everywhere). SM: Ico, Icos = mean of the maps used, in [0, 1]; IcosIca = Eq. 1 scaled
+// by the filter file's response_scale, about [0, 1] (may exceed 1 on unusual images).
+struct SaliencyMaps {
+  cv::Mat intensity;    // I
+  cv::Mat color;        // C (red-green and blue-yellow opponency)
+  cv::Mat orientation;  // O (Gabor 0/45/90/135 degrees)
+  cv::Mat symmetry;     // S (Fukushima-style symmetry axis network); zeros when model is Ico
+  cv::Mat saliency;     // SM
+  SaliencyModel model = SaliencyModel::IcosIca;
+  cv::Size image_size;  // the input image's size in pixels
+  // The input image as given (a header sharing its pixels, no copy): colour patches of attended
+  // regions are cut from it. If the caller overwrites its buffer, the patches see the new pixels.
+  cv::Mat image;
+
+  cv::Size mapSize() const { return saliency.size(); }
+  // Input-image pixels per map pixel along x and y (about 4).
+  double scaleX() const { return double(image_size.width) / saliency.cols; }
+  double scaleY() const { return double(image_size.height) / saliency.rows; }
+  // Map pixel (continuous, pixel centres at integers) to input-image pixel and back.
+  cv::Point2d mapToImage(cv::Point2d map_px) const {
+    return {(map_px.x + 0.5) * scaleX() - 0.5, (map_px.y + 0.5) * scaleY() - 0.5};
+  }
+  cv::Point2d imageToMap(cv::Point2d image_px) const {
+    return {(image_px.x + 0.5) / scaleX() - 0.5, (image_px.y + 0.5) / scaleY() - 0.5};
+  }
+};
+
+}  // namespace smart

@@ -1,0 +1,44 @@
+// SaliencyParams: the settings of the bottom-up static saliency map (paper section 2.2) and of
+// its scan path, each with a documented default. Input: none; used by SaliencyMapBuilder, ScanPath.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <string_view>
+
+namespace smart {
+
+// The three integration models of the paper's Fig. 11 and Table 1.
+enum class SaliencyModel {
+  Ico,     // SM = (I + C + O) / 3
+  Icos,    // SM = (I + C + O + S) / 4
+  IcosIca  // SM = Eq. 1: sum over channels of the feature maps convolved with ICA filters
+};
+
+// "ico", "icos", "icos-ica"; parseSaliencyModel throws SmartError naming the bad text.
+std::string_view saliencyModelName(SaliencyModel model);
+SaliencyModel parseSaliencyModel(std::string_view name);
+
+// Largest input the builder accepts: 4096 x 4096 pixels (16.8 MP, about 1 GB of float buffers
+// at the finest levels would be needed beyond this). Smallest side: 16 pixels, so that the six
+// pyramid levels stay at least 1 pixel wide.
+inline constexpr long kMaxSaliencyImagePixels = 4096L * 4096L;
+inline constexpr int kMinSaliencyImageSide = 16;
+
+struct ScanPathParams {
+  // IOR disc radius as a fraction of the smaller image side (Itti-Koch toolkits use about 1/6).
+  double ior_radius_fraction = 1.0 / 6.0;
+  // Winner-take-all stops when the best remaining (modified, inhibited) SM value is <= this.
+  double min_saliency = 1e-4;
+  // Top-down modulation: how many times one next() may rescale a candidate and choose again.
+  int max_modulation_retries = 8;
+};
+
+struct SaliencyParams {
+  SaliencyModel model = SaliencyModel::IcosIca;
+  // ICA filter file for IcosIca; empty = defaultIcaFilterFile() (models/ica_filters_default.json).
+  std::filesystem::path ica_filter_file;
+  ScanPathParams scan_path;
+};
+
+}  // namespace smart

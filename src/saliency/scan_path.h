@@ -1,0 +1,97 @@
+// ScanPath: winner-take-all on the saliency map with inhibition of return (IOR), one attended
+// region at a time, with an optional top-down gain per candidate (the modified SM of Fig. 12).
+// Input: SaliencyMaps; output: AttendedRegion, its FeaturePatch and the modified SM.
+#pragma once
+
+#include <array>
+#include <optional>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "saliency/saliency_maps.h"
+#include "saliency/saliency_params.h"
+
+namespace smart {
+
+struct AttendedRegion {
+  int rank = 0;          // 1 = first attended (most salient)
+  double x = 0, y = 0;   // sub-pixel SM peak in input-image pixels (pixel centres at integers)
+  double radius = 0;     // IOR radius in input-image pixels
+  double saliency = 0;   // modified SM value at the peak (= bottom-up SM without modulator)
+  cv::Rect roi;          // bounding box of the IOR disc in image pixels, clipped to the image
+};
+
+// What later stages compare about a region. features: kFeaturePatchSide^2 values per map, maps
+// in the order I, O, S, C, each row-major; the conspicuity map inside roi resampled (bilinear)
+// to 32 x 32. Values are the maps' own [0, 1] values (not re-normalised per patch), so patches
+// of different regions and images compare. color: the input pixels inside roi (a header sharing
+// SaliencyMaps::image, BGR or grey as given; no copy).
+inline constexpr int kFeaturePatchSide = 32;
+inline constexpr int kFeaturePatchMaps = 4;
+inline constexpr int kFeaturePatchSize = kFeaturePatchMaps * kFeaturePatchSide * kFeaturePatchSide;
+
+struct FeaturePatch {
+  std::array<float, kFeaturePatchSize> features{};
+  cv::Mat color;
+  // One map's 32 x 32 plane (0 = I, 1 = O, 2 = S, 3 = C) as a header over features.
+  cv::Mat plane(int map) { return cv::Mat(kFeaturePatchSide, kFeaturePatchSide, CV_32FC1,
+                                          features.data() + map * kFeaturePatchSide * kFeaturePatchSide); }
+};
+
+// The top-down hook (fuzzy ART memory): gain 1 = leave the region, < 1 = refuse (sinks),
+// > 1 = prefer (rises). Called once per candidate region at each winner-take-all step.
+class RegionModulator {
+ public:
+  virtual ~RegionModulator();
+  virtual double gain(const AttendedRegion& region, const FeaturePatch& patch) = 0;
+};
+
+class ScanPath {
+ public:
+  ScanPath() = default;
+  // Starts a scan path over maps (kept by reference: maps must outlive the scan path and not
+  // change until reset). modulator may be null; it is not owned.
+  ScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
+           RegionModulator* modulator = nullptr);
+  // Same, reusing this object's buffers (no allocation after the first frame of a size).
+  void reset(const SaliencyMaps& maps, const ScanPathParams& params,
+             RegionModulator* modulator = nullptr);
+
+  // The next attended region (winner-take-all, then IOR of its disc), or nullopt when nothing
+  // above params.min_saliency is left. With a modulator: the candidate's gain is asked; a gain
+  // != 1 rescales the modified SM inside the candidate's disc and the winner is chosen again
+  // (at most max_modulation_retries times; a disc already rescaled is not asked again).
+  std::optional<AttendedRegion> next();
+  // Masks a disc given from outside (e.g. the converged region projected into this image).
+  void inhibit(cv::Point2d center_image_px, double radius_image_px);
+
+  // The feature and colour patch of a region (of this scan path's maps).
+  void patch(const AttendedRegion& region, FeaturePatch& out) const;
+  // SM after the top-down gains so far (no IOR), map scale: the "modified SM" of Fig. 12.
+  const cv::Mat& modifiedSaliency() const { return modified_; }
+  // Modified SM with the IOR discs so far set to zero, map scale.
+  const cv::Mat& inhibitedSaliency() const { return inhibited_; }
+  double iorRadius() const { return ior_radius_px_; }  // image pixels
+  int attendedCount() const { return rank_; }
+
+ private:
+  AttendedRegion candidateAt(cv::Point peak) const;
+  void scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map, float factor) const;
+
+  const SaliencyMaps* maps_ = nullptr;
+  ScanPathParams params_;
+  RegionModulator* modulator_ = nullptr;
+  cv::Mat modified_, inhibited_;
+  cv::Mat modulated_mask_;  // CV_8UC1: discs whose gain was already applied
+  double ior_radius_px_ = 0;
+  int rank_ = 0;
+  FeaturePatch scratch_patch_;
+};
+
+// Convenience: the first count regions of a fresh scan path over maps.
+std::vector<AttendedRegion> computeScanPath(const SaliencyMaps& maps, int count,
+                                            const ScanPathParams& params,
+                                            RegionModulator* modulator = nullptr);
+
+}  // namespace smart

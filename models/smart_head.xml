@@ -57,8 +57,11 @@
         <geom name="neck_column" type="box" size="0.03 0.03 0.03" pos="0 0 0.03" mass="0.8"/>
         <body name="neck_tilt_link" pos="0 0 0.08">
           <joint name="neck_tilt" type="hinge" axis="0 1 0" range="-0.6 0.8"
-                 damping="2.0" armature="0.05"/>
-          <geom name="head_plate" type="box" size="0.04 0.10 0.012" pos="-0.02 0 0.03" mass="0.6"/>
+                 damping="3.0" armature="0.05"/>
+          <!-- Plate and counterweight put the tilting mass's centre close to the tilt axis, as on
+               the real head, so gravity barely loads the position loop. -->
+          <geom name="head_plate" type="box" size="0.04 0.10 0.012" pos="-0.015 0 0.03" mass="0.6"/>
+          <geom name="tilt_counterweight" type="cylinder" size="0.03 0.015" pos="0 0 -0.045" mass="0.5"/>
           <site name="tilt_site" pos="-0.02 0 0.045" size="0.005"/>
           <body name="left_eye" pos="0.03 0.06 0.06">
             <joint name="left_eye_pan" type="hinge" axis="0 0 1" range="-0.7854 0.7854"
@@ -82,7 +85,7 @@
 
   <actuator>
     <position name="neck_pan" joint="neck_pan" kp="20" ctrlrange="-1.5708 1.5708" forcerange="-6 6"/>
-    <position name="neck_tilt" joint="neck_tilt" kp="25" ctrlrange="-0.6 0.8" forcerange="-8 8"/>
+    <position name="neck_tilt" joint="neck_tilt" kp="40" ctrlrange="-0.6 0.8" forcerange="-10 10"/>
     <position name="left_eye_pan" joint="left_eye_pan" kp="2" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
     <position name="right_eye_pan" joint="right_eye_pan" kp="2" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
   </actuator>

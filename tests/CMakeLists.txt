@@ -4,9 +4,14 @@ include(GoogleTest)
 
 set(SMART_TEST_ENV
     "SMART_HOME=${SMART_SOURCE_DIR}"
-    "SMART_BINARY=$<TARGET_FILE:smart>"
     "LSAN_OPTIONS=suppressions=${SMART_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0"
     "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+
+# Shared test support: running the smart binary, temp scenes that include the head, one GL context.
+add_library(smart_test_support STATIC support/run_smart.cc support/scene_files.cc)
+target_include_directories(smart_test_support PUBLIC ${SMART_SOURCE_DIR}/tests)
+target_link_libraries(smart_test_support PUBLIC smart_sim)
+target_compile_definitions(smart_test_support PRIVATE SMART_BINARY_PATH="$<TARGET_FILE:smart>")
 
 # smart_add_test(NAME LABEL source... LIBS lib...)
 function(smart_add_test name label)

@@ -1,5 +1,6 @@
 #include "sim/scene_generator.h"
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <random>
@@ -11,7 +12,9 @@
 namespace smart {
 namespace {
 
-constexpr double kEyeHeight = 1.20;  // models/smart_head.xml: eyes at z = 1.20 m
+constexpr double kEyeHeight = 1.20;   // models/smart_head.xml: eyes at z = 1.20 m
+constexpr double kEyeForward = 0.03;  // and x = 0.03 m at zero neck pan
+constexpr double kBaseline = 0.12;    // default eye separation
 
 // Deterministic across standard libraries: mt19937_64 is specified bit for bit, and the
 // mapping to [0,1) is ours rather than std::uniform_real_distribution's.
@@ -58,7 +61,7 @@ std::string generateScene(const SceneGeneratorOptions& o) {
   Random rng(o.seed);
   std::ostringstream assets, bodies;
   static const char* kShapes[] = {"ball", "box", "cylinder", "capsule", "ellipsoid"};
-  std::vector<Placed> placed;
+  std::vector<std::array<Placed, 2>> placed;  // per object, as the left and right eye see it
   int index = 0;
   for (int attempt = 0; index < o.objects && attempt < 4000; ++attempt) {
     // Log-uniform depth: near objects as frequent per octave as far ones.
@@ -73,17 +76,28 @@ std::string generateScene(const SceneGeneratorOptions& o) {
     const int texture_kind = rng.integer(0, 2);  // 0 plain, 1 checker, 2 noise
     const double tex_hue = rng.uniform();
     const double yaw = rng.uniform(-M_PI, M_PI);
-    bool free = true;
-    for (const Placed& p : placed) {
-      const double sep = std::hypot(p.azimuth - az, p.elevation - el);
-      if (sep < 1.15 * (p.angular_radius + angular_radius)) free = false;
-    }
-    if (!free) continue;
-    placed.push_back({az, el, angular_radius});
-    ++index;
-
     const double x = depth, y = depth * std::tan(az), z = kEyeHeight + depth * std::tan(el) /
                                                           std::cos(az);
+    // Objects must not overlap as either eye sees them: near ones shift by up to 11 degrees
+    // between the eyes, so the test is made in each eye's own angles.
+    Placed candidate[2];
+    for (int e = 0; e < 2; ++e) {
+      const double ey = e == 0 ? 0.5 * kBaseline : -0.5 * kBaseline;
+      const double range = std::hypot(x - kEyeForward, y - ey);
+      candidate[e] = {std::atan2(y - ey, x - kEyeForward), std::atan2(z - kEyeHeight, range),
+                      angular_radius * depth / range};
+    }
+    bool free = true;
+    for (const auto& p : placed)
+      for (int e = 0; e < 2; ++e) {
+        const double sep = std::hypot(p[e].azimuth - candidate[e].azimuth,
+                                      p[e].elevation - candidate[e].elevation);
+        if (sep < 1.15 * (p[e].angular_radius + candidate[e].angular_radius)) free = false;
+      }
+    if (!free) continue;
+    placed.push_back({candidate[0], candidate[1]});
+    ++index;
+
     const double r = depth * std::tan(angular_radius);
     const std::string cls = card ? "card" : kShapes[shape];
     const std::string name = cls + "_" + std::to_string(index);
@@ -108,7 +122,7 @@ std::string generateScene(const SceneGeneratorOptions& o) {
            << fmt(z) << "\"";
     if (card) {
       // Frontoparallel: the card's face normal points back at the head's eyes.
-      bodies << " euler=\"0 0 " << fmt(std::atan2(y, x)) << "\">\n";
+      bodies << " euler=\"0 0 " << fmt(std::atan2(y, x - kEyeForward)) << "\">\n";
       bodies << "      <geom type=\"box\" size=\"0.004 " << fmt(r) << " " << fmt(r * 0.75)
              << "\"" << material_attr << "/>\n";
     } else {
@@ -165,8 +179,11 @@ std::string headIncludePathFor(const std::filesystem::path& scene_file,
   std::error_code ec;
   const fs::path dir = fs::absolute(scene_file, ec).parent_path();
   const fs::path model = fs::weakly_canonical(fs::absolute(head_model_file, ec), ec);
-  fs::path rel = fs::relative(model, fs::weakly_canonical(dir, ec), ec);
-  if (ec || rel.empty()) return model.string();
+  // MuJoCo 2.2 prefixes every include with the main file's folder, even an absolute path:
+  // the include must be relative.
+  const fs::path rel = fs::relative(model, fs::weakly_canonical(dir, ec), ec);
+  require(!ec && !rel.empty(), "scene: cannot express " + model.string() + " relative to " +
+                                   dir.string() + " for <include>");
   return rel.generic_string();
 }
 

@@ -1,0 +1,1 @@
+smart_add_test(core_unit_test unit atomic_file_test.cc LIBS smart_core smart_test_support)

@@ -1,0 +1,148 @@
+// MujocoHead: loading and validating scenes, joint commands, sensors, determinism.
+#include "sim/mujoco_head.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
+
+namespace smart {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::filesystem::path tableTop() { return projectDataDir() / "scenes" / "table_top.xml"; }
+
+std::string errorOf(const std::filesystem::path& file) {
+  try {
+    MujocoHead head(file);
+  } catch (const SmartError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(MujocoHead, LoadsSceneWithObjectsAndClasses) {
+  MujocoHead head(tableTop());
+  bool found = false;
+  for (const SceneObject& o : head.objects()) {
+    EXPECT_NE(o.name, "head_base");
+    if (o.name == "mug_red") {
+      found = true;
+      EXPECT_EQ(o.object_class, "mug");
+      EXPECT_EQ(head.objectOfBody(o.id), &o);
+    }
+  }
+  EXPECT_TRUE(found);
+  EXPECT_EQ(head.encoderCountsPerRevolution(), 100000);
+  EXPECT_NEAR(head.baseline(), 0.12, 1e-12);
+}
+
+TEST(MujocoHead, RejectsMissingMalformedAndHeadlessScenes) {
+  const std::filesystem::path dir = test::makeTempDir("head-test");
+  EXPECT_THAT(errorOf(dir / "nope.xml"), HasSubstr("nope.xml: scene file not found"));
+  std::ofstream(dir / "bad.xml") << "<mujoco><worldbody><geom type=\"sphere\"></worldbody>";
+  EXPECT_THAT(errorOf(dir / "bad.xml"), HasSubstr("bad.xml: cannot load MJCF"));
+  std::ofstream(dir / "headless.xml")
+      << "<mujoco><worldbody><geom type=\"sphere\" size=\"1\"/></worldbody></mujoco>";
+  EXPECT_THAT(errorOf(dir / "headless.xml"),
+              HasSubstr("no SMART head: joint 'neck_pan' missing"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MujocoHead, EyePanTurnsOnlyThatCameraAboutItsVerticalAxis) {
+  MujocoHead head(tableTop());
+  const Eigen::Vector3d right_before = head.cameraPose(Eye::Right).linear().col(2);
+  const Eigen::Vector3d left_pos = head.cameraPose(Eye::Left).translation();
+  head.setPose(JointVector(0, 0, 0.3, 0));
+  const Eigen::Isometry3d left = head.cameraPose(Eye::Left);
+  // Optical axis (camera +z) starts along world +x; positive pan turns it left (towards +y).
+  EXPECT_TRUE(left.linear().col(2).isApprox(Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0), 1e-9));
+  EXPECT_TRUE(left.translation().isApprox(left_pos, 1e-9)) << "the eye turns about its optical centre";
+  EXPECT_TRUE(head.cameraPose(Eye::Right).linear().col(2).isApprox(right_before, 1e-12));
+}
+
+TEST(MujocoHead, NeckTiltPitchesBothEyesDownAndNeckPanTurnsThem) {
+  MujocoHead head(tableTop());
+  head.setPose(JointVector(0, 0.2, 0, 0));
+  for (Eye e : {Eye::Left, Eye::Right})
+    EXPECT_NEAR(head.cameraPose(e).linear().col(2).z(), -std::sin(0.2), 1e-9);
+  head.setPose(JointVector(-0.4, 0, 0, 0));
+  for (Eye e : {Eye::Left, Eye::Right}) {
+    const Eigen::Vector3d axis = head.cameraPose(e).linear().col(2);
+    EXPECT_NEAR(std::atan2(axis.y(), axis.x()), -0.4, 1e-9);
+  }
+  // The eyes stay a baseline apart whatever the neck does.
+  EXPECT_NEAR((head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
+              0.12, 1e-9);
+}
+
+TEST(MujocoHead, ActuatorsReachTheirTargets) {
+  MujocoHead head(tableTop());
+  const JointVector target(0.2, 0.1, 0.15, -0.1);
+  head.setJointTargets(target);
+  const int steps = static_cast<int>(0.6 / head.timestep());
+  head.step(steps);
+  EXPECT_NEAR(head.time(), 0.6, 1e-9);
+  for (int i = 0; i < kHeadJointCount; ++i)
+    EXPECT_NEAR(head.jointAngles()[i], target[i], 2e-3) << kHeadJointNames[i];
+  EXPECT_LT(head.jointVelocities().norm(), 0.05);
+}
+
+TEST(MujocoHead, StepsDeterministically) {
+  MujocoHead a(tableTop()), b(tableTop());
+  for (MujocoHead* h : {&a, &b}) {
+    h->setJointTargets(JointVector(0.3, -0.2, 0.1, 0.05));
+    h->step(250);
+    h->setJointTargets(JointVector(-0.1, 0.1, -0.2, 0.2));
+    h->step(250);
+  }
+  for (int i = 0; i < kHeadJointCount; ++i) {
+    EXPECT_EQ(a.jointAngles()[i], b.jointAngles()[i]);  // bit for bit
+    EXPECT_EQ(a.jointVelocities()[i], b.jointVelocities()[i]);
+  }
+  EXPECT_NE(a.jointAngles()[0], 0.0);
+}
+
+TEST(MujocoHead, RefusesTargetsOutsideTheJointRange) {
+  MujocoHead head(tableTop());
+  head.setJointTargets(JointVector(0.1, 0, 0, 0));
+  try {
+    head.setJointTargets(JointVector(0, 0, 1.0, 0));
+    FAIL() << "expected SmartError";
+  } catch (const SmartError& e) {
+    EXPECT_THAT(e.what(), HasSubstr("left_eye_pan"));
+  }
+  EXPECT_EQ(head.jointTargets()[0], 0.1) << "a refused command changes nothing";
+  EXPECT_THROW(head.setJointTargets(JointVector(NAN, 0, 0, 0)), SmartError);
+}
+
+TEST(MujocoHead, TiltSensorSeesGravityAndTheTilt) {
+  MujocoHead head(tableTop());
+  head.step(100);
+  const Eigen::Vector3d level = head.tiltAcceleration();
+  EXPECT_NEAR(level.norm(), 9.81, 0.05);
+  EXPECT_NEAR(level.z(), 9.81, 0.05);  // specific force points up when level
+  head.setPose(JointVector(0, 0.3, 0, 0));
+  head.step(100);
+  const Eigen::Vector3d tilted = head.tiltAcceleration();
+  EXPECT_NEAR(std::atan2(-tilted.x(), tilted.z()), 0.3, 0.02);
+}
+
+TEST(MujocoHead, BaselineIsAParameter) {
+  MujocoHead head(tableTop());
+  head.setBaseline(0.2);
+  EXPECT_NEAR(head.baseline(), 0.2, 1e-12);
+  EXPECT_NEAR((head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
+              0.2, 1e-9);
+  EXPECT_THROW(head.setBaseline(-1), SmartError);
+}
+
+}  // namespace
+}  // namespace smart

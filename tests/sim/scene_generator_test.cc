@@ -1,0 +1,68 @@
+// generateScene: deterministic from the seed, loadable, objects where the issue wants them.
+#include "sim/scene_generator.h"
+
+#include <gtest/gtest.h>
+
+#include <fstream>
+#include <set>
+
+#include <mujoco/mujoco.h>
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "sim/mujoco_head.h"
+#include "support/run_smart.h"
+
+namespace smart {
+namespace {
+
+TEST(SceneGenerator, SameSeedSameTextOtherSeedOtherText) {
+  SceneGeneratorOptions o;
+  o.seed = 42;
+  const std::string a = generateScene(o), b = generateScene(o);
+  EXPECT_EQ(a, b);
+  o.seed = 43;
+  EXPECT_NE(a, generateScene(o));
+}
+
+TEST(SceneGenerator, WritesLoadableScenesWithObjectsAtTheRequestedDepths) {
+  const std::filesystem::path dir = test::makeTempDir("scene-gen");
+  std::set<std::string> classes;
+  for (uint64_t seed = 1; seed <= 6; ++seed) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.objects = 12;
+    const std::filesystem::path file = dir / ("s" + std::to_string(seed) + ".xml");
+    o.head_include = headIncludePathFor(file, headModelFile());
+    std::ofstream(file) << generateScene(o);
+    MujocoHead head(file);
+    ASSERT_EQ(head.objects().size(), 12u);
+    const Eigen::Vector3d eyes = 0.5 * (head.cameraPose(Eye::Left).translation() +
+                                        head.cameraPose(Eye::Right).translation());
+    for (const SceneObject& obj : head.objects()) {
+      classes.insert(obj.object_class);
+      const mjtNum* p = head.data()->xpos + 3 * obj.id;
+      const double depth = p[0];
+      EXPECT_GE(depth, 0.3 - 1e-6) << obj.name;
+      EXPECT_LE(depth, 3.0 + 1e-6) << obj.name;
+      // In the field of view: within the generator's azimuth bound as seen from the eyes.
+      EXPECT_LT(std::abs(std::atan2(p[1] - eyes.y(), p[0] - eyes.x())), 0.45) << obj.name;
+    }
+  }
+  EXPECT_TRUE(classes.count("card")) << "frontoparallel cards are part of every generator run";
+  EXPECT_GE(classes.size(), 5u) << "varied shapes";
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneGenerator, RejectsImpossibleRequests) {
+  SceneGeneratorOptions o;
+  o.objects = 0;
+  EXPECT_THROW(generateScene(o), SmartError);
+  o.objects = 8;
+  o.min_depth_m = 3;
+  o.max_depth_m = 1;
+  EXPECT_THROW(generateScene(o), SmartError);
+}
+
+}  // namespace
+}  // namespace smart

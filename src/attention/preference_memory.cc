@@ -1,0 +1,52 @@
+#include "attention/preference_memory.h"
+
+#include "core/error.h"
+
+namespace smart {
+
+std::string FeatureLayout::describe() const {
+  std::string names;
+  for (const std::string& n : map_names) names += (names.empty() ? "" : ",") + n;
+  return names + " " + std::to_string(side) + "x" + std::to_string(side);
+}
+
+void PreferenceGainParams::validate() const {
+  require(reinforcement >= 0, "preference gain: reinforcement must be >= 0, got " + std::to_string(reinforcement));
+  require(inhibition >= 0 && inhibition <= 1,
+          "preference gain: inhibition must be in [0, 1], got " + std::to_string(inhibition));
+}
+
+PreferenceMemory::PreferenceMemory(const FeatureLayout& layout, const FuzzyArtParams& art,
+                                   const PreferenceGainParams& gain)
+    : layout_(layout), gain_(gain), preferred_(layout.shape(), art), refused_(layout.shape(), art) {
+  require(!layout.map_names.empty(), "preference memory: feature layout names no map");
+  gain_.validate();
+}
+
+HierarchicalArt& PreferenceMemory::memoryFor(Supervision s) {
+  require(s != Supervision::Ignore, "preference memory: no memory for an ignored region");
+  return s == Supervision::Prefer ? preferred_ : refused_;
+}
+
+Resonance PreferenceMemory::train(const Eigen::Ref<const Eigen::VectorXf>& patch, Supervision s) {
+  if (s == Supervision::Ignore) return {};
+  return memoryFor(s).learn(patch);
+}
+
+PreferenceVerdict PreferenceMemory::judge(const Eigen::Ref<const Eigen::VectorXf>& patch,
+                                          HierarchicalArt::QueryBuffers& buffers) const {
+  // Both memories share the patch shape: encode once, search twice.
+  preferred_.encode(patch, buffers);
+  PreferenceVerdict v;
+  v.preferred = preferred_.classifyEncoded(buffers);
+  v.refused = refused_.classifyEncoded(buffers);
+  return v;
+}
+
+double PreferenceMemory::gain(const PreferenceVerdict& v) const {
+  const double s_p = v.preferred.resonated() ? v.preferred.match : 0.0;
+  const double s_r = v.refused.resonated() ? v.refused.match : 0.0;
+  return (1.0 + gain_.reinforcement * s_p) * (1.0 - gain_.inhibition * s_r);
+}
+
+}  // namespace smart

@@ -1,0 +1,55 @@
+// Preference and refusal: trained patterns are reinforced or inhibited, others left alone.
+#include "attention/preference_memory.h"
+
+#include <gtest/gtest.h>
+
+#include "attention/synthetic_patches.h"
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+using testing::PatchSampler;
+
+TEST(PreferenceMemory, RefusedPatternsSinkPreferredRiseOthersStay) {
+  PreferenceMemory memory;
+  PatchSampler sampler(21);
+  const Eigen::VectorXf liked = sampler.smooth(), disliked = sampler.smooth(), other = sampler.smooth();
+  for (int k = 0; k < 5; ++k) {
+    memory.train(sampler.noisyCopy(liked, 0.04), Supervision::Prefer);
+    memory.train(sampler.noisyCopy(disliked, 0.04), Supervision::Refuse);
+    memory.train(sampler.noisyCopy(other, 0.04), Supervision::Ignore);
+  }
+  EXPECT_GE(memory.preferred().categoryCount(), 1);
+  EXPECT_GE(memory.refused().categoryCount(), 1);
+  auto buffers = memory.makeBuffers();
+  for (int k = 0; k < 10; ++k) {
+    const PreferenceVerdict v_liked = memory.judge(sampler.noisyCopy(liked, 0.04), buffers);
+    EXPECT_TRUE(v_liked.preferred.resonated());
+    EXPECT_FALSE(v_liked.refused.resonated());
+    EXPECT_GT(memory.gain(v_liked), 3.0);
+    const PreferenceVerdict v_disliked = memory.judge(sampler.noisyCopy(disliked, 0.04), buffers);
+    EXPECT_TRUE(v_disliked.refused.resonated());
+    EXPECT_LT(memory.gain(v_disliked), 0.25);
+    const PreferenceVerdict v_other = memory.judge(sampler.noisyCopy(other, 0.04), buffers);
+    EXPECT_FALSE(v_other.preferred.resonated());
+    EXPECT_FALSE(v_other.refused.resonated());
+    EXPECT_DOUBLE_EQ(memory.gain(v_other), 1.0);
+  }
+}
+
+TEST(PreferenceMemory, GainFollowsTheMatch) {
+  PreferenceMemory memory({}, {.vigilance = 0.8}, {.reinforcement = 2.0, .inhibition = 0.5});
+  PreferenceVerdict v;
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0);
+  v.preferred = {.category = 0, .choice = 0.5, .match = 0.9};
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9);
+  v.refused = {.category = 3, .choice = 0.5, .match = 0.8};
+  EXPECT_DOUBLE_EQ(memory.gain(v), (1.0 + 2.0 * 0.9) * (1.0 - 0.5 * 0.8));
+  v.preferred = {};
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.8);
+  EXPECT_THROW(PreferenceMemory({}, {}, {.inhibition = 1.5}), SmartError);
+}
+
+}  // namespace
+}  // namespace smart

@@ -2,6 +2,9 @@ add_executable(smart
   main.cc
   render_command.cc
   scene_command.cc
+  saliency_command.cc
+  ica_train_command.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
+target_link_libraries(smart PRIVATE smart_saliency)

@@ -7,5 +7,7 @@ namespace smart::cli {
 
 void registerRenderCommand(CLI::App& app);
 void registerSceneCommand(CLI::App& app);
+void registerSaliencyCommand(CLI::App& app);
+void registerIcaTrainCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -14,6 +14,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("smart ") + SMART_VERSION);
   smart::cli::registerRenderCommand(app);
   smart::cli::registerSceneCommand(app);
+  smart::cli::registerSaliencyCommand(app);
+  smart::cli::registerIcaTrainCommand(app);
   spdlog::set_pattern("[%l] %v");
   try {
     app.parse(argc, argv);

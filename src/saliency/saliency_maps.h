@@ -8,10 +8,11 @@
 
 namespace smart {
 
-// The conspicuity maps are the output of Itti's N(.) operator and lie in [0, 1]; they are not
-// re-normalised per image, so their values compare across images (a map with many equal peaks
-// is low everywhere). SM: Ico, Icos = mean of the maps used, in [0, 1]; IcosIca = Eq. 1 scaled
-// by the filter file's response_scale, about [0, 1] (may exceed 1 on unusual images).
+// The conspicuity maps are outputs of Itti's N(.) operator and lie in [0, 1]: each map is scaled
+// so that its maximum is 1 and then weighted by (1 - mean of its other local maxima)^2, so a map
+// with one strong peak keeps it near 1 and a map with many equal peaks is low everywhere (a flat
+// image gives zeros). SM: Ico, Icos = mean of the maps used, in [0, 1]; IcosIca = Eq. 1 divided by
+// the filter file's response_scale, about [0, 1] (may exceed 1 on unusual images).
 struct SaliencyMaps {
   cv::Mat intensity;    // I
   cv::Mat color;        // C (red-green and blue-yellow opponency)

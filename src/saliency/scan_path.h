@@ -77,7 +77,8 @@ class ScanPath {
 
  private:
   AttendedRegion candidateAt(cv::Point peak) const;
-  void scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map, float factor) const;
+  // Multiplies the map inside the IOR-sized disc by factor (CV_8UC1 maps: sets it to factor).
+  void scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map_x, float factor) const;
 
   const SaliencyMaps* maps_ = nullptr;
   ScanPathParams params_;

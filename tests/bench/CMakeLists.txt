@@ -9,3 +9,7 @@ foreach(lib smart_saliency smart_attention smart_stereo)
   endif()
 endforeach()
 target_compile_definitions(smart_bench PRIVATE SMART_DEFAULT_DATA_DIR="${SMART_SOURCE_DIR}")
+# The saliency benchmark's peer, cv::saliency::StaticSaliencyFineGrained.
+if(TARGET smart_saliency)
+  target_link_libraries(smart_bench PRIVATE opencv_saliency)
+endif()

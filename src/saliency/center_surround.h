@@ -1,0 +1,39 @@
+// Centre-surround difference and normalisation (CSD&N) of Itti et al. 1998, used for every
+// feature. Input: feature maps at two pyramid levels; output: |centre - surround| maps, N(.)
+// normalised and added across scales at the common map scale.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace smart {
+
+// The centre levels c and surround offsets delta (s = c + delta):
+// c in {2, 3}, delta in {1, 2}, i.e. pairs (2,3) (2,4) (3,4) (3,5). Map scale = level 2.
+inline constexpr int kMapLevel = 2;
+inline constexpr int kCenterLevels[] = {2, 3};
+inline constexpr int kSurroundDeltas[] = {1, 2};
+// Levels 0 (input) .. 7. Six feature scales, 2..7: colour and intensity at 2..5, orientation at
+// 2..7 (6 and 7 only as the symmetry network's coarser inputs).
+inline constexpr int kPyramidLevels = 8;
+
+// Raw feature values below this everywhere mean "no structure": N(.) returns zeros instead of
+// amplifying rounding noise to 1 (features are in units of the [0, 1] intensity).
+inline constexpr float kFlatMapMaximum = 1e-3f;
+// Local maxima below this fraction of the global maximum are not counted by N(.).
+inline constexpr float kLocalMaximumThreshold = 0.05f;
+
+class CenterSurround {
+ public:
+  // out = |center - surround interpolated to center's size| (Itti's across-scale difference).
+  void difference(const cv::Mat& center, const cv::Mat& surround, cv::Mat& out);
+  // Itti's N(.), in place: scale to [0, 1], multiply by (1 - m)^2, m = mean of the local maxima
+  // other than the global one. Promotes maps with few strong peaks.
+  void normalize(cv::Mat& map);
+  // acc += map interpolated to acc's size (Itti's across-scale addition).
+  void addAtScale(const cv::Mat& map, cv::Mat& acc);
+
+ private:
+  cv::Mat resized_;
+};
+
+}  // namespace smart

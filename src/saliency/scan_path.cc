@@ -1,0 +1,174 @@
+#include "saliency/scan_path.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+// Sub-pixel offset of a peak from three samples (parabola through them), within +-0.5.
+double parabolicOffset(float left, float centre, float right) {
+  const double curvature = left - 2.0 * centre + right;
+  if (curvature >= 0) return 0;  // not a strict maximum along this axis
+  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+}
+
+float bilinear(const cv::Mat& map, double x, double y) {
+  x = std::clamp(x, 0.0, map.cols - 1.0);
+  y = std::clamp(y, 0.0, map.rows - 1.0);
+  const int x0 = static_cast<int>(x), y0 = static_cast<int>(y);
+  const int x1 = std::min(x0 + 1, map.cols - 1), y1 = std::min(y0 + 1, map.rows - 1);
+  const float fx = static_cast<float>(x - x0), fy = static_cast<float>(y - y0);
+  const float* r0 = map.ptr<float>(y0);
+  const float* r1 = map.ptr<float>(y1);
+  return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x1]);
+}
+
+}  // namespace
+
+RegionModulator::~RegionModulator() = default;
+
+ScanPath::ScanPath(const SaliencyMaps& maps, const ScanPathParams& params, RegionModulator* modulator) {
+  reset(maps, params, modulator);
+}
+
+void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, RegionModulator* modulator) {
+  require(!maps.saliency.empty() && maps.saliency.type() == CV_32FC1,
+          "ScanPath: the saliency map is empty or not CV_32FC1");
+  require(params.ior_radius_fraction > 0 && params.ior_radius_fraction <= 1,
+          "ScanPath: ior_radius_fraction must be in (0, 1]");
+  require(params.max_modulation_retries >= 0, "ScanPath: max_modulation_retries must be >= 0");
+  maps_ = &maps;
+  params_ = params;
+  modulator_ = modulator;
+  maps.saliency.copyTo(modified_);
+  maps.saliency.copyTo(inhibited_);
+  modulated_mask_.create(maps.saliency.size(), CV_8UC1);
+  modulated_mask_.setTo(0);
+  ior_radius_px_ = params.ior_radius_fraction * std::min(maps.image_size.width, maps.image_size.height);
+  rank_ = 0;
+}
+
+AttendedRegion ScanPath::candidateAt(cv::Point peak) const {
+  // Sub-pixel peak from the modified SM (no IOR holes to bias the parabola).
+  const cv::Mat& m = modified_;
+  const float* row = m.ptr<float>(peak.y);
+  const float c = row[peak.x];
+  const float l = row[std::max(peak.x - 1, 0)], r = row[std::min(peak.x + 1, m.cols - 1)];
+  const float u = m.ptr<float>(std::max(peak.y - 1, 0))[peak.x];
+  const float d = m.ptr<float>(std::min(peak.y + 1, m.rows - 1))[peak.x];
+  const cv::Point2d map_px(peak.x + parabolicOffset(l, c, r), peak.y + parabolicOffset(u, c, d));
+  const cv::Point2d image_px = maps_->mapToImage(map_px);
+  AttendedRegion region;
+  region.x = image_px.x;
+  region.y = image_px.y;
+  region.radius = ior_radius_px_;
+  region.saliency = inhibited_.ptr<float>(peak.y)[peak.x];
+  const int x0 = static_cast<int>(std::floor(image_px.x - ior_radius_px_));
+  const int y0 = static_cast<int>(std::floor(image_px.y - ior_radius_px_));
+  const int x1 = static_cast<int>(std::ceil(image_px.x + ior_radius_px_)) + 1;
+  const int y1 = static_cast<int>(std::ceil(image_px.y + ior_radius_px_)) + 1;
+  region.roi = cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) &
+               cv::Rect(cv::Point(0, 0), maps_->image_size);
+  return region;
+}
+
+void ScanPath::scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map_x,
+                         float factor) const {
+  // The disc is round in image pixels; map pixels may be slightly non-square (odd sizes).
+  const double rx = radius_map_x, ry = radius_map_x * maps_->scaleX() / maps_->scaleY();
+  const int y_begin = std::max(0, static_cast<int>(std::floor(center_map.y - ry)));
+  const int y_end = std::min(map.rows - 1, static_cast<int>(std::ceil(center_map.y + ry)));
+  const int x_begin = std::max(0, static_cast<int>(std::floor(center_map.x - rx)));
+  const int x_end = std::min(map.cols - 1, static_cast<int>(std::ceil(center_map.x + rx)));
+  for (int y = y_begin; y <= y_end; ++y) {
+    const double dy = (y - center_map.y) / ry;
+    if (map.type() == CV_8UC1) {
+      uint8_t* row = map.ptr<uint8_t>(y);
+      for (int x = x_begin; x <= x_end; ++x) {
+        const double dx = (x - center_map.x) / rx;
+        if (dx * dx + dy * dy <= 1.0) row[x] = static_cast<uint8_t>(factor);
+      }
+    } else {
+      float* row = map.ptr<float>(y);
+      for (int x = x_begin; x <= x_end; ++x) {
+        const double dx = (x - center_map.x) / rx;
+        if (dx * dx + dy * dy <= 1.0) row[x] *= factor;
+      }
+    }
+  }
+}
+
+std::optional<AttendedRegion> ScanPath::next() {
+  require(maps_ != nullptr, "ScanPath::next: no maps (construct or reset first)");
+  const double radius_map = ior_radius_px_ / maps_->scaleX();
+  for (int attempt = 0;; ++attempt) {
+    double best = 0;
+    cv::Point peak;
+    cv::minMaxLoc(inhibited_, nullptr, &best, nullptr, &peak);
+    if (best <= params_.min_saliency) return std::nullopt;
+    AttendedRegion region = candidateAt(peak);
+    const cv::Point2d center_map = maps_->imageToMap({region.x, region.y});
+    const bool ask = modulator_ != nullptr && attempt < params_.max_modulation_retries &&
+                     modulated_mask_.ptr<uint8_t>(peak.y)[peak.x] == 0;
+    if (ask) {
+      patch(region, scratch_patch_);
+      const double gain = modulator_->gain(region, scratch_patch_);
+      require(std::isfinite(gain) && gain >= 0, "ScanPath: modulator gain must be finite and >= 0");
+      scaleDisc(modulated_mask_, center_map, radius_map, 1.0f);
+      if (gain != 1.0) {
+        // The "modified SM" of Fig. 12: refused regions sink, preferred ones rise; choose again.
+        scaleDisc(modified_, center_map, radius_map, static_cast<float>(gain));
+        scaleDisc(inhibited_, center_map, radius_map, static_cast<float>(gain));
+        continue;
+      }
+    }
+    region.rank = ++rank_;
+    scaleDisc(inhibited_, center_map, radius_map, 0.0f);  // inhibition of return
+    return region;
+  }
+}
+
+void ScanPath::inhibit(cv::Point2d center_image_px, double radius_image_px) {
+  require(maps_ != nullptr, "ScanPath::inhibit: no maps (construct or reset first)");
+  require(radius_image_px >= 0, "ScanPath::inhibit: radius must be >= 0");
+  scaleDisc(inhibited_, maps_->imageToMap(center_image_px), radius_image_px / maps_->scaleX(), 0.0f);
+}
+
+void ScanPath::patch(const AttendedRegion& region, FeaturePatch& out) const {
+  require(maps_ != nullptr, "ScanPath::patch: no maps (construct or reset first)");
+  // The square around the IOR disc, unclipped (border values repeat), so every patch has the
+  // same scale and aspect; 32 x 32 bilinear samples at the sample centres.
+  const std::array<const cv::Mat*, kFeaturePatchMaps> planes = {
+      &maps_->intensity, &maps_->orientation, &maps_->symmetry, &maps_->color};
+  const double side = 2 * region.radius;
+  const double step = side / kFeaturePatchSide;
+  const double x0 = region.x - region.radius, y0 = region.y - region.radius;
+  for (int p = 0; p < kFeaturePatchMaps; ++p) {
+    float* dst = out.features.data() + p * kFeaturePatchSide * kFeaturePatchSide;
+    for (int v = 0; v < kFeaturePatchSide; ++v) {
+      for (int u = 0; u < kFeaturePatchSide; ++u) {
+        const cv::Point2d m = maps_->imageToMap({x0 + (u + 0.5) * step - 0.5, y0 + (v + 0.5) * step - 0.5});
+        dst[v * kFeaturePatchSide + u] = std::clamp(bilinear(*planes[p], m.x, m.y), 0.0f, 1.0f);
+      }
+    }
+  }
+  out.color = region.roi.area() > 0 && !maps_->image.empty() ? maps_->image(region.roi) : cv::Mat();
+}
+
+std::vector<AttendedRegion> computeScanPath(const SaliencyMaps& maps, int count,
+                                            const ScanPathParams& params, RegionModulator* modulator) {
+  ScanPath path(maps, params, modulator);
+  std::vector<AttendedRegion> regions;
+  regions.reserve(static_cast<size_t>(std::max(0, count)));
+  while (static_cast<int>(regions.size()) < count) {
+    auto region = path.next();
+    if (!region) break;
+    regions.push_back(*region);
+  }
+  return regions;
+}
+
+}  // namespace smart

@@ -7,14 +7,15 @@
 
 namespace smart {
 
-// The centre levels c and surround offsets delta (s = c + delta):
-// c in {2, 3}, delta in {1, 2}, i.e. pairs (2,3) (2,4) (3,4) (3,5). Map scale = level 2.
+// The centre levels c and surround offsets delta (s = c + delta): c in {2, 3}, delta in {2, 3},
+// i.e. pairs (2,4) (2,5) (3,5) (3,6). Map scale = level 2 (1/4 of the input).
 inline constexpr int kMapLevel = 2;
 inline constexpr int kCenterLevels[] = {2, 3};
-inline constexpr int kSurroundDeltas[] = {1, 2};
-// Levels 0 (input) .. 7. Six feature scales, 2..7: colour and intensity at 2..5, orientation at
-// 2..7 (6 and 7 only as the symmetry network's coarser inputs).
-inline constexpr int kPyramidLevels = 8;
+inline constexpr int kSurroundDeltas[] = {2, 3};
+inline constexpr int kCoarsestSurround = 6;
+// Levels 0 (input) .. 8. Features: intensity, colour and orientation at 2..6, orientation also
+// at 7 and 8 as the coarser inputs of the symmetry network at level 6.
+inline constexpr int kPyramidLevels = 9;
 
 // Raw feature values below this everywhere mean "no structure": N(.) returns zeros instead of
 // amplifying rounding noise to 1 (features are in units of the [0, 1] intensity).

@@ -15,15 +15,19 @@ constexpr float kColorIntensityThreshold = 0.1f;
 }  // namespace
 
 FeatureExtractor::FeatureExtractor() {
-  // Even (cosine) Gabor, wavelength 4 level pixels: one octave band per pyramid level. OpenCV's
-  // theta is the direction of the stripes' normal, so an edge along angle a has theta = a + 90.
+  // A quadrature pair of Gabor filters (cosine and sine), wavelength 4 level pixels: one octave
+  // band per pyramid level. The energy of the pair peaks on the edge itself instead of rippling
+  // beside it, which the symmetry network needs. OpenCV's theta is the direction of the
+  // stripes' normal, so an edge along angle a has theta = a + 90 degrees.
   for (int k = 0; k < kOrientations; ++k) {
     const double edge_angle = k * CV_PI / kOrientations;
-    cv::Mat kernel = cv::getGaborKernel(cv::Size(7, 7), 1.5, edge_angle + CV_PI / 2, 4.0, 0.75,
-                                        0.0, CV_32F);
-    kernel -= cv::mean(kernel)[0];  // zero DC: uniform regions give no orientation response
-    kernel /= cv::sum(cv::abs(kernel))[0];
-    gabor_kernels_[k] = kernel;
+    for (int phase = 0; phase < 2; ++phase) {
+      cv::Mat kernel = cv::getGaborKernel(cv::Size(7, 7), 1.5, edge_angle + CV_PI / 2, 4.0, 0.75,
+                                          phase == 0 ? 0.0 : CV_PI / 2, CV_32F);
+      kernel -= cv::mean(kernel)[0];  // zero DC: uniform regions give no orientation response
+      kernel /= cv::sum(cv::abs(kernel))[0];
+      (phase == 0 ? even_kernels_ : odd_kernels_)[k] = kernel;
+    }
   }
 }
 
@@ -39,7 +43,12 @@ void FeatureExtractor::compute(const cv::Mat& level, LevelFeatures& out, bool wi
     out.blue_yellow.create(rows, cols, CV_32FC1);
   }
   if (level.channels() == 1) {
-    level.copyTo(out.intensity);
+    // The BGR formula with b = g = r, so a grey image and its BGR copy give identical maps.
+    for (int y = 0; y < rows; ++y) {
+      const float* p = level.ptr<float>(y);
+      float* i_row = out.intensity.ptr<float>(y);
+      for (int x = 0; x < cols; ++x) i_row[x] = (p[x] + p[x] + p[x]) * (1.0f / 3.0f);
+    }
   } else {
     for (int y = 0; y < rows; ++y) {
       const float* p = level.ptr<float>(y);
@@ -72,9 +81,10 @@ void FeatureExtractor::compute(const cv::Mat& level, LevelFeatures& out, bool wi
   cv::subtract(out.intensity, blurred_, out.edge);
   if (!with_orientation) return;
   for (int k = 0; k < kOrientations; ++k) {
-    cv::filter2D(out.edge, out.orientation[k], CV_32F, gabor_kernels_[k], cv::Point(-1, -1), 0,
-                 cv::BORDER_REFLECT);
-    cv::absdiff(out.orientation[k], cv::Scalar::all(0), out.orientation[k]);  // simple cell: rectify
+    // Simple cells: the local energy sqrt(even^2 + odd^2) of the quadrature pair.
+    cv::filter2D(out.edge, even_, CV_32F, even_kernels_[k], cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+    cv::filter2D(out.edge, odd_, CV_32F, odd_kernels_[k], cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+    cv::magnitude(even_, odd_, out.orientation[k]);
   }
 }
 

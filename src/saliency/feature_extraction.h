@@ -1,6 +1,6 @@
 // FeatureExtractor: the retina/LGN and V1 features of one pyramid level (paper Fig. 3).
 // Input: a CV_32FC3 BGR (or CV_32FC1 grey) level in [0, 1]; output: intensity I, edge E,
-// red-green RG and blue-yellow BY opponency, and rectified Gabor orientation 0/45/90/135 deg.
+// red-green RG and blue-yellow BY opponency, and Gabor energy at orientations 0/45/90/135 deg.
 #pragma once
 
 #include <array>
@@ -30,8 +30,8 @@ class FeatureExtractor {
                bool with_orientation) const;
 
  private:
-  std::array<cv::Mat, kOrientations> gabor_kernels_;
-  mutable cv::Mat blurred_;
+  std::array<cv::Mat, kOrientations> even_kernels_, odd_kernels_;
+  mutable cv::Mat blurred_, even_, odd_;
 };
 
 }  // namespace smart

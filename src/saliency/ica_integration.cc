@@ -1,6 +1,6 @@
 #include "saliency/ica_integration.h"
 
-#include <opencv2/core.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 
@@ -33,13 +33,17 @@ void IcaIntegrator::apply(const std::array<const cv::Mat*, 4>& maps, cv::Mat& sa
     }
   }
   responses_.noalias() = patches_ * filters_.unmixing.transpose();
-  saliency.create(rows, cols, CV_32FC1);
+  rectified_.create(rows, cols, CV_32FC1);
   const float inv_scale = static_cast<float>(1.0 / filters_.response_scale);
   for (int y = 0; y < rows; ++y) {
-    float* out = saliency.ptr<float>(y);
+    float* out = rectified_.ptr<float>(y);
     for (int x = 0; x < cols; ++x)
       out[x] = responses_.row(y * cols + x).cwiseAbs().sum() * inv_scale;
   }
+  // Pooling over the filters' support (like complex cells pooling rectified simple cells): the
+  // rectified responses of band-pass filters peak on an object's rim, their pooled sum on the
+  // object, which is where the scan path should look.
+  cv::GaussianBlur(rectified_, saliency, cv::Size(k, k), k / 3.0, k / 3.0, cv::BORDER_REFLECT);
 }
 
 }  // namespace smart

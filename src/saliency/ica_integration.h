@@ -18,8 +18,9 @@ class IcaIntegrator {
   explicit IcaIntegrator(IcaFilters filters);
   const IcaFilters& filters() const { return filters_; }
 
-  // maps in the order I, O, S, C, same size. SM(x) = sum_i |sum_r (I_r * ICs_ri)(x)| divided by
-  // response_scale (Eq. 1; the absolute value because an ICA filter's sign is arbitrary).
+  // maps in the order I, O, S, C, same size. SM = G * sum_i |sum_r I_r * ICs_ri| / response_scale
+  // (Eq. 1; the absolute value because an ICA filter's sign is arbitrary, G a Gaussian of the
+  // filters' size that pools the rectified responses).
   void apply(const std::array<const cv::Mat*, 4>& maps, cv::Mat& saliency);
 
  private:
@@ -27,6 +28,7 @@ class IcaIntegrator {
   // All filters as one GEMM over the patches (im2col): faster than 4 x components filter2D calls.
   Eigen::Matrix<float, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor> patches_, responses_;
   std::array<cv::Mat, 4> padded_;
+  cv::Mat rectified_;
 };
 
 }  // namespace smart

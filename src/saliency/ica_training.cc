@@ -24,11 +24,18 @@ IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training, const IcaT
     std::uniform_int_distribution<int> pick_x(half, cols - 1 - half), pick_y(half, rows - 1 - half);
     for (int p = 0; p < options.patches_per_image; ++p) {
       const int cx = pick_x(rng), cy = pick_y(rng);
-      // Channel-major, each k x k row-major: the layout IcaIntegrator uses.
-      for (const cv::Mat* channel : channels)
-        for (int dy = -half; dy <= half; ++dy)
-          for (int dx = -half; dx <= half; ++dx) columns.push_back(channel->ptr<float>(cy + dy)[cx + dx]);
-      ++count;
+      // Each patch and its three mirror images (flipped in x, in y, in both): image statistics
+      // are mirror-symmetric, and a filter bank learned from few images otherwise is not, which
+      // shifts Eq. 1's peaks off the objects (by up to half a filter) in a scale-dependent way.
+      for (int mirror = 0; mirror < 4; ++mirror) {
+        const int sx = (mirror & 1) ? -1 : 1, sy = (mirror & 2) ? -1 : 1;
+        // Channel-major, each k x k row-major: the layout IcaIntegrator uses.
+        for (const cv::Mat* channel : channels)
+          for (int dy = -half; dy <= half; ++dy)
+            for (int dx = -half; dx <= half; ++dx)
+              columns.push_back(channel->ptr<float>(cy + sy * dy)[cx + sx * dx]);
+        ++count;
+      }
     }
   }
   require(count >= 2 * dim, "ica-train: " + std::to_string(count) + " patches, need at least " +

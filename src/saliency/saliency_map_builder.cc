@@ -23,7 +23,7 @@ struct SaliencyMapBuilder::Impl {
   cv::Mat level1_u8, level2_u8, level2;  // level 2 (1/4), the base of the float pyramid
   GaussianPyramid pyramid;                // pyramid[i] = level i + 2
   std::array<LevelFeatures, kPyramidLevels> features;  // indexed by level; 0 unused
-  std::array<cv::Mat, kPyramidLevels> symmetry;        // symmetry-axis maps, levels 2..5
+  std::array<cv::Mat, kPyramidLevels> symmetry;        // symmetry-axis maps, levels 2..6
   cv::Mat difference, orientation_sum;
 
   // Itti's conspicuity: N(sum over (c, s) of N(|F(c) - F(s)|)) at map scale, into out.
@@ -72,8 +72,8 @@ void SaliencyMapBuilder::Impl::compute(const cv::Mat& image, SaliencyMaps& out) 
   pyramid.build(level2, kPyramidLevels - kMapLevel);
   const bool color = image.channels() == 3;
   for (int level = kMapLevel; level < kPyramidLevels; ++level) {
-    // Levels 6 and 7 only feed the symmetry network's three-scale window.
-    const bool feature_scale = level <= 5;
+    // Levels 7 and 8 only feed the symmetry network's three-scale window.
+    const bool feature_scale = level <= kCoarsestSurround;
     extractor.compute(pyramid[level - kMapLevel], features[level], color && feature_scale,
                       feature_scale || with_symmetry);
   }
@@ -100,7 +100,7 @@ void SaliencyMapBuilder::Impl::compute(const cv::Mat& image, SaliencyMaps& out) 
   csdn.normalize(out.orientation);
 
   if (with_symmetry) {
-    for (int s = kMapLevel; s <= 5; ++s)
+    for (int s = kMapLevel; s <= kCoarsestSurround; ++s)
       symmetry_network.compute(features[s].orientation, features[s + 1].orientation,
                                features[s + 2].orientation, symmetry[s]);
     conspicuity([&](int l) -> const cv::Mat& { return symmetry[l]; }, out.symmetry);

@@ -8,11 +8,26 @@
 namespace smart {
 namespace {
 
-// Sub-pixel offset of a peak from three samples (parabola through them), within +-0.5.
-double parabolicOffset(float left, float centre, float right) {
-  const double curvature = left - 2.0 * centre + right;
-  if (curvature >= 0) return 0;  // not a strict maximum along this axis
-  return std::clamp(0.5 * (left - right) / curvature, -0.5, 0.5);
+// Sub-pixel peak: the centroid of the map above 3/4 of the peak value in the 5 x 5 window
+// around the winning pixel. A parabola through three samples would do on a sharp peak, but
+// saliency blobs often have flat tops, where the winning pixel is anywhere on the top and the
+// centroid finds the top's middle.
+cv::Point2d subPixelPeak(const cv::Mat& map, cv::Point peak) {
+  constexpr int kHalf = 2;
+  const float threshold = 0.75f * map.ptr<float>(peak.y)[peak.x];
+  double sum = 0, sx = 0, sy = 0;
+  for (int y = std::max(0, peak.y - kHalf); y <= std::min(map.rows - 1, peak.y + kHalf); ++y) {
+    const float* row = map.ptr<float>(y);
+    for (int x = std::max(0, peak.x - kHalf); x <= std::min(map.cols - 1, peak.x + kHalf); ++x) {
+      const double w = row[x] - threshold;
+      if (w <= 0) continue;
+      sum += w;
+      sx += w * x;
+      sy += w * y;
+    }
+  }
+  if (sum <= 0) return peak;
+  return {sx / sum, sy / sum};
 }
 
 float bilinear(const cv::Mat& map, double x, double y) {
@@ -52,14 +67,8 @@ void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, Reg
 }
 
 AttendedRegion ScanPath::candidateAt(cv::Point peak) const {
-  // Sub-pixel peak from the modified SM (no IOR holes to bias the parabola).
-  const cv::Mat& m = modified_;
-  const float* row = m.ptr<float>(peak.y);
-  const float c = row[peak.x];
-  const float l = row[std::max(peak.x - 1, 0)], r = row[std::min(peak.x + 1, m.cols - 1)];
-  const float u = m.ptr<float>(std::max(peak.y - 1, 0))[peak.x];
-  const float d = m.ptr<float>(std::min(peak.y + 1, m.rows - 1))[peak.x];
-  const cv::Point2d map_px(peak.x + parabolicOffset(l, c, r), peak.y + parabolicOffset(u, c, d));
+  // Sub-pixel peak from the modified SM (no IOR holes to bias it).
+  const cv::Point2d map_px = subPixelPeak(modified_, peak);
   const cv::Point2d image_px = maps_->mapToImage(map_px);
   AttendedRegion region;
   region.x = image_px.x;

@@ -8,8 +8,8 @@ namespace {
 // Offset (level-s pixels) from the axis to the two mirrored edge samples per scale: the coarser
 // the orientation scale, the farther the edges (and the wider their blur), as in Fukushima's
 // non-uniform blur that grows with the distance from the axis.
-constexpr int kOffsets[kSymmetryScales] = {1, 2, 4};
-constexpr int kPad = 4;  // the largest offset
+constexpr int kOffsets[kSymmetryScales] = {2, 4, 8};
+constexpr int kPad = 8;  // the largest offset
 // Unit steps along each axis' normal: axis at 0 deg (horizontal) -> normal (0, 1); 90 deg
 // (vertical) -> (1, 0); the diagonals -> (1, 1) and (1, -1). Diagonal offsets are d * sqrt(2).
 constexpr int kNormalX[kSymmetryAxes] = {0, 1, 1, 1};

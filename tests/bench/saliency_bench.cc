@@ -87,7 +87,7 @@ struct Stages {
   }
   void featureStage() {
     for (int l = kMapLevel; l < kPyramidLevels; ++l)
-      extractor.compute(pyramid[l - kMapLevel], features[l], l <= 5, true);
+      extractor.compute(pyramid[l - kMapLevel], features[l], l <= kCoarsestSurround, true);
   }
 };
 
@@ -117,9 +117,9 @@ void BM_SaliencyStage_CenterSurroundIntensity(benchmark::State& state) {
 void BM_SaliencyStage_SymmetryNetwork(benchmark::State& state) {
   Stages s;
   SymmetryNetwork network;
-  std::array<cv::Mat, 6> out;
+  std::array<cv::Mat, kPyramidLevels> out;
   for (auto _ : state)
-    for (int l = kMapLevel; l <= 5; ++l)
+    for (int l = kMapLevel; l <= kCoarsestSurround; ++l)
       network.compute(s.features[l].orientation, s.features[l + 1].orientation,
                       s.features[l + 2].orientation, out[l]);
 }

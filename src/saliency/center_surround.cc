@@ -17,28 +17,33 @@ void CenterSurround::normalize(cv::Mat& map) {
     return;
   }
   map.convertTo(map, CV_32F, 1.0 / max_value);
-  // A local maximum is >= its 8 neighbours (those inside the map); checked by hand rather than
-  // with cv::dilate, which allocates a filter engine on every call.
+  // A local maximum is > its 4 neighbours before it in raster order and >= the 4 after it, so
+  // that a plateau counts about once. Checked by hand rather than with cv::dilate, which
+  // allocates a filter engine on every call.
   double sum = 0;
   int count = 0;
   const int rows = map.rows, cols = map.cols;
   for (int y = 0; y < rows; ++y) {
     const float* m = map.ptr<float>(y);
-    const float* up = map.ptr<float>(y > 0 ? y - 1 : y);
-    const float* down = map.ptr<float>(y + 1 < rows ? y + 1 : y);
+    const float* up = y > 0 ? map.ptr<float>(y - 1) : nullptr;
+    const float* down = y + 1 < rows ? map.ptr<float>(y + 1) : nullptr;
     for (int x = 0; x < cols; ++x) {
       const float v = m[x];
-      // Pixels equal to the global maximum (a plateau of it included) are the winner itself.
-      if (v < kLocalMaximumThreshold || v >= 0.9999f) continue;
-      const int xl = x > 0 ? x - 1 : x, xr = x + 1 < cols ? x + 1 : x;
-      if (v >= m[xl] && v >= m[xr] && v >= up[xl] && v >= up[x] && v >= up[xr] &&
-          v >= down[xl] && v >= down[x] && v >= down[xr]) {
+      if (v < kLocalMaximumThreshold) continue;
+      const bool has_left = x > 0, has_right = x + 1 < cols;
+      bool is_max = !(has_left && m[x - 1] >= v) && !(has_right && m[x + 1] > v);
+      if (is_max && up)
+        is_max = up[x] < v && !(has_left && up[x - 1] >= v) && !(has_right && up[x + 1] >= v);
+      if (is_max && down)
+        is_max = down[x] <= v && !(has_left && down[x - 1] > v) && !(has_right && down[x + 1] > v);
+      if (is_max) {
         sum += v;
         ++count;
       }
     }
   }
-  const double others = count > 0 ? sum / count : 0.0;
+  // The global maximum (value 1) is one of the counted maxima; leave it out of the mean.
+  const double others = count > 1 ? (sum - 1.0) / (count - 1) : 0.0;
   const double weight = (1.0 - others) * (1.0 - others);
   map.convertTo(map, CV_32F, weight);
 }

@@ -51,9 +51,11 @@ void SymmetryNetwork::compute(const OrientationMaps& level_s, const OrientationM
         cv::sqrt(product_, product_);
         cv::add(axis_, product_, axis_);
       }
-      // Inhibition: an edge running along the axis at the axis itself (a straight contour,
-      // whose blurred response is trivially mirror-symmetric) vetoes the axis.
+      // Inhibition: an edge at the axis point itself, running along the axis or across it,
+      // vetoes the axis. A straight contour is trivially mirror-symmetric about itself and
+      // about every line across it; a symmetry axis of a shape runs through its inside.
       cv::subtract(axis_, c[a](centre), axis_);
+      cv::subtract(axis_, c[(a + 2) % kOrientations](centre), axis_);
       cv::max(axis_, 0.0, axis_);
       // Layer 4: axes and scales add up into the symmetry-axis map.
       cv::add(out, axis_, out);

@@ -1,3 +1,6 @@
 smart_add_test(saliency_unit_test unit
                saliency_map_builder_test.cc
+               scan_path_test.cc
+               center_surround_test.cc
+               symmetry_map_test.cc
                LIBS smart_saliency)

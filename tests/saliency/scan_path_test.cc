@@ -1,0 +1,170 @@
+// ScanPath: distinct regions with IOR, the top-down gain hook (refused regions sink, preferred
+// ones rise), masking from outside, and the feature/colour patches.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <map>
+
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path.h"
+#include "saliency/synthetic_images.h"
+
+namespace smart {
+namespace {
+
+// Six discs of different colours on grey: a scan path has six clear, separate targets.
+cv::Mat sixDiscs() {
+  cv::Mat image(240, 320, CV_8UC3, test::kGrey);
+  const cv::Scalar colours[] = {{0, 0, 255}, {0, 255, 0}, {255, 0, 0}, {0, 255, 255}, {255, 0, 255}, {255, 255, 0}};
+  for (int i = 0; i < 6; ++i)
+    cv::circle(image, cv::Point(55 + (i % 3) * 105, 65 + (i / 3) * 110), 10 + 2 * i, colours[i], cv::FILLED);
+  return image;
+}
+
+SaliencyMaps mapsOf(const cv::Mat& image) {
+  SaliencyParams params;
+  params.model = SaliencyModel::Icos;
+  SaliencyMapBuilder builder(params);
+  SaliencyMaps maps;
+  builder.compute(image, maps);
+  return maps;
+}
+
+double distance(const AttendedRegion& a, const AttendedRegion& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+
+TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  const auto regions = computeScanPath(maps, 8, ScanPathParams{});
+  ASSERT_GE(regions.size(), 6u);
+  for (size_t i = 0; i < regions.size(); ++i) {
+    EXPECT_EQ(regions[i].rank, static_cast<int>(i) + 1);
+    EXPECT_DOUBLE_EQ(regions[i].radius, 240.0 / 6);
+    if (i > 0) EXPECT_LE(regions[i].saliency, regions[i - 1].saliency + 1e-9);
+    // A later winner lies outside every earlier IOR disc (one map pixel of discretisation).
+    for (size_t j = 0; j < i; ++j)
+      EXPECT_GE(distance(regions[i], regions[j]), regions[j].radius - maps.scaleX()) << i << " vs " << j;
+    const cv::Rect& roi = regions[i].roi;
+    EXPECT_TRUE((roi & cv::Rect(0, 0, 320, 240)) == roi);
+    EXPECT_TRUE(roi.contains(cv::Point(cvRound(regions[i].x), cvRound(regions[i].y))));
+  }
+}
+
+TEST(ScanPath, EndsWhenEverythingIsInhibited) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  ScanPath path(maps, ScanPathParams{});
+  ASSERT_TRUE(path.next().has_value());
+  path.inhibit({160, 120}, 400);  // a disc covering the whole image
+  EXPECT_FALSE(path.next().has_value());
+  EXPECT_EQ(path.attendedCount(), 1);
+  EXPECT_EQ(cv::countNonZero(path.inhibitedSaliency()), 0);
+}
+
+TEST(ScanPath, InhibitFromOutsideMasksThatRegion) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  const auto free_path = computeScanPath(maps, 1, ScanPathParams{});
+  ASSERT_EQ(free_path.size(), 1u);
+  ScanPath path(maps, ScanPathParams{});
+  path.inhibit({free_path[0].x, free_path[0].y}, 30);
+  const auto first = path.next();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_GT(distance(*first, free_path[0]), 30);
+  EXPECT_EQ(first->rank, 1);
+}
+
+// Refuses (gain 0) regions near one point and prefers (gain 3) regions near another.
+class PointModulator : public RegionModulator {
+ public:
+  PointModulator(cv::Point2d refused, cv::Point2d preferred) : refused_(refused), preferred_(preferred) {}
+  double gain(const AttendedRegion& region, const FeaturePatch& patch) override {
+    ++calls;
+    EXPECT_EQ(patch.color.cols, region.roi.width);
+    if (std::hypot(region.x - refused_.x, region.y - refused_.y) < 20) return 0.0;
+    if (std::hypot(region.x - preferred_.x, region.y - preferred_.y) < 20) return 3.0;
+    return 1.0;
+  }
+  int calls = 0;
+
+ private:
+  cv::Point2d refused_, preferred_;
+};
+
+TEST(ScanPath, ModulatorRefusalSinksAndPreferenceRises) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  const auto bottom_up = computeScanPath(maps, 6, ScanPathParams{});
+  ASSERT_EQ(bottom_up.size(), 6u);
+  // Refuse the bottom-up first and second regions, prefer the third.
+  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y), preferred(bottom_up[2].x, bottom_up[2].y);
+  PointModulator modulator(refused, preferred);
+  ScanPath path(maps, ScanPathParams{}, &modulator);
+  std::vector<AttendedRegion> modulated;
+  while (auto r = path.next()) modulated.push_back(*r);
+  ASSERT_GE(modulated.size(), 5u);
+  // The refused region never comes; the second bottom-up region now leads, and the preferred
+  // one follows with three times its bottom-up saliency.
+  for (const AttendedRegion& r : modulated)
+    EXPECT_GT(std::hypot(r.x - refused.x, r.y - refused.y), 20) << "rank " << r.rank;
+  EXPECT_LT(distance(modulated[0], bottom_up[1]), 5);
+  EXPECT_LT(std::hypot(modulated[1].x - preferred.x, modulated[1].y - preferred.y), 5);
+  EXPECT_NEAR(modulated[1].saliency, 3 * bottom_up[2].saliency, 1e-5);
+  EXPECT_GT(modulated[1].saliency, modulated[0].saliency);
+  EXPECT_GT(modulator.calls, 0);
+  // The modified SM shows it: zero at the refused peak, tripled at the preferred one.
+  const cv::Point2d refused_map = maps.imageToMap(refused), preferred_map = maps.imageToMap(preferred);
+  const cv::Point rp(cvRound(refused_map.x), cvRound(refused_map.y));
+  const cv::Point pp(cvRound(preferred_map.x), cvRound(preferred_map.y));
+  EXPECT_EQ(path.modifiedSaliency().at<float>(rp), 0.0f);
+  EXPECT_NEAR(path.modifiedSaliency().at<float>(pp), 3 * maps.saliency.at<float>(pp), 1e-5);
+}
+
+// Always answers gain 0.5: every candidate sinks, the retries are bounded, the path goes on.
+class HalvingModulator : public RegionModulator {
+ public:
+  double gain(const AttendedRegion&, const FeaturePatch&) override { return ++calls, 0.5; }
+  int calls = 0;
+};
+
+TEST(ScanPath, RetriesAreBounded) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  HalvingModulator modulator;
+  ScanPathParams params;
+  params.max_modulation_retries = 3;
+  ScanPath path(maps, params, &modulator);
+  ASSERT_TRUE(path.next().has_value());
+  EXPECT_LE(modulator.calls, 3);
+}
+
+TEST(ScanPath, FeaturePatchHasFourMapsInRangeAndTheColourCrop) {
+  const cv::Mat image = sixDiscs();
+  const SaliencyMaps maps = mapsOf(image);
+  ScanPath path(maps, ScanPathParams{});
+  const auto region = path.next();
+  ASSERT_TRUE(region.has_value());
+  FeaturePatch patch;
+  path.patch(*region, patch);
+  for (float v : patch.features) {
+    EXPECT_GE(v, 0.0f);
+    EXPECT_LE(v, 1.0f);
+  }
+  // The centre of the I plane is the map's value at the region's centre.
+  const cv::Point2d m = maps.imageToMap({region->x, region->y});
+  const float centre = patch.plane(0).at<float>(16, 16);
+  EXPECT_NEAR(centre, maps.intensity.at<float>(cvRound(m.y), cvRound(m.x)), 0.1);
+  // The colour patch shows the attended disc's pixels (not grey) at its centre.
+  ASSERT_EQ(patch.color.size(), region->roi.size());
+  const cv::Vec3b c = patch.color.at<cv::Vec3b>(cvRound(region->y) - region->roi.y, cvRound(region->x) - region->roi.x);
+  EXPECT_NE(c, cv::Vec3b(128, 128, 128));
+}
+
+TEST(ScanPath, ResetReusesTheObject) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  ScanPath path;
+  for (int round = 0; round < 2; ++round) {
+    path.reset(maps, ScanPathParams{});
+    const auto first = path.next();
+    ASSERT_TRUE(first.has_value());
+    EXPECT_EQ(first->rank, 1);
+  }
+}
+
+}  // namespace
+}  // namespace smart

@@ -80,10 +80,11 @@ Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b) const {
   const double rho = params().vigilance;
   b.visited.fill(0);
   b.candidates.clear();
+  const int top = levels_ - 1;
   for (int j = 0; j < n; ++j) b.candidates.push_back(j);
   // From the top level down, keep the categories whose coarse match passes the vigilance:
   // the others cannot resonate at the finest level (the pooled match bounds the fine one).
-  for (int l = levels_ - 1; l >= 1 && !b.candidates.empty(); --l) {
+  for (int l = top; l >= 1 && !b.candidates.empty(); --l) {
     const Eigen::MatrixXf& w = coarse_weights_[l - 1];
     const Eigen::VectorXf& x = b.coded[l];
     const double level_size = shape_.maps * sideAt(l) * sideAt(l);

@@ -46,7 +46,11 @@ PreferenceVerdict PreferenceMemory::judge(const Eigen::Ref<const Eigen::VectorXf
 double PreferenceMemory::gain(const PreferenceVerdict& v) const {
   const double s_p = v.preferred.resonated() ? v.preferred.match : 0.0;
   const double s_r = v.refused.resonated() ? v.refused.match : 0.0;
-  return (1.0 + gain_.reinforcement * s_p) * (1.0 - gain_.inhibition * s_r);
+  // A region may resonate with both memories (their patterns share much background): the closer
+  // memory decides, as a nearest-prototype choice between the two.
+  if (s_r > s_p) return 1.0 - gain_.inhibition * s_r;
+  if (s_p > s_r) return 1.0 + gain_.reinforcement * s_p;
+  return 1.0;
 }
 
 }  // namespace smart

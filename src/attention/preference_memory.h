@@ -23,8 +23,9 @@ struct FeatureLayout {
 // The supervisor's decision about one attended region.
 enum class Supervision { Prefer, Refuse, Ignore };
 
-// How strongly a resonance changes saliency. gain = (1 + reinforcement * s_p) * (1 - inhibition
-// * s_r), where s is the resonating category's match (Eq. 3, in [rho, 1]) or 0 without resonance.
+// How strongly a resonance changes saliency. With s_p, s_r the matches (Eq. 3, in [rho, 1]) of
+// the resonating preferred and refused categories (0 without resonance), the closer memory
+// decides: gain = 1 + reinforcement * s_p if s_p > s_r, 1 - inhibition * s_r if s_r > s_p, else 1.
 struct PreferenceGainParams {
   double reinforcement = 3.0;  // preferred, perfect match: gain 4
   double inhibition = 0.95;    // refused, perfect match: gain 0.05
@@ -35,9 +36,16 @@ struct PreferenceVerdict {
   Resonance preferred, refused;
 };
 
+// Fuzzy ART settings of a new preference memory: a vigilance high enough to tell the classes'
+// patches apart (they share much background) and slow recoding (eta 0.3) so that a category is
+// not worn down to the fuzzy AND of very different regions. Measured in docs/ATTENTION.md.
+inline constexpr FuzzyArtParams kPreferenceArtDefaults{.choice_alpha = 0.001, .vigilance = 0.9,
+                                                       .learning_rate = 0.3};
+
 class PreferenceMemory {
  public:
-  explicit PreferenceMemory(const FeatureLayout& layout = {}, const FuzzyArtParams& art = {},
+  explicit PreferenceMemory(const FeatureLayout& layout = {},
+                            const FuzzyArtParams& art = kPreferenceArtDefaults,
                             const PreferenceGainParams& gain = {});
 
   const FeatureLayout& layout() const { return layout_; }

@@ -4,7 +4,9 @@ add_executable(smart
   scene_command.cc
   saliency_command.cc
   ica_train_command.cc
+  train_command.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
+target_link_libraries(smart PRIVATE smart_attention)

@@ -9,5 +9,6 @@ void registerRenderCommand(CLI::App& app);
 void registerSceneCommand(CLI::App& app);
 void registerSaliencyCommand(CLI::App& app);
 void registerIcaTrainCommand(CLI::App& app);
+void registerTrainCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   smart::cli::registerSceneCommand(app);
   smart::cli::registerSaliencyCommand(app);
   smart::cli::registerIcaTrainCommand(app);
+  smart::cli::registerTrainCommand(app);
   spdlog::set_pattern("[%l] %v");
   try {
     app.parse(argc, argv);

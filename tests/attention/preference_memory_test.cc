@@ -38,16 +38,20 @@ TEST(PreferenceMemory, RefusedPatternsSinkPreferredRiseOthersStay) {
   }
 }
 
-TEST(PreferenceMemory, GainFollowsTheMatch) {
+TEST(PreferenceMemory, GainFollowsTheMatchOfTheCloserMemory) {
   PreferenceMemory memory({}, {.vigilance = 0.8}, {.reinforcement = 2.0, .inhibition = 0.5});
   PreferenceVerdict v;
   EXPECT_DOUBLE_EQ(memory.gain(v), 1.0);
   v.preferred = {.category = 0, .choice = 0.5, .match = 0.9};
   EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9);
   v.refused = {.category = 3, .choice = 0.5, .match = 0.8};
-  EXPECT_DOUBLE_EQ(memory.gain(v), (1.0 + 2.0 * 0.9) * (1.0 - 0.5 * 0.8));
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9) << "preferred is the closer";
+  v.refused.match = 0.95;
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.95) << "refused is the closer";
   v.preferred = {};
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.8);
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.95);
+  v.preferred = {.category = 1, .choice = 0.5, .match = 0.95};
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0) << "a tie leaves the region";
   EXPECT_THROW(PreferenceMemory({}, {}, {.inhibition = 1.5}), SmartError);
 }
 

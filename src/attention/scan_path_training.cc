@@ -1,0 +1,52 @@
+#include "attention/scan_path_training.h"
+
+#include <cmath>
+
+#include "core/error.h"
+
+namespace smart {
+
+ClassSupervisor::ClassSupervisor(const std::vector<std::string>& prefer,
+                                 const std::vector<std::string>& refuse)
+    : prefer_(prefer.begin(), prefer.end()), refuse_(refuse.begin(), refuse.end()) {
+  for (const std::string& c : prefer_)
+    require(!refuse_.count(c), "class \"" + c + "\" is both preferred and refused");
+}
+
+Supervision ClassSupervisor::decide(const std::string& object_class) const {
+  if (prefer_.count(object_class)) return Supervision::Prefer;
+  if (refuse_.count(object_class)) return Supervision::Refuse;
+  return Supervision::Ignore;
+}
+
+std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x, double y) {
+  require(eye.segmentation.type() == CV_16UC1,
+          "objectClassAt: the eye image has no segmentation (render with kRenderSegmentation)");
+  const int col = static_cast<int>(std::lround(x)), row = static_cast<int>(std::lround(y));
+  if (col < 0 || row < 0 || col >= eye.segmentation.cols || row >= eye.segmentation.rows) return "";
+  const int id = eye.segmentation.at<uint16_t>(row, col);
+  for (const SceneObject& o : head.objects())
+    if (o.id == id) return o.object_class;
+  return "";
+}
+
+std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
+                                              int regions, const RegionSupervisor& supervise,
+                                              PreferenceMemory& memory) {
+  require(regions >= 1, "training: regions per image must be >= 1, got " + std::to_string(regions));
+  // Bottom-up only: the supervisor judges what the static SM attends, as in Fig. 12 (a).
+  ScanPath path(maps, params);
+  FeaturePatch patch;
+  std::vector<SupervisedRegion> decisions;
+  for (int k = 0; k < regions; ++k) {
+    const std::optional<AttendedRegion> region = path.next();
+    if (!region) break;
+    path.patch(*region, patch);
+    const Supervision s = supervise(*region, patch);
+    memory.train(Eigen::Map<const Eigen::VectorXf>(patch.features.data(), kFeaturePatchSize), s);
+    decisions.push_back({*region, s});
+  }
+  return decisions;
+}
+
+}  // namespace smart

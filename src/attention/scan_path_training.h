@@ -1,0 +1,47 @@
+// Training of the preference memory on the scan path (Fig. 12 (a)): each attended region of an
+// image is shown to a supervisor, whose decision (prefer / refuse / nothing) trains the memory.
+// Inputs: saliency maps, a supervisor, a memory. Output: the trained memory, the decisions.
+#pragma once
+
+#include <functional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "attention/preference_memory.h"
+#include "head/stereo_frame.h"
+#include "saliency/scan_path.h"
+#include "sim/mujoco_head.h"
+
+namespace smart {
+
+// The simulated supervisor: an object's class decides (the scene's own labels).
+class ClassSupervisor {
+ public:
+  // Throws SmartError when a class is both preferred and refused.
+  ClassSupervisor(const std::vector<std::string>& prefer, const std::vector<std::string>& refuse);
+  Supervision decide(const std::string& object_class) const;
+
+ private:
+  std::set<std::string> prefer_, refuse_;
+};
+
+// The class of the object under image point (x, y) of a rendered eye image (its segmentation),
+// or "" for background (floor, walls, sky, head) and points outside the image.
+std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x, double y);
+
+struct SupervisedRegion {
+  AttendedRegion region;
+  Supervision decision = Supervision::Ignore;
+};
+
+// Decides for one region of the scan path; the patch is the region's features and colour.
+using RegionSupervisor = std::function<Supervision(const AttendedRegion&, const FeaturePatch&)>;
+
+// Runs the bottom-up scan path over maps for up to regions steps, asks supervise for each region
+// and trains memory with its patch. Returns the regions in scan order with the decisions.
+std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
+                                              int regions, const RegionSupervisor& supervise,
+                                              PreferenceMemory& memory);
+
+}  // namespace smart

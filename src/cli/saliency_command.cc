@@ -11,6 +11,8 @@
 #include <string>
 #include <vector>
 
+#include "attention/memory_file.h"
+#include "attention/preference_modulator.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -26,6 +28,7 @@ struct SaliencyArgs {
   int regions = 5, repeat = 1;
   // --memory FILE (top-down attention stage): its option goes here, and the RegionModulator it
   // builds is passed to computeScanPath in runSaliency (modulator below).
+  std::string memory;
 };
 
 // Rounded to 1/per units so the JSON shows short numbers (228.68, not 228.68000000000001).
@@ -48,6 +51,13 @@ void runSaliency(const SaliencyArgs& a) {
   const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
 
   RegionModulator* modulator = nullptr;  // the top-down memory (--memory), when given
+  std::unique_ptr<PreferenceMemory> memory;
+  std::unique_ptr<PreferenceModulator> preference;
+  if (!a.memory.empty()) {
+    memory = std::make_unique<PreferenceMemory>(loadPreferenceMemory(a.memory, saliencyFeatureLayout()));
+    preference = std::make_unique<PreferenceModulator>(*memory);
+    modulator = preference.get();
+  }
   const std::vector<AttendedRegion> regions = computeScanPath(maps, a.regions, params.scan_path, modulator);
 
   nlohmann::ordered_json regions_json = nlohmann::ordered_json::array();
@@ -87,6 +97,8 @@ void registerSaliencyCommand(CLI::App& app) {
       ->check(CLI::Range(0, 1000))->default_val(5);
   cmd->add_option("--repeat", args->repeat, "Repeat the map computation K times (ms_median)")
       ->check(CLI::Range(1, 100000))->default_val(1);
+  cmd->add_option("--memory", args->memory,
+                  "Preference/refusal memory (smart train) that modulates the scan path");
   cmd->add_option("--out", args->out, "Folder for saliency.png scanpath.png I.png C.png O.png S.png");
   cmd->callback([args] { runSaliency(*args); });
 }

@@ -5,4 +5,6 @@ smart_add_test(memory_file_test unit memory_file_test.cc LIBS smart_attention)
 if(TARGET smart_saliency)
   smart_add_test(preference_scene_test render preference_scene_test.cc
                  LIBS smart_attention smart_test_support)
+  smart_add_test(train_command_test render train_command_test.cc LIBS smart_test_support)
+  target_compile_definitions(train_command_test PRIVATE SMART_BINARY_PATH="$<TARGET_FILE:smart>")
 endif()

@@ -25,7 +25,7 @@
     </body>
     <body name="mug_red" pos="0.62 0.10 1.045">
       <geom type="cylinder" size="0.035 0.045" rgba="0.85 0.12 0.10 1"/>
-      <geom type="capsule" fromto="0 0.035 0.02 0 0.055 -0.015" size="0.008" rgba="0.85 0.12 0.10 1"/>
+      <geom type="capsule" fromto="0 0.044 0.022 0 0.044 -0.022" size="0.007" rgba="0.85 0.12 0.10 1"/>
     </body>
     <body name="mug_blue" pos="0.95 -0.22 1.045">
       <geom type="cylinder" size="0.035 0.045" rgba="0.12 0.25 0.85 1"/>

@@ -1,7 +1,6 @@
 #include "support/scene_files.h"
 
 #include <fstream>
-#include <memory>
 
 #include "core/image_io.h"
 #include "sim/scene_generator.h"
@@ -19,7 +18,9 @@ std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const
 }
 
 EglContext& sharedGl() {
-  static std::unique_ptr<EglContext> gl = std::make_unique<EglContext>();
+  // Never destroyed: eglTerminate at exit unloads Mesa's driver, and LeakSanitizer then reports
+  // the driver's own allocations with no module name to suppress them by.
+  static EglContext* gl = new EglContext();
   gl->makeCurrent();
   return *gl;
 }

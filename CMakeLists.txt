@@ -34,6 +34,7 @@ find_package(Threads REQUIRED)
 
 set(SMART_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
+add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend
 
 if(SMART_BUILD_TESTS)
   enable_testing()

@@ -1,0 +1,12 @@
+# The hardware-in-the-loop bench: firmware ELF in simavr, motors, encoders, tilt sensor, pty.
+# libsimavr has no usable pkg-config file here (it wants libelf-dev): link it by name.
+add_library(smart_hw_bench_models STATIC motor_model.cc link_faults.cc)
+target_include_directories(smart_hw_bench_models PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(smart_hw_bench_models PUBLIC smart_core)
+
+add_executable(smart_hw_bench bench_main.cc head_bench.cc)
+add_dependencies(smart_hw_bench smart_firmware smart_head_constants)
+target_include_directories(smart_hw_bench PRIVATE /usr/include/simavr ${SMART_SOURCE_DIR}/hw/protocol
+                           ${SMART_HW_GENERATED_DIR})
+target_compile_definitions(smart_hw_bench PRIVATE SMART_FW_ELF_DEFAULT="${SMART_FW_ELF}")
+target_link_libraries(smart_hw_bench PRIVATE smart_hw_bench_models simavr util CLI11::CLI11)

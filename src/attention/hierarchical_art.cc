@@ -11,6 +11,17 @@ namespace {
 // below rho - slack keeps it sound when a coarse bound equals the fine match.
 constexpr double kPruneSlack = 1e-4;
 
+// |X ^ W| of one coarse column: the two smallest levels of the default patch (32 and 128 coded
+// values) go through fixed-size maps, which Eigen unrolls; a dynamic-size reduction of so few
+// values spends more time setting up than summing.
+float coarseOverlap(const float* w, const float* x, Eigen::Index rows) {
+  if (rows == 32)
+    return Eigen::Map<const Eigen::Matrix<float, 32, 1>>(w).cwiseMin(Eigen::Map<const Eigen::Matrix<float, 32, 1>>(x)).sum();
+  if (rows == 128)
+    return Eigen::Map<const Eigen::Matrix<float, 128, 1>>(w).cwiseMin(Eigen::Map<const Eigen::Matrix<float, 128, 1>>(x)).sum();
+  return Eigen::Map<const Eigen::VectorXf>(w, rows).cwiseMin(Eigen::Map<const Eigen::VectorXf>(x, rows)).sum();
+}
+
 }  // namespace
 
 void averagePool2x2(const float* in, int maps, int side, float* out) {
@@ -90,7 +101,8 @@ Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b) const {
     const double level_size = shape_.maps * sideAt(l) * sideAt(l);
     b.survivors.clear();
     for (int j : b.candidates)
-      if (w.col(j).cwiseMin(x).sum() / level_size >= rho - kPruneSlack) b.survivors.push_back(j);
+      if (coarseOverlap(w.col(j).data(), x.data(), x.size()) / level_size >= rho - kPruneSlack)
+        b.survivors.push_back(j);
     b.visited[l] = static_cast<int>(b.candidates.size());
     std::swap(b.candidates, b.survivors);
   }

@@ -5,8 +5,10 @@ add_executable(smart
   saliency_command.cc
   ica_train_command.cc
   train_command.cc
+  hw_command.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
+target_link_libraries(smart PRIVATE smart_hw)

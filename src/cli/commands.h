@@ -10,5 +10,6 @@ void registerSceneCommand(CLI::App& app);
 void registerSaliencyCommand(CLI::App& app);
 void registerIcaTrainCommand(CLI::App& app);
 void registerTrainCommand(CLI::App& app);
+void registerHwCommand(CLI::App& app);
 
 }  // namespace smart::cli

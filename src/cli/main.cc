@@ -17,6 +17,7 @@ int main(int argc, char** argv) {
   smart::cli::registerSaliencyCommand(app);
   smart::cli::registerIcaTrainCommand(app);
   smart::cli::registerTrainCommand(app);
+  smart::cli::registerHwCommand(app);
   spdlog::set_pattern("[%l] %v");
   try {
     app.parse(argc, argv);

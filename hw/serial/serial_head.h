@@ -1,0 +1,63 @@
+// SerialHead: the real SMART-v1.0 head (ATmega128 firmware over the ZigBee serial link) as a
+// HeadBackend. In: joint targets (rad), checked against the firmware's limits before sending.
+// Out: encoder angles, velocities, tilt sensor and faults; stereo pairs from a StereoSource.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "head/head_backend.h"
+#include "serial_link.h"
+#include "stereo_source.h"
+
+namespace smart {
+
+struct SerialHeadOptions {
+  SerialLinkOptions link;
+  StereoSourceOptions cameras;
+  double baseline = 0.12;          // m, measured on the head
+  bool calibrate_from_tilt = true;  // set neck_tilt's encoder offset from the tilt sensor at start
+};
+
+class SerialHead final : public HeadBackend {
+ public:
+  // Pings the firmware and checks protocol version and encoder scale; then (optionally)
+  // calibrates neck_tilt from the tilt sensor, the paper's "offset before moving".
+  SerialHead(const SerialHeadOptions& options, std::unique_ptr<StereoSource> cameras);
+  ~SerialHead() override;
+
+  std::string name() const override { return "serial"; }
+  HeadState read() override;
+  void write(const JointVector& targets) override;
+  void grab(StereoFrame& frame) override;
+  void wait(double seconds) override;
+  void stop() override;
+  JointLimits limits() const override { return limits_; }
+  EncoderCalibration encoder() const override { return encoder_; }
+  double baseline() const override { return options_.baseline; }
+
+  SerialLink& link() { return link_; }
+  const smart_pong& firmware() const { return pong_; }
+
+ private:
+  SerialHeadOptions options_;
+  SerialLink link_;
+  std::unique_ptr<StereoSource> cameras_;
+  smart_pong pong_{};
+  EncoderCalibration encoder_;
+  JointLimits limits_;
+  CountVector lower_counts_, upper_counts_;
+  JointVector last_angles_ = JointVector::Zero();
+};
+
+// Joint limits as the firmware enforces them (generated from models/smart_head.xml) and its
+// speed caps, in radians.
+JointLimits firmwareJointLimits();
+
+// neck_tilt angle (rad) a still head reads from the tilt sensor's 10-bit ADC value.
+double tiltAngleFromAdc(uint16_t adc);
+
+// The backend for `smart run --backend serial`: opens the link and the cameras.
+std::unique_ptr<HeadBackend> makeSerialHead(const SerialHeadOptions& options);
+
+}  // namespace smart

@@ -86,9 +86,9 @@ Resonance HierarchicalArt::classify(const Eigen::Ref<const Eigen::VectorXf>& pat
   return classify(patch, buffers);
 }
 
-Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b) const {
+Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b, double vigilance) const {
   const int n = categoryCount();
-  const double rho = params().vigilance;
+  const double rho = vigilance >= 0 ? vigilance : params().vigilance;
   b.visited.fill(0);
   b.candidates.clear();
   const int top = levels_ - 1;

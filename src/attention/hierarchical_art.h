@@ -57,8 +57,9 @@ class HierarchicalArt {
   // vigilance. No allocation once buffers have grown to the memory's size.
   Resonance classify(const Eigen::Ref<const Eigen::VectorXf>& patch, QueryBuffers& buffers) const;
   Resonance classify(const Eigen::Ref<const Eigen::VectorXf>& patch) const;
-  // classify() on a patch already encode()d into buffers.
-  Resonance classifyEncoded(QueryBuffers& buffers) const;
+  // classify() on a patch already encode()d into buffers, with the network's vigilance or, when
+  // vigilance >= 0, with that one (a recognition vigilance other than the learning one).
+  Resonance classifyEncoded(QueryBuffers& buffers, double vigilance = -1) const;
 
   // Eq. 4 on the resonating category or recruitment of a new one, then re-pooling of its coarse
   // weights.

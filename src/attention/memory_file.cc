@@ -55,7 +55,8 @@ void savePreferenceMemory(const std::filesystem::path& path, const PreferenceMem
       {"art", {{"choice_alpha", art.choice_alpha}, {"vigilance", art.vigilance},
                {"learning_rate", art.learning_rate}, {"levels", memory.preferred().levels()}}},
       {"gain", {{"reinforcement", memory.gainParams().reinforcement},
-                {"inhibition", memory.gainParams().inhibition}}},
+                {"inhibition", memory.gainParams().inhibition},
+                {"recognition_vigilance", memory.gainParams().recognition_vigilance}}},
       {"categories", {{"preferred", memory.preferred().categoryCount()},
                       {"refused", memory.refused().categoryCount()}}}};
   const std::string header_text = header.dump();
@@ -112,6 +113,7 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
     levels = header.at("art").at("levels").get<int>();
     gain.reinforcement = header.at("gain").at("reinforcement").get<double>();
     gain.inhibition = header.at("gain").at("inhibition").get<double>();
+    gain.recognition_vigilance = header.at("gain").at("recognition_vigilance").get<double>();
     preferred_count = header.at("categories").at("preferred").get<int>();
     refused_count = header.at("categories").at("refused").get<int>();
   } catch (const nlohmann::json::exception& e) {

@@ -14,6 +14,8 @@ void PreferenceGainParams::validate() const {
   require(reinforcement >= 0, "preference gain: reinforcement must be >= 0, got " + std::to_string(reinforcement));
   require(inhibition >= 0 && inhibition <= 1,
           "preference gain: inhibition must be in [0, 1], got " + std::to_string(inhibition));
+  require(recognition_vigilance <= 1, "preference gain: recognition_vigilance must be <= 1, got " +
+                                          std::to_string(recognition_vigilance));
 }
 
 PreferenceMemory::PreferenceMemory(const FeatureLayout& layout, const FuzzyArtParams& art,
@@ -38,8 +40,8 @@ PreferenceVerdict PreferenceMemory::judge(const Eigen::Ref<const Eigen::VectorXf
   // Both memories share the patch shape: encode once, search twice.
   preferred_.encode(patch, buffers);
   PreferenceVerdict v;
-  v.preferred = preferred_.classifyEncoded(buffers);
-  v.refused = refused_.classifyEncoded(buffers);
+  v.preferred = preferred_.classifyEncoded(buffers, gain_.recognition_vigilance);
+  v.refused = refused_.classifyEncoded(buffers, gain_.recognition_vigilance);
   return v;
 }
 

@@ -29,6 +29,10 @@ enum class Supervision { Prefer, Refuse, Ignore };
 struct PreferenceGainParams {
   double reinforcement = 3.0;  // preferred, perfect match: gain 4
   double inhibition = 0.95;    // refused, perfect match: gain 0.05
+  // Vigilance of recognition (Eq. 3 when judging a region), below the learning vigilance:
+  // learning keeps categories specific (about one per trained region), recognition accepts a
+  // region as like one of them. Negative: the learning vigilance.
+  double recognition_vigilance = 0.88;
   void validate() const;
 };
 
@@ -36,10 +40,12 @@ struct PreferenceVerdict {
   Resonance preferred, refused;
 };
 
-// Fuzzy ART settings of a new preference memory: a vigilance high enough to tell the classes'
-// patches apart (they share much background) and slow recoding (eta 0.3) so that a category is
-// not worn down to the fuzzy AND of very different regions. Measured in docs/ATTENTION.md.
-inline constexpr FuzzyArtParams kPreferenceArtDefaults{.choice_alpha = 0.001, .vigilance = 0.9,
+// Fuzzy ART settings of a new preference memory: a learning vigilance high enough that a
+// category stays about one trained region (the classes' patches share much background and
+// differ by a few percent) and slow recoding (eta 0.3), so that no category is worn down to a
+// fuzzy AND that every region contains. Recognition uses the lower recognition_vigilance.
+// Measured in docs/ATTENTION.md.
+inline constexpr FuzzyArtParams kPreferenceArtDefaults{.choice_alpha = 0.001, .vigilance = 0.97,
                                                        .learning_rate = 0.3};
 
 class PreferenceMemory {

@@ -147,9 +147,7 @@ TEST_F(PreferenceSceneTest, RefusedClassLeavesTopThreePreferredBecomesFirst) {
             << refused_before << " -> " << refused_after << " of " << kTestScenes
             << " images; preferred first " << first_before << " -> " << first_after << "\n";
   EXPECT_GT(refused_before, kTestScenes / 2) << "the refused class must be in the top 3 before";
-  // The issue asks for none; the patches of different classes differ little (docs/ATTENTION.md),
-  // so one image in ten may keep it.
-  EXPECT_LE(refused_after, kTestScenes / 10);
+  EXPECT_EQ(refused_after, 0);
   EXPECT_GT(first_after, kTestScenes / 2) << "preferred must be region 1 in most test images";
   EXPECT_GE(2 * became_first, kTestScenes - first_before)
       << "most images where the preferred class was not first must now have it first";

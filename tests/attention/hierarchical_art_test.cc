@@ -81,6 +81,7 @@ TEST(HierarchicalArt, SameResonanceAsTheFlatNetworkOnRandomData) {
     }
   }
   RecordProperty("agreement", std::to_string(same_decision) + "/" + std::to_string(queries));
+  RecordProperty("resonated", std::to_string(resonances) + "/" + std::to_string(queries));
   EXPECT_GE(same_decision, 0.99 * queries);
   // The pruning is exact (a coarse match bounds the fine one), so in practice all agree.
   EXPECT_EQ(same_category, queries);

@@ -40,13 +40,7 @@ void FuzzyArt::checkInput(const Eigen::Ref<const Eigen::VectorXf>& x) const {
 Resonance FuzzyArt::classify(const Eigen::Ref<const Eigen::VectorXf>& x) const {
   checkInput(x);
   Resonance best;
-  for (int j = 0; j < count_; ++j) {
-    const double o = overlap(x, j);
-    const double m = match(o);
-    if (m < params_.vigilance) continue;  // Eq. 3 fails: the search would reset j
-    const double t = choice(o, j);
-    if (!best.resonated() || t > best.choice) best = {j, t, m, false};
-  }
+  for (int j = 0; j < count_; ++j) offer(x, j, params_.vigilance, best);
   return best;
 }
 

@@ -81,6 +81,15 @@ class FuzzyArt {
   float overlap(const Eigen::Ref<const Eigen::VectorXf>& x, int category) const {
     return weights_.col(category).cwiseMin(x).sum();
   }
+  // One step of classify(): if category passes the vigilance (Eq. 3) with a higher choice
+  // (Eq. 2) than best, it becomes best. Offered in increasing index order, ties keep the lower.
+  void offer(const Eigen::Ref<const Eigen::VectorXf>& x, int category, double vigilance,
+             Resonance& best) const {
+    const double o = overlap(x, category);
+    if (match(o) < vigilance) return;  // the search would reset this category
+    const double t = choice(o, category);
+    if (!best.resonated() || t > best.choice) best = {category, t, match(o), false};
+  }
 
  private:
   void checkInput(const Eigen::Ref<const Eigen::VectorXf>& x) const;

@@ -91,11 +91,10 @@ Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b, double vigilance) co
   const double rho = vigilance >= 0 ? vigilance : params().vigilance;
   b.visited.fill(0);
   b.candidates.clear();
-  const int top = levels_ - 1;
   for (int j = 0; j < n; ++j) b.candidates.push_back(j);
   // From the top level down, keep the categories whose coarse match passes the vigilance:
   // the others cannot resonate at the finest level (the pooled match bounds the fine one).
-  for (int l = top; l >= 1 && !b.candidates.empty(); --l) {
+  for (int l = levels_ - 1; l >= 1 && !b.candidates.empty(); --l) {
     const Eigen::MatrixXf& w = coarse_weights_[l - 1];
     const Eigen::VectorXf& x = b.coded[l];
     const double level_size = shape_.maps * sideAt(l) * sideAt(l);
@@ -110,13 +109,7 @@ Resonance HierarchicalArt::classifyEncoded(QueryBuffers& b, double vigilance) co
   // Finest level <a>: Eqs. 2-3 exactly as the flat network computes them, in index order so
   // that ties go the same way.
   Resonance best;
-  for (int j : b.candidates) {
-    const double o = finest_.overlap(b.coded[0], j);
-    const double m = finest_.match(o);
-    if (m < rho) continue;
-    const double t = finest_.choice(o, j);
-    if (!best.resonated() || t > best.choice) best = {j, t, m, false};
-  }
+  for (int j : b.candidates) finest_.offer(b.coded[0], j, rho, best);
   return best;
 }
 

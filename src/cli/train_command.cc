@@ -1,5 +1,6 @@
 // `smart train`: trains the preference/refusal memory (paper section 2.3, Fig. 12 (a)) on the
 // scan paths of rendered scenes; the supervisor is the scene's own object classes or a person.
+#include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -76,7 +77,7 @@ void runTrain(const TrainArgs& a) {
   StereoFrame frame;
   const fs::path review_dir = !a.review_dir.empty() ? fs::path(a.review_dir)
                                                     : fs::path(a.memory).parent_path() / "train_review";
-  int counts[3] = {0, 0, 0};
+  int counts[3] = {0, 0, 0};  // by Supervision: Prefer, Refuse, Ignore
   for (const std::string& scene : a.scenes) {
     MujocoHead head(scene);
     StereoRenderer renderer(head, a.width, a.height);

@@ -1,6 +1,6 @@
 # The real head (issue 6): link protocol, ATmega128 firmware, simavr bench, serial backend.
 # The head's constants reach the firmware through one generated header made from the model.
-set(SMART_HW_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated)
+set(SMART_HW_GENERATED_DIR ${CMAKE_CURRENT_BINARY_DIR}/generated CACHE INTERNAL "")
 set(SMART_HEAD_CONSTANTS_H ${SMART_HW_GENERATED_DIR}/smart_head_constants.h)
 
 add_executable(smart_head_constants_gen constants/head_constants_gen.cc)

@@ -132,16 +132,19 @@ void control_link_alive(void) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { since_frame_ms_ = 0; }
 }
 
+/* One joint per interrupt lock: a long lock would delay encoder edges past a count period. */
 void control_snapshot(smart_state* out) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     out->uptime_ms = uptime_ms_;
-    for (uint8_t j = 0; j < 4; ++j) {
+    out->fault_flags = faults_;
+    out->tilt_adc = tilt_adc_;
+  }
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
       out->position[j] = position_[j];
       out->velocity[j] = velocity_[j];
       out->target[j] = target_[j];
     }
-    out->fault_flags = faults_;
-    out->tilt_adc = tilt_adc_;
   }
 }
 

@@ -10,10 +10,11 @@
 #define SMART_FW_KD_Q8 {5120L, 5120L, 2560L, 2560L}
 #define SMART_FW_KI_Q8 {16L, 16L, 16L, 16L}
 
-/* Each encoder edge costs an interrupt (50 to 90 cycles): at these speeds (0.75 rad/s neck,
- * 1.5 rad/s eyes) all four joints together take about a third of the CPU, and even motors
- * running away at full duty (bench: 1 and 2 rad/s) leave the main loop alive. The model's
+/* Each encoder edge costs an interrupt (50 to 120 cycles), and x4 decoding loses a count when
+ * an edge waits longer than one count period for its interrupt. At these speeds (0.6 rad/s
+ * neck, 1.2 rad/s eyes) an eye count lasts 840 cycles, well above the worst latency of all
+ * other interrupts together, and all four joints take under a quarter of the CPU. The model's
  * smart_velocity_limit is capped to them (docs/HARDWARE.md). */
-#define SMART_FW_DECODER_MAX_COUNTS_PER_S {11937L, 11937L, 23873L, 23873L}
+#define SMART_FW_DECODER_MAX_COUNTS_PER_S {9549L, 9549L, 19099L, 19099L}
 
 #endif

@@ -1,0 +1,28 @@
+# The real head: protocol and bench models (unit), generated constants (unit), the parser
+# fuzzer (unit, bounded time) and the firmware in the simavr bench over a pty (hil).
+smart_add_test(hw_protocol_test unit protocol_test.cc LIBS smart_hw_protocol)
+smart_add_test(hw_bench_models_test unit bench_models_test.cc LIBS smart_hw_bench_models)
+smart_add_test(hw_head_constants_test unit head_constants_test.cc LIBS smart_hw smart_sim)
+target_include_directories(hw_head_constants_test PRIVATE ${SMART_HW_GENERATED_DIR})
+
+smart_add_test(hw_hil_test hil hil_test.cc bench_process.cc LIBS smart_hw)
+add_dependencies(hw_hil_test smart_hw_bench smart_firmware)
+target_include_directories(hw_hil_test PRIVATE ${SMART_HW_GENERATED_DIR})
+target_compile_definitions(hw_hil_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
+
+# libFuzzer needs clang; the project compiler may be GCC, so the target is built by hand.
+find_program(SMART_CLANG clang)
+if(SMART_CLANG)
+  set(fuzzer ${CMAKE_CURRENT_BINARY_DIR}/hw_parser_fuzz)
+  add_custom_command(
+    OUTPUT ${fuzzer}
+    COMMAND ${SMART_CLANG} -g -O1 -fsanitize=fuzzer,address,undefined
+            -I${SMART_SOURCE_DIR}/hw/protocol ${SMART_SOURCE_DIR}/hw/protocol/fuzz_parser.c
+            ${SMART_SOURCE_DIR}/hw/protocol/smart_protocol.c -o ${fuzzer}
+    DEPENDS ${SMART_SOURCE_DIR}/hw/protocol/fuzz_parser.c ${SMART_SOURCE_DIR}/hw/protocol/smart_protocol.c
+            ${SMART_SOURCE_DIR}/hw/protocol/smart_protocol.h
+    COMMENT "clang libFuzzer: hw_parser_fuzzer")
+  add_custom_target(hw_parser_fuzzer ALL DEPENDS ${fuzzer})
+  add_test(NAME hw_parser_fuzz COMMAND ${fuzzer} -max_total_time=20 -seed=1 -max_len=512)
+  set_tests_properties(hw_parser_fuzz PROPERTIES LABELS unit TIMEOUT 120)
+endif()

@@ -26,3 +26,9 @@ if(SMART_CLANG)
   add_test(NAME hw_parser_fuzz COMMAND ${fuzzer} -max_total_time=20 -seed=1 -max_len=512)
   set_tests_properties(hw_parser_fuzz PROPERTIES LABELS unit TIMEOUT 120)
 endif()
+
+# docs/PROTOCOL.md's byte-level examples are the real encoder's output.
+add_test(NAME hw_protocol_doc
+         COMMAND ${CMAKE_COMMAND} -DEXAMPLES=$<TARGET_FILE:smart_protocol_examples>
+                 -DDOC=${SMART_SOURCE_DIR}/docs/PROTOCOL.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_protocol_doc.cmake)
+set_tests_properties(hw_protocol_doc PROPERTIES LABELS unit)

@@ -32,3 +32,8 @@ add_test(NAME hw_protocol_doc
          COMMAND ${CMAKE_COMMAND} -DEXAMPLES=$<TARGET_FILE:smart_protocol_examples>
                  -DDOC=${SMART_SOURCE_DIR}/docs/PROTOCOL.md -P ${CMAKE_CURRENT_SOURCE_DIR}/check_protocol_doc.cmake)
 set_tests_properties(hw_protocol_doc PROPERTIES LABELS unit)
+
+# SerialHead (the backend) through the bench; one test renders with EGL.
+smart_add_test(hw_serial_head_test hil serial_head_test.cc bench_process.cc LIBS smart_hw)
+add_dependencies(hw_serial_head_test smart_hw_bench smart_firmware)
+target_compile_definitions(hw_serial_head_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")

@@ -1,0 +1,109 @@
+// SerialHead through the simavr bench: the tilt sensor calibrates neck_tilt at start, targets
+// beyond a limit are refused before anything is sent, a dead link ends in a clear SmartError,
+// and `--cameras sim` renders the scene at the angles the firmware reports.
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "bench_process.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "serial_head.h"
+
+namespace smart {
+namespace {
+
+using std::chrono::milliseconds;
+using test::BenchProcess;
+
+SerialHeadOptions optionsFor(const BenchProcess& bench) {
+  SerialHeadOptions o;
+  o.link.port = bench.pty();
+  o.cameras.cameras = "none";
+  return o;
+}
+
+TEST(SerialHeadHil, TiltSensorCalibratesNeckTiltAtStart) {
+  BenchProcess bench({"--speed", "1", "--initial-tilt", "0.2"});
+  auto head = makeSerialHead(optionsFor(bench));
+  const HeadState s = head->read();
+  // The ADC has 10 bits: 4.9 mV = 0.005 g, about 0.006 rad near 0.2 rad.
+  EXPECT_NEAR(s.angles[1], 0.2, 0.01);
+  EXPECT_NEAR(s.tilt_acceleration.x(), -9.81 * std::sin(0.2), 0.1);
+  // Holding still at the calibrated angle and moving from there.
+  head->write(JointVector(0.05, 0.25, 0.1, -0.1));
+  head->wait(0.8);
+  const HeadState after = head->read();
+  EXPECT_NEAR(after.angles[1], 0.25, 2 * 2 * M_PI / 100000);
+  EXPECT_NEAR(after.angles[2], 0.1, 2 * 2 * M_PI / 100000);
+}
+
+TEST(SerialHeadHil, TargetsBeyondLimitsAreNeverSent) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  auto head = makeSerialHead(o);
+  const JointLimits l = head->limits();
+  auto* serial = dynamic_cast<SerialHead*>(head.get());
+  ASSERT_NE(serial, nullptr);
+  const uint64_t requests = serial->link().stats().requests;
+  JointVector beyond(0, 0, l.upper[2] + 0.01, 0);
+  EXPECT_THROW(head->write(beyond), SmartError);
+  EXPECT_THROW(head->write(JointVector(0, NAN, 0, 0)), SmartError);
+  EXPECT_EQ(serial->link().stats().requests, requests);  // nothing went out
+  // The firmware refuses too when asked directly (limits enforced in firmware).
+  const smart_ack ack = serial->link().setTargets(CountVector(30000, 0, 0, 0));
+  EXPECT_EQ(ack.status, SMART_STATUS_BEYOND_LIMIT);
+  EXPECT_EQ(ack.rejected_mask, 0x01);
+  const smart_state s = serial->link().readState();
+  EXPECT_EQ(s.target[0], 0);
+  EXPECT_TRUE(s.fault_flags & SMART_FAULT_LIMIT_REJECTED);
+  // The limits are the model's ranges to within a count.
+  EXPECT_NEAR(l.upper[0], 1.5708, 1e-4);
+  EXPECT_NEAR(l.lower[1], -0.6, 1e-4);
+}
+
+TEST(SerialHeadHil, ADeadLinkEndsInAClearError) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  o.link.retries = 2;
+  auto head = makeSerialHead(o);
+  bench.command("cut");
+  ASSERT_TRUE(bench.waitFor([](const std::string& l) { return l.find("link cut") != std::string::npos; },
+                            milliseconds(2000)));
+  try {
+    head->read();
+    FAIL() << "read() on a cut link returned";
+  } catch (const SmartError& e) {
+    EXPECT_NE(std::string(e.what()).find("no reply to READ_STATE"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("3 tries"), std::string::npos) << e.what();
+  }
+  auto* serial = dynamic_cast<SerialHead*>(head.get());
+  EXPECT_EQ(serial->link().stats().resends, 2u);
+}
+
+TEST(SerialHeadHil, SimCamerasRenderAtTheReportedAngles) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  o.cameras.cameras = "sim";
+  o.cameras.scene = projectDataDir() / "scenes" / "table_top.xml";
+  auto head = makeSerialHead(o);
+  head->write(JointVector(0.2, 0, 0, 0));
+  head->wait(0.8);
+  const HeadState s = head->read();
+  StereoFrame frame;
+  head->grab(frame);
+  ASSERT_EQ(frame.left.color.cols, 320);
+  ASSERT_EQ(frame.right.color.rows, 240);
+  // The left camera looks along the neck's pan: its optical axis (camera z) is turned by 0.2 rad.
+  const Eigen::Vector3d axis = frame.left.world_T_camera.linear().col(2);
+  EXPECT_NEAR(std::atan2(axis.y(), axis.x()), s.angles[0], 1e-3);
+  EXPECT_NEAR(s.angles[0], 0.2, 1e-3);
+}
+
+}  // namespace
+}  // namespace smart

@@ -7,6 +7,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <thread>
@@ -91,7 +92,11 @@ HeadBench::HeadBench(const BenchOptions& options)
   avr_ = avr_make_mcu_by_name(firmware.mmcu);
   require(avr_ != nullptr, "bench: simavr has no atmega128 core");
   avr_init(avr_);
-  avr_load_firmware(avr_, &firmware);
+  avr_load_firmware(avr_, &firmware);  // copies the images into the core
+  std::free(firmware.flash);
+  std::free(firmware.eeprom);
+  std::free(firmware.fuse);
+  std::free(firmware.lockbits);
   avr_->sleep = noSleep;
   avr_->log = 1;
 

@@ -137,29 +137,40 @@ TEST(Hil, BitFlipsAtOnePerThousandNeverExecuteAWrongTarget) {
   const long lower[4] = SMART_HEAD_LOWER_LIMIT_COUNTS;
   const long upper[4] = SMART_HEAD_UPPER_LIMIT_COUNTS;
   std::vector<CountVector> sent = {CountVector::Zero()};
-  int states = 0;
+  int states = 0, watchdog_stops = 0;
+  // Executing a target that was sent is right; so is holding still after the link watchdog
+  // fired (four lost tries in a row outlast its 250 ms): motors off, target := position.
+  auto check = [&](const smart_state& s) {
+    ++states;
+    const CountVector executing(s.target[0], s.target[1], s.target[2], s.target[3]);
+    if (s.fault_flags & SMART_FAULT_STOPPED) {
+      EXPECT_TRUE(s.fault_flags & SMART_FAULT_WATCHDOG) << "stopped, but not by the watchdog";
+      ++watchdog_stops;
+      return;
+    }
+    EXPECT_TRUE(std::find(sent.begin(), sent.end(), executing) != sent.end())
+        << "the firmware executes " << executing.transpose() << ", which was never sent";
+  };
   for (int round = 0; round < 12; ++round) {
     CountVector t;
     for (int j = 0; j < 4; ++j)
       t[j] = std::uniform_int_distribution<int32_t>(lower[j] / 4, upper[j] / 4)(rng);
     sent.push_back(t);
     ASSERT_EQ(link.setTargets(t).status, SMART_STATUS_OK);
-    for (int i = 0; i < 6; ++i) {
-      const smart_state s = link.readState();
-      ++states;
-      const CountVector executing(s.target[0], s.target[1], s.target[2], s.target[3]);
-      EXPECT_TRUE(std::find(sent.begin(), sent.end(), executing) != sent.end())
-          << "the firmware executes " << executing.transpose() << ", which was never sent";
-    }
+    for (int i = 0; i < 6; ++i) check(link.readState());
   }
-  // The loop still works: the last target is reached.
+  // The loop still works: the last target is reached (sent again after a watchdog stop, as a
+  // controller would).
   const CountVector last = sent.back();
   smart_state s{};
   const uint32_t start = link.readState().uptime_ms;
   do {
     s = link.readState();
+    check(s);
+    if (s.fault_flags & SMART_FAULT_STOPPED) ASSERT_EQ(link.setTargets(last).status, SMART_STATUS_OK);
     ASSERT_LT(s.uptime_ms - start, 3000u);
   } while (!reached(s, last, 2));
+  RecordProperty("watchdog_stops", std::to_string(watchdog_stops));
   // Faults really happened, and both parsers dropped frames.
   bench.command("stats");
   const auto stats = bench.waitFor([](const std::string& l) { return l.find(" stats ") != std::string::npos; },

@@ -94,6 +94,18 @@ TEST(SaliencyMapBuilder, SameInputSameOutput) {
   }
 }
 
+TEST(SaliencyMapBuilder, ReusesItsOutputBuffersBetweenFramesOfOneSize) {
+  SaliencyMapBuilder builder(SaliencyParams{});
+  SaliencyMaps maps;
+  builder.compute(test::symmetricAmongClutter(0).image, maps);
+  const std::vector<const uchar*> before = {maps.intensity.data, maps.color.data, maps.orientation.data,
+                                            maps.symmetry.data, maps.saliency.data};
+  builder.compute(test::symmetricAmongClutter(3).image, maps);
+  const std::vector<const uchar*> after = {maps.intensity.data, maps.color.data, maps.orientation.data,
+                                           maps.symmetry.data, maps.saliency.data};
+  EXPECT_EQ(before, after);
+}
+
 TEST(SaliencyMapBuilder, TopRegionKeepsItsRelativePositionWhenScaledByTwo) {
   const cv::Point2d centre(90, 160);
   const double radius = 12;

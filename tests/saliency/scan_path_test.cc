@@ -155,14 +155,18 @@ TEST(ScanPath, FeaturePatchHasFourMapsInRangeAndTheColourCrop) {
   EXPECT_NE(c, cv::Vec3b(128, 128, 128));
 }
 
-TEST(ScanPath, ResetReusesTheObject) {
+TEST(ScanPath, ResetReusesTheObjectAndItsBuffers) {
   const SaliencyMaps maps = mapsOf(sixDiscs());
   ScanPath path;
+  const uchar* buffer = nullptr;
   for (int round = 0; round < 2; ++round) {
     path.reset(maps, ScanPathParams{});
+    if (round == 1) EXPECT_EQ(path.modifiedSaliency().data, buffer);
+    buffer = path.modifiedSaliency().data;
     const auto first = path.next();
     ASSERT_TRUE(first.has_value());
     EXPECT_EQ(first->rank, 1);
+    EXPECT_EQ(path.attendedCount(), 1);
   }
 }
 

@@ -34,7 +34,10 @@ find_package(Threads REQUIRED)
 
 set(SMART_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
+add_subdirectory(controllers)
+add_subdirectory(src/eval)
 add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend
+add_subdirectory(src/cli)  # last: the smart binary links every stage
 
 if(SMART_BUILD_TESTS)
   enable_testing()

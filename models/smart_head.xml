@@ -57,7 +57,7 @@
         <geom name="neck_column" type="box" size="0.03 0.03 0.03" pos="0 0 0.03" mass="0.8"/>
         <body name="neck_tilt_link" pos="0 0 0.08">
           <joint name="neck_tilt" type="hinge" axis="0 1 0" range="-0.6 0.8"
-                 damping="3.0" armature="0.05"/>
+                 damping="4.6" armature="0.05"/>
           <!-- Plate and counterweight put the tilting mass's centre close to the tilt axis, as on
                the real head, so gravity barely loads the position loop. -->
           <geom name="head_plate" type="box" size="0.04 0.10 0.012" pos="-0.015 0 0.03" mass="0.6"/>
@@ -65,7 +65,7 @@
           <site name="tilt_site" pos="-0.02 0 0.045" size="0.005"/>
           <body name="left_eye" pos="0.03 0.06 0.06">
             <joint name="left_eye_pan" type="hinge" axis="0 0 1" range="-0.7854 0.7854"
-                   damping="0.09" armature="0.001"/>
+                   damping="0.18" armature="0.001"/>
             <!-- The camera housing lies behind the optical centre so the eye never sees it. -->
             <geom name="left_eye_housing" type="cylinder" size="0.018 0.025" pos="-0.03 0 0"
                   euler="0 1.5708 0" mass="0.15"/>
@@ -73,7 +73,7 @@
           </body>
           <body name="right_eye" pos="0.03 -0.06 0.06">
             <joint name="right_eye_pan" type="hinge" axis="0 0 1" range="-0.7854 0.7854"
-                   damping="0.09" armature="0.001"/>
+                   damping="0.18" armature="0.001"/>
             <geom name="right_eye_housing" type="cylinder" size="0.018 0.025" pos="-0.03 0 0"
                   euler="0 1.5708 0" mass="0.15"/>
             <camera name="right_eye" pos="0 0 0" xyaxes="0 -1 0 0 0 1" fovy="38.55"/>
@@ -83,11 +83,13 @@
     </body>
   </worldbody>
 
+  <!-- Position servos, critically damped with the joint damping: eyes about 90 rad/s natural
+       frequency (a 10 degree saccade settles in about 60 ms), neck tilt about 43 rad/s. -->
   <actuator>
     <position name="neck_pan" joint="neck_pan" kp="20" ctrlrange="-1.5708 1.5708" forcerange="-6 6"/>
-    <position name="neck_tilt" joint="neck_tilt" kp="40" ctrlrange="-0.6 0.8" forcerange="-10 10"/>
-    <position name="left_eye_pan" joint="left_eye_pan" kp="2" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
-    <position name="right_eye_pan" joint="right_eye_pan" kp="2" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
+    <position name="neck_tilt" joint="neck_tilt" kp="100" ctrlrange="-0.6 0.8" forcerange="-12 12"/>
+    <position name="left_eye_pan" joint="left_eye_pan" kp="8" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
+    <position name="right_eye_pan" joint="right_eye_pan" kp="8" ctrlrange="-0.7854 0.7854" forcerange="-1 1"/>
   </actuator>
 
   <sensor>

@@ -6,9 +6,13 @@ add_executable(smart
   ica_train_command.cc
   train_command.cc
   hw_command.cc
+  run_command.cc
+  eval_command.cc
+  backend_factory.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
 target_link_libraries(smart PRIVATE smart_hw)
+target_link_libraries(smart PRIVATE smart_eval smart_controllers)

@@ -11,5 +11,7 @@ void registerSaliencyCommand(CLI::App& app);
 void registerIcaTrainCommand(CLI::App& app);
 void registerTrainCommand(CLI::App& app);
 void registerHwCommand(CLI::App& app);
+void registerRunCommand(CLI::App& app);
+void registerEvalCommand(CLI::App& app);
 
 }  // namespace smart::cli

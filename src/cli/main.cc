@@ -3,6 +3,7 @@
 #include <CLI/CLI.hpp>
 #include <spdlog/spdlog.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "cli/commands.h"
@@ -18,7 +19,11 @@ int main(int argc, char** argv) {
   smart::cli::registerIcaTrainCommand(app);
   smart::cli::registerTrainCommand(app);
   smart::cli::registerHwCommand(app);
+  smart::cli::registerRunCommand(app);
+  smart::cli::registerEvalCommand(app);
   spdlog::set_pattern("[%l] %v");
+  // SMART_LOG=debug (or info, warn, ...) sets how much the libraries say on stderr.
+  if (const char* level = std::getenv("SMART_LOG")) spdlog::set_level(spdlog::level::from_str(level));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -48,7 +48,7 @@ void runRender(const RenderArgs& a) {
   MujocoHead head(a.scene);
   head.setBaseline(a.baseline);
   if (!a.joints.empty()) head.setPose(parseJointVector(a.joints));
-  EglContext gl;
+  EglContext& gl = sharedEglContext();
   StereoRenderer renderer(head, a.width, a.height);
   StereoFrame frame;
   renderer.render(frame, kRenderAll);

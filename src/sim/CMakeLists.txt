@@ -3,6 +3,8 @@ add_library(smart_sim
   mujoco_errors.cc
   mujoco_head.cc
   stereo_renderer.cc
+  sim_head.cc
+  ground_truth.cc
   scene_generator.cc
 )
 target_link_libraries(smart_sim PUBLIC smart_core smart_head mujoco::mujoco opencv_core

@@ -134,4 +134,10 @@ std::string EglContext::rendererDescription() const {
   return std::string(renderer ? renderer : "?") + ", OpenGL " + (version ? version : "?");
 }
 
+EglContext& sharedEglContext() {
+  static EglContext* context = new EglContext();
+  context->makeCurrent();
+  return *context;
+}
+
 }  // namespace smart

@@ -27,4 +27,9 @@ class EglContext {
   std::string platform_;
 };
 
+// The process's one context, made on first use and current on the calling thread. It is never
+// destroyed: eglTerminate at exit would unload Mesa's driver before LeakSanitizer's exit scan,
+// which then cannot attribute (or suppress) the driver's own allocations.
+EglContext& sharedEglContext();
+
 }  // namespace smart

@@ -87,6 +87,7 @@ void MujocoHead::validateHead() {
     eye_body_ids_[e] = requireId(m, mjOBJ_BODY, kEyeCameraNames[e], "body", scene_file_);
   }
   head_body_id_ = requireId(m, mjOBJ_BODY, "head_base", "body", scene_file_);
+  tilt_body_id_ = requireId(m, mjOBJ_BODY, "neck_tilt_link", "body", scene_file_);
   const int tilt = requireId(m, mjOBJ_SENSOR, "tilt_sensor", "sensor", scene_file_);
   if (m->sensor_type[tilt] != mjSENS_ACCELEROMETER)
     throw SmartError(scene_file_.string() + ": sensor 'tilt_sensor' must be an accelerometer");
@@ -199,6 +200,29 @@ Eigen::Isometry3d MujocoHead::cameraPose(Eye eye) const {
 PinholeCamera MujocoHead::cameraIntrinsics(Eye eye, int width, int height) const {
   const double fovy_deg = model_->cam_fovy[cameraId(eye)];
   return PinholeCamera::fromVerticalFov(fovy_deg * M_PI / 180.0, width, height);
+}
+
+HeadGeometry MujocoHead::geometry() const {
+  auto vec = [&](int body) {
+    const mjtNum* p = model_->body_pos + 3 * body;
+    return Eigen::Vector3d(p[0], p[1], p[2]);
+  };
+  HeadGeometry g;
+  g.tilt_offset = vec(tilt_body_id_);
+  g.left_eye_offset = vec(eye_body_ids_[0]);
+  g.right_eye_offset = vec(eye_body_ids_[1]);
+  return g;
+}
+
+Eigen::Isometry3d MujocoHead::worldTbase() const {
+  Eigen::Isometry3d t = Eigen::Isometry3d::Identity();
+  const mjtNum* p = data_->xpos + 3 * head_body_id_;
+  const mjtNum* r = data_->xmat + 9 * head_body_id_;
+  for (int i = 0; i < 3; ++i) {
+    t.translation()[i] = p[i];
+    for (int j = 0; j < 3; ++j) t.linear()(i, j) = r[3 * i + j];
+  }
+  return t;
 }
 
 double MujocoHead::baseline() const {

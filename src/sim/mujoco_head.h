@@ -13,6 +13,7 @@
 
 #include "core/pinhole_camera.h"
 #include "head/head_joints.h"
+#include "head/head_kinematics.h"
 
 struct mjModel_;
 struct mjData_;
@@ -77,6 +78,11 @@ class MujocoHead {
   double baseline() const;
   void setBaseline(double metres);
 
+  // The kinematic chain's offsets as this model has them (after setBaseline), and the pose of
+  // the head base (the pedestal) in the world.
+  HeadGeometry geometry() const;
+  Eigen::Isometry3d worldTbase() const;
+
   const std::vector<SceneObject>& objects() const { return objects_; }
   // The object a body belongs to (its top-level body), or nullptr for the world and the head.
   const SceneObject* objectOfBody(int body_id) const;
@@ -94,6 +100,7 @@ class MujocoHead {
   std::array<int, kHeadJointCount> qpos_adr_{}, dof_adr_{}, actuator_ids_{};
   std::array<int, 2> camera_ids_{}, eye_body_ids_{};
   int head_body_id_ = -1;
+  int tilt_body_id_ = -1;
   int tilt_sensor_adr_ = -1;
   JointVector lower_, upper_, velocity_limits_;
   double encoder_counts_per_rev_ = 0;

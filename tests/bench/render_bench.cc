@@ -12,7 +12,7 @@ namespace smart {
 namespace {
 
 void BM_StereoRender(benchmark::State& state, unsigned channels) {
-  static std::unique_ptr<EglContext> gl = std::make_unique<EglContext>();
+  EglContext* gl = &sharedEglContext();
   MujocoHead head(projectDataDir() / "scenes" / "table_top.xml");
   StereoRenderer renderer(head, static_cast<int>(state.range(0)), static_cast<int>(state.range(1)));
   StereoFrame frame;

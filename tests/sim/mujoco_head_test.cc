@@ -146,3 +146,31 @@ TEST(MujocoHead, BaselineIsAParameter) {
 
 }  // namespace
 }  // namespace smart
+
+namespace smart {
+namespace {
+
+TEST(HeadKinematics, AgreesWithMujocoAtRandomPoses) {
+  MujocoHead head(projectDataDir() / "scenes" / "table_top.xml");
+  head.setBaseline(0.14);
+  const HeadKinematics kinematics(head.geometry());
+  EXPECT_NEAR(kinematics.baseline(), 0.14, 1e-12);
+  uint64_t state = 12345;
+  auto uniform = [&](double lo, double hi) {
+    state = state * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * static_cast<double>(state >> 11) * 0x1.0p-53;
+  };
+  for (int trial = 0; trial < 20; ++trial) {
+    JointVector q;
+    for (int i = 0; i < kHeadJointCount; ++i) q[i] = uniform(head.lowerLimits()[i], head.upperLimits()[i]);
+    head.setPose(q);
+    for (Eye e : {Eye::Left, Eye::Right}) {
+      const Eigen::Isometry3d expected = head.worldTbase().inverse() * head.cameraPose(e);
+      const Eigen::Isometry3d actual = kinematics.baseTcamera(e, q);
+      EXPECT_TRUE(actual.matrix().isApprox(expected.matrix(), 1e-9)) << "trial " << trial;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace smart

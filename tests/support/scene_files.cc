@@ -17,12 +17,6 @@ std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const
   return path;
 }
 
-EglContext& sharedGl() {
-  // Never destroyed: eglTerminate at exit unloads Mesa's driver, and LeakSanitizer then reports
-  // the driver's own allocations with no module name to suppress them by.
-  static EglContext* gl = new EglContext();
-  gl->makeCurrent();
-  return *gl;
-}
+EglContext& sharedGl() { return sharedEglContext(); }
 
 }  // namespace smart::test

@@ -1,0 +1,6 @@
+# The closed loop: per-frame vergence control over any HeadBackend.
+add_library(smart_controllers
+  vergence_controller.cc
+)
+target_include_directories(smart_controllers PUBLIC ${SMART_SOURCE_DIR})
+target_link_libraries(smart_controllers PUBLIC smart_stereo smart_saliency smart_head opencv_imgproc spdlog::spdlog)

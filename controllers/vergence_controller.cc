@@ -1,0 +1,325 @@
+#include "controllers/vergence_controller.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+
+#include <opencv2/imgproc.hpp>
+#include <spdlog/spdlog.h>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double msSince(Clock::time_point t0) {
+  return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  const size_t mid = v.size() / 2;
+  std::nth_element(v.begin(), v.begin() + mid, v.end());
+  return v[mid];
+}
+
+int eyeIndex(Eye e) { return static_cast<int>(e); }
+
+// A masked place in head-base coordinates with its angular radius: it stays masked however the
+// eyes and neck move (the IOR of the converged region, section 3).
+struct IorPoint {
+  Eigen::Vector3d base_point;
+  double angular_radius;
+};
+
+}  // namespace
+
+struct VergenceController::Impl {
+  HeadBackend& head;
+  HeadKinematics kinematics;
+  VergenceParams params;
+  SaliencyParams saliency_params;
+  RegionModulator* topdown;
+  std::vector<SaliencyMapBuilder> builders;  // one per eye (each keeps its own buffers)
+  std::array<SaliencyMaps, 2> maps;
+  std::array<ScanPath, 2> scans;
+  std::array<EyeRegions, 2> regions;
+  std::array<cv::Mat, 2> color;  // headers over frame's images
+  StereoFrame frame;
+  LandmarkSelector selector;
+  std::vector<IorPoint> ior;
+  JointLimits limits;
+
+  // Tracking state of the landmark being verged on.
+  bool tracking = false;
+  LandmarkTracker tracker;
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // head-base frame
+  Eye master = Eye::Left;
+  double start_time = 0;
+  int frames = 0;
+  double saliency = 0, stereo_saliency = 0;
+  cv::Point2d position[2];
+  double depth_estimate = NAN;
+
+  int fixation_index = 0;
+  RunSummary summary;
+  std::vector<double> t_grab, t_saliency, t_select, t_track, t_command, t_total;
+
+  Impl(HeadBackend& h, const HeadKinematics& k, const VergenceParams& p, const SaliencyParams& s,
+       RegionModulator* td)
+      : head(h), kinematics(k), params(p), saliency_params(s), topdown(td), selector(p.landmark),
+        tracker(p.tracker) {
+    builders.emplace_back(s);
+    builders.emplace_back(s);
+    limits = head.limits();
+  }
+
+  const PinholeCamera& camera() const { return frame.left.camera; }
+
+  double scaled(double px_at_320) const { return px_at_320 * camera().width / 320.0; }
+
+  // Masks a place for the rest of the run; the disc is at least the scan path's IOR radius and
+  // covers `extent_px` (the fixated object) when that is larger.
+  void addIor(const Eigen::Vector3d& base_point, double extent_px = 0) {
+    const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
+    ior.push_back({base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx)});
+  }
+
+  // A point along the master's line of sight through an image position, at a nominal distance:
+  // the IOR of a region that has no depth (rejected, lost).
+  Eigen::Vector3d pointAlongSight(Eye eye, const JointVector& q, cv::Point2d index_px, double dist) const {
+    const Eigen::Vector2d uv = toContinuousPixel(index_px);
+    const Eigen::Vector3d ray = camera().ray(uv.x(), uv.y()).normalized();
+    return kinematics.baseTcamera(eye, q) * (dist * ray);
+  }
+
+  std::optional<cv::Point2d> projectToEye(Eye eye, const JointVector& q, const Eigen::Vector3d& p) const {
+    const Eigen::Vector3d pc = kinematics.baseTcamera(eye, q).inverse() * p;
+    if (pc.z() <= 0.05) return std::nullopt;
+    return toIndexPixel(camera().project(pc));
+  }
+
+  // Joint targets that centre position[] in each eye: exact pinhole angles, the neck tilt
+  // centring the master's view vertically, the neck pan taking over large eye turns.
+  void commandTowards(const HeadState& state, bool allow_neck_pan) {
+    const JointVector& q = state.angles;
+    JointVector target = q;
+    const Eigen::Vector2d uv_l = toContinuousPixel(position[0]), uv_r = toContinuousPixel(position[1]);
+    target[2] = q[2] - camera().horizontalAngle(uv_l.x());
+    target[3] = q[3] - camera().horizontalAngle(uv_r.x());
+    const Eigen::Vector2d uv_m = master == Eye::Left ? uv_l : uv_r;
+    target[1] = q[1] + camera().verticalAngle(uv_m.y());
+    const double version = 0.5 * (target[2] + target[3]);
+    if (allow_neck_pan && std::abs(version) > params.neck_recenter_deg * M_PI / 180.0) {
+      target[0] = q[0] + version;
+      target[2] -= version;
+      target[3] -= version;
+    }
+    head.write(limits.clamp(target));
+  }
+
+  void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye, const AttendedRegion& region,
+                     const std::string& reason, double ncc) {
+    ++summary.rejections;
+    if (obs) obs->onRejection({state.time, eye, region, reason, ncc});
+  }
+
+  void search(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
+    const JointVector& q = state.angles;
+    auto t0 = Clock::now();
+    for (int e = 0; e < 2; ++e) {
+      builders[e].compute(frame.eye(static_cast<Eye>(e)).color, maps[e]);
+      scans[e].reset(maps[e], saliency_params.scan_path, topdown);
+      for (const IorPoint& p : ior) {
+        const auto px = projectToEye(static_cast<Eye>(e), q, p.base_point);
+        if (px) scans[e].inhibit(*px, camera().fx * std::tan(p.angular_radius));
+        if (px) spdlog::debug("ior eye {} at ({:.1f}, {:.1f}) r {:.1f}", e, px->x, px->y, camera().fx * std::tan(p.angular_radius));
+      }
+      regions[e].regions.clear();
+      for (int k = 0; k < params.search_regions; ++k) {
+        auto r = scans[e].next();
+        if (!r) break;
+        regions[e].regions.push_back(*r);
+      }
+    }
+    times.saliency_ms = msSince(t0);
+    t0 = Clock::now();
+    LandmarkSelection selection = selector.select(color, regions, kinematics, q, camera());
+    for (const RejectedCandidate& r : selection.rejected) {
+      emitRejection(obs, state, r.master, r.region, r.reason, r.best_ncc);
+      addIor(pointAlongSight(r.master, q, {r.region.x, r.region.y}, 1.5));
+    }
+    if (regions[0].regions.empty() && regions[1].regions.empty() && !ior.empty()) ior.clear();
+    if (selection.landmark) startTracking(*selection.landmark, state, obs);
+    times.select_ms = msSince(t0);
+  }
+
+  void startTracking(const StereoLandmark& l, const HeadState& state, VergenceObserver* obs) {
+    std::string reason;
+    if (!tracker.start(color, l, &reason)) {
+      emitRejection(obs, state, l.master, l.master_region, reason, l.ncc);
+      addIor(l.point.base_point);
+      return;
+    }
+    tracking = true;
+    master = l.master;
+    estimate = l.point.base_point;
+    depth_estimate = l.point.depth_m;
+    position[0] = tracker.position(0);
+    position[1] = tracker.position(1);
+    saliency = l.saliency;
+    stereo_saliency = l.stereo_saliency;
+    start_time = state.time;
+    frames = 0;
+    commandTowards(state, true);
+  }
+
+  void abandon(const HeadState& state, VergenceObserver* obs, const std::string& reason, double ncc) {
+    AttendedRegion r;
+    r.x = position[eyeIndex(master)].x;
+    r.y = position[eyeIndex(master)].y;
+    emitRejection(obs, state, master, r, reason, ncc);
+    ++summary.abandoned;
+    addIor(estimate);
+    tracking = false;
+  }
+
+  void track(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
+    const JointVector& q = state.angles;
+    auto t0 = Clock::now();
+    ++frames;
+    std::array<cv::Point2d, 2> predicted;
+    for (int e = 0; e < 2; ++e) {
+      const auto px = projectToEye(static_cast<Eye>(e), q, estimate);
+      predicted[e] = px ? *px : position[e];
+    }
+    const bool found = tracker.update(color, predicted);
+    const double ncc[2] = {tracker.score(0), tracker.score(1)};
+    position[0] = tracker.position(0);
+    position[1] = tracker.position(1);
+    times.track_ms = msSince(t0);
+    if (!found) {
+      abandon(state, obs, "landmark lost while verging", std::min(ncc[0], ncc[1]));
+      return;
+    }
+    const StereoPoint p = triangulateLandmark(kinematics, q, camera(), toContinuousPixel(position[0]),
+                                              toContinuousPixel(position[1]));
+    if (p.valid) {
+      estimate = p.base_point;
+      depth_estimate = p.depth_m;
+    }
+    const double deg = 180.0 / M_PI;
+    const double e_l = camera().horizontalAngle(toContinuousPixel(position[0]).x()) * deg;
+    const double e_r = camera().horizontalAngle(toContinuousPixel(position[1]).x()) * deg;
+    const double e_v = camera().verticalAngle(toContinuousPixel(position[eyeIndex(master)]).y()) * deg;
+    const bool settled = state.velocities.cwiseAbs().maxCoeff() < params.settled_velocity_rad_s;
+    spdlog::debug("track t={:.3f} frame {} err L {:.3f} R {:.3f} V {:.3f} deg, ncc {:.2f}/{:.2f}, |v| {:.3f}, depth {:.3f}",
+                  state.time, frames, e_l, e_r, e_v, ncc[0], ncc[1], state.velocities.cwiseAbs().maxCoeff(),
+                  depth_estimate);
+    if (std::abs(e_l) < params.converged_deg && std::abs(e_r) < params.converged_deg &&
+        std::abs(e_v) < params.converged_vertical_deg && settled && p.valid) {
+      if (std::min(ncc[0], ncc[1]) < params.fixate_min_ncc) {
+        abandon(state, obs, "the two eyes' views differ after vergence", std::min(ncc[0], ncc[1]));
+        return;
+      }
+      FixationEvent f;
+      f.index = fixation_index++;
+      f.t = state.time;
+      f.master = master;
+      f.frames = frames;
+      f.convergence_s = state.time - start_time;
+      f.joints = q;
+      f.depth_m = p.depth_m;
+      f.fig9_case = p.top_view.fig9_case;
+      f.base_point = p.base_point;
+      f.ncc[0] = ncc[0];
+      f.ncc[1] = ncc[1];
+      f.saliency = saliency;
+      f.stereo_saliency = stereo_saliency;
+      f.position[0] = position[0];
+      f.position[1] = position[1];
+      ++summary.fixations;
+      addIor(p.base_point, tracker.extentPx());
+      tracking = false;
+      if (obs) obs->onFixation(f);
+      return;
+    }
+    if (frames >= params.max_frames_per_fixation) {
+      abandon(state, obs, "not converged within " + std::to_string(frames) + " frames", std::min(ncc[0], ncc[1]));
+      return;
+    }
+    t0 = Clock::now();
+    commandTowards(state, false);
+    times.command_ms += msSince(t0);
+  }
+
+  void stepFrame(VergenceObserver* obs) {
+    StageTimes times;
+    const auto t_start = Clock::now();
+    auto t0 = Clock::now();
+    head.grab(frame);
+    const HeadState state = head.read();
+    for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
+    times.grab_ms = msSince(t0);
+    const bool was_tracking = tracking;
+    if (tracking) track(state, obs, times);
+    else search(state, obs, times);
+    t0 = Clock::now();
+    head.wait(params.control_period_s);
+    times.command_ms += msSince(t0);
+    times.total_ms = msSince(t_start);
+    if (obs) {
+      FrameView view;
+      view.frame = summary.frames;
+      view.t = state.time;
+      view.images = &frame;
+      view.maps = was_tracking ? nullptr : &maps;
+      view.regions = was_tracking ? nullptr : &regions;
+      view.tracking = tracking;
+      view.landmark[0] = position[0];
+      view.landmark[1] = position[1];
+      view.master = master;
+      view.depth_m = depth_estimate;
+      view.times = times;
+      obs->onFrame(view);
+    }
+    ++summary.frames;
+    t_grab.push_back(times.grab_ms);
+    if (!was_tracking) {
+      t_saliency.push_back(times.saliency_ms);
+      t_select.push_back(times.select_ms);
+    } else {
+      t_track.push_back(times.track_ms);
+    }
+    t_command.push_back(times.command_ms);
+    t_total.push_back(times.total_ms);
+  }
+};
+
+VergenceController::VergenceController(HeadBackend& head, const HeadKinematics& kinematics,
+                                       const VergenceParams& params, const SaliencyParams& saliency,
+                                       RegionModulator* topdown)
+    : impl_(std::make_unique<Impl>(head, kinematics, params, saliency, topdown)) {
+  require(params.control_period_s > 0 && params.control_period_s <= 1,
+          "vergence: control period must be in (0, 1] s");
+  require(params.max_frames_per_fixation >= 1, "vergence: max frames per fixation must be >= 1");
+}
+
+VergenceController::~VergenceController() = default;
+
+RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserver* observer) {
+  Impl& s = *impl_;
+  const auto wall0 = Clock::now();
+  const int target = s.summary.fixations + fixations;
+  for (int k = 0; k < max_frames && s.summary.fixations < target; ++k) s.stepFrame(observer);
+  s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+  RunSummary out = s.summary;
+  out.median = {median(s.t_grab), median(s.t_saliency), median(s.t_select), median(s.t_track),
+                median(s.t_command), median(s.t_total)};
+  return out;
+}
+
+}  // namespace smart

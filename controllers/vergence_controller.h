@@ -1,0 +1,115 @@
+// VergenceController: the closed loop of paper sections 2.4 and 3 on any HeadBackend. Per frame:
+// saliency of each eye (+ top-down), landmark selection and verification, vergence of both eyes
+// onto it, depth by triangulation, IOR in head coordinates, and on to the next landmark.
+#pragma once
+
+#include <array>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "head/head_backend.h"
+#include "head/head_kinematics.h"
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path.h"
+#include "stereo/landmark_selector.h"
+#include "stereo/landmark_tracker.h"
+
+namespace smart {
+
+struct VergenceParams {
+  double control_period_s = 0.02;  // one control frame: grab, compute, command (50 Hz)
+  int max_frames_per_fixation = 25;  // a landmark not converged by then is given up
+  // Converged when both eyes hold the landmark within this of their optical axis (horizontal)
+  // and the master within converged_vertical_deg vertically, and the eyes have slowed down.
+  double converged_deg = 0.03;
+  double converged_vertical_deg = 0.25;
+  double settled_velocity_rad_s = 0.05;
+  // After convergence both eyes' views must agree this well: the final verification.
+  double fixate_min_ncc = 0.7;
+  // The neck turns when the eyes' mean pan would exceed this, so the landmark stays near the
+  // centre of the field (degrees).
+  double neck_recenter_deg = 12.0;
+  // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
+  // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
+  int search_regions = 6;  // regions taken from each eye's scan path per search frame
+  LandmarkParams landmark;
+  TrackerParams tracker;
+};
+
+struct StageTimes {
+  double grab_ms = 0, saliency_ms = 0, select_ms = 0, track_ms = 0, command_ms = 0, total_ms = 0;
+};
+
+struct FixationEvent {
+  int index = 0;
+  double t = 0;                 // backend clock at the depth estimate
+  Eye master = Eye::Left;
+  int frames = 0;               // control frames from selection to convergence
+  double convergence_s = 0;     // backend time from selection to convergence
+  JointVector joints = JointVector::Zero();  // at the depth estimate
+  double depth_m = 0;
+  int fig9_case = 0;
+  Eigen::Vector3d base_point = Eigen::Vector3d::Zero();
+  double ncc[2] = {0, 0};       // final verification per eye
+  double saliency = 0, stereo_saliency = 0;
+  cv::Point2d position[2];      // landmark in each image at the estimate (pixel centres at integers)
+};
+
+struct RejectionEvent {
+  double t = 0;
+  Eye master = Eye::Left;
+  AttendedRegion region;
+  std::string reason;
+  double best_ncc = -1;
+};
+
+// What one control frame saw and did, for recording and viewers.
+struct FrameView {
+  int frame = 0;
+  double t = 0;
+  const StereoFrame* images = nullptr;
+  const std::array<SaliencyMaps, 2>* maps = nullptr;         // null on tracking frames
+  const std::array<EyeRegions, 2>* regions = nullptr;        // null on tracking frames
+  bool tracking = false;
+  cv::Point2d landmark[2];      // current landmark estimate per eye (when tracking)
+  Eye master = Eye::Left;
+  double depth_m = NAN;         // latest estimate
+  StageTimes times;
+};
+
+class VergenceObserver {
+ public:
+  virtual ~VergenceObserver() = default;
+  virtual void onFixation(const FixationEvent&) {}
+  virtual void onRejection(const RejectionEvent&) {}
+  virtual void onFrame(const FrameView&) {}
+};
+
+struct RunSummary {
+  int fixations = 0, rejections = 0, frames = 0, abandoned = 0;
+  double wall_s = 0;
+  StageTimes median;  // per control frame
+};
+
+class VergenceController {
+ public:
+  // topdown may be null (bottom-up only); it is not owned. kinematics describe the head the
+  // backend drives (MujocoHead::geometry() for the model).
+  VergenceController(HeadBackend& head, const HeadKinematics& kinematics,
+                     const VergenceParams& params, const SaliencyParams& saliency,
+                     RegionModulator* topdown = nullptr);
+  ~VergenceController();
+
+  // Runs until `fixations` fixations are made or max_frames control frames have passed.
+  RunSummary run(int fixations, int max_frames, VergenceObserver* observer = nullptr);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace smart

@@ -1,0 +1,10 @@
+# Running and judging the closed loop: logs with ground truth, recordings, evaluations.
+add_library(smart_eval
+  run_log.cc
+  frame_recorder.cc
+  gnuplot.cc
+  vergence_eval.cc
+)
+target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
+target_link_libraries(smart_eval PUBLIC smart_controllers smart_sim smart_saliency opencv_imgproc
+                      opencv_videoio nlohmann_json::nlohmann_json)

@@ -1,0 +1,94 @@
+#include "eval/gnuplot.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+std::string quoted(const std::string& s) {
+  std::string out = "'";
+  for (char c : s) out += (c == '\'') ? std::string("''") : std::string(1, c);
+  return out + "'";
+}
+
+// Runs gnuplot on script; the PNG is written beside its name and renamed when complete.
+void runGnuplot(const std::filesystem::path& png, const std::string& script_body,
+                const std::vector<std::vector<double>>& columns) {
+  namespace fs = std::filesystem;
+  const fs::path tmp_png = png.parent_path() / ("." + png.filename().string() + ".partial");
+  const fs::path data = png.parent_path() / ("." + png.stem().string() + ".dat");
+  const fs::path script = png.parent_path() / ("." + png.stem().string() + ".gp");
+  {
+    std::ofstream d(data);
+    const size_t rows = columns.empty() ? 0 : columns.front().size();
+    for (size_t r = 0; r < rows; ++r) {
+      for (size_t c = 0; c < columns.size(); ++c) d << (c ? " " : "") << columns[c][r];
+      d << "\n";
+    }
+  }
+  {
+    std::ofstream g(script);
+    g << "set terminal pngcairo size 720,480 font 'DejaVu Sans,11'\n"
+      << "set output " << quoted(tmp_png.string()) << "\n"
+      << "datafile = " << quoted(data.string()) << "\n"
+      << "set grid\n"
+      << script_body;
+  }
+  const std::string command = "gnuplot " + quoted(script.string()) + " 2>&1";
+  FILE* pipe = popen(command.c_str(), "r");
+  require(pipe != nullptr, "cannot run gnuplot (install gnuplot-nox: scripts/setup)");
+  std::string output;
+  char buf[256];
+  while (fgets(buf, sizeof buf, pipe)) output += buf;
+  const int rc = pclose(pipe);
+  std::error_code ec;
+  fs::remove(data, ec);
+  fs::remove(script, ec);
+  if (rc != 0) {
+    fs::remove(tmp_png, ec);
+    for (char& c : output)
+      if (c == '\n') c = ' ';
+    throw SmartError("gnuplot failed for " + png.string() + " (is gnuplot-nox installed? scripts/setup): " + output);
+  }
+  fs::rename(tmp_png, png, ec);
+  require(!ec, "cannot rename the plot to " + png.string());
+}
+
+}  // namespace
+
+void plotHistogram(const std::filesystem::path& png, const std::vector<double>& values, int bins,
+                   const PlotLabels& labels, double mark) {
+  if (values.empty()) return;
+  const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
+  const double lo = std::min(0.0, *lo_it), hi = std::max(*hi_it, std::isfinite(mark) ? mark * 1.2 : *hi_it);
+  const double width = (hi - lo) / std::max(1, bins) + 1e-12;
+  std::string body = "set title " + quoted(labels.title) + "\nset xlabel " + quoted(labels.x) +
+                     "\nset ylabel " + quoted(labels.y) + "\nset style fill solid 0.6\n" +
+                     "set boxwidth " + std::to_string(width * 0.9) + "\nbin(x) = " + std::to_string(lo) +
+                     " + " + std::to_string(width) + " * (floor((x - " + std::to_string(lo) + ") / " +
+                     std::to_string(width) + ") + 0.5)\nset xrange [" + std::to_string(lo) + ":" +
+                     std::to_string(hi + width) + "]\nset yrange [0:*]\n";
+  if (std::isfinite(mark))
+    body += "set arrow from " + std::to_string(mark) + ", graph 0 to " + std::to_string(mark) +
+            ", graph 1 nohead lw 2 lc rgb 'red'\n";
+  body += "plot datafile using (bin($1)):(1.0) smooth freq with boxes lc rgb '#4477aa' notitle\n";
+  runGnuplot(png, body, {values});
+}
+
+void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector<double>& x,
+                             const std::vector<double>& y, const PlotLabels& labels) {
+  if (x.empty()) return;
+  const std::string body = "set title " + quoted(labels.title) + "\nset xlabel " + quoted(labels.x) +
+                           "\nset ylabel " + quoted(labels.y) + "\nset key left top\n" +
+                           "plot datafile using 1:2 with points pt 7 ps 0.8 lc rgb '#4477aa' title 'fixations', "
+                           "x with lines lw 1 lc rgb 'red' title 'y = x'\n";
+  runGnuplot(png, body, {x, y});
+}
+
+}  // namespace smart

@@ -1,0 +1,24 @@
+// Plots for people through gnuplot (Debian's gnuplot-nox, pngcairo terminal): a histogram, an
+// x-y scatter with the identity line, written as PNG. Data go through a temporary file.
+#pragma once
+
+#include <cmath>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace smart {
+
+struct PlotLabels {
+  std::string title, x, y;
+};
+
+// Histogram of values with `bins` bins; a vertical line at `mark` when it is finite (a bar).
+void plotHistogram(const std::filesystem::path& png, const std::vector<double>& values, int bins,
+                   const PlotLabels& labels, double mark = NAN);
+
+// Scatter of (x, y) with the line y = x.
+void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector<double>& x,
+                             const std::vector<double>& y, const PlotLabels& labels);
+
+}  // namespace smart

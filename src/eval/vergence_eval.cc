@@ -1,0 +1,295 @@
+#include "eval/vergence_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <map>
+#include <set>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "eval/gnuplot.h"
+#include "saliency/saliency_params.h"
+#include "sim/ground_truth.h"
+#include "sim/scene_generator.h"
+#include "sim/sim_head.h"
+
+namespace smart {
+namespace {
+
+double quantile(std::vector<double> v, double q) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const double pos = q * (v.size() - 1);
+  const size_t i = static_cast<size_t>(std::floor(pos));
+  const double f = pos - i;
+  return i + 1 < v.size() ? v[i] * (1 - f) + v[i + 1] * f : v[i];
+}
+
+std::string kindOfClass(const std::string& cls) {
+  static const std::set<std::string> round = {"ball", "sphere", "cylinder", "capsule", "ellipsoid",
+                                              "fruit", "mug", "bottle"};
+  if (cls == "card") return "card";
+  return round.count(cls) ? "round" : "other";
+}
+
+std::string stem(const std::filesystem::path& p) { return p.stem().string(); }
+
+}  // namespace
+
+std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
+                                             const VergenceEvalOptions& o, RunSummary* summary) {
+  SimHeadOptions so;
+  so.scene = scene;
+  so.width = o.width;
+  so.height = o.height;
+  SimHead head(so);
+  MujocoHead& world = head.mujoco();
+  SaliencyParams saliency;
+  saliency.model = parseSaliencyModel(o.model);
+  VergenceController controller(head, HeadKinematics(world.geometry()), o.params, saliency);
+  RunLog log({}, [&world] { return std::optional<FixationTruth>(fixationTruth(world)); },
+             [&world] {
+               const AxisHit hit = castOpticalAxis(world, Eye::Right);
+               return hit.object ? hit.object->name : std::string();
+             });
+  // Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
+  std::vector<bool> monocular;
+  struct VisibilityProbe : VergenceObserver {
+    SimHead* head;
+    std::vector<bool>* out;
+    EyeImage scratch;
+    void onFixation(const FixationEvent&) override {
+      const AxisHit hit = castOpticalAxis(head->mujoco(), Eye::Left);
+      bool seen = true;
+      if (hit.object) {
+        head->renderer().renderEye(Eye::Right, scratch, kRenderSegmentation);
+        seen = cv::countNonZero(scratch.segmentation == hit.object->id) > 0;
+      }
+      out->push_back(!seen);
+    }
+  } probe;
+  probe.head = &head;
+  probe.out = &monocular;
+  ObserverList observers;
+  observers.add(&log);
+  observers.add(&probe);
+  const RunSummary s = controller.run(o.fixations_per_scene, o.max_frames_per_scene, &observers);
+  if (summary) *summary = s;
+  std::vector<ScoredFixation> out;
+  for (size_t i = 0; i < log.fixations().size(); ++i) {
+    const FixationRecord& r = log.fixations()[i];
+    ScoredFixation f;
+    f.scene = stem(scene);
+    f.record = r;
+    f.same_object = r.truth && !r.truth->object.empty() && r.truth->object == r.right_object;
+    f.monocular = i < monocular.size() && monocular[i];
+    f.kind = r.truth ? kindOfClass(r.truth->object_class) : "other";
+    out.push_back(f);
+  }
+  return out;
+}
+
+VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all) {
+  VergenceMetrics m;
+  m.fixations = static_cast<int>(all.size());
+  std::vector<double> card_verg, card_depth, round_point, conv;
+  int same = 0;
+  std::map<std::string, std::vector<std::string>> objects_by_scene;
+  for (const ScoredFixation& f : all) {
+    const FixationRecord& r = f.record;
+    same += f.same_object;
+    m.monocular_fixations += f.monocular;
+    conv.push_back(1000 * r.event.convergence_s);
+    objects_by_scene[f.scene].push_back(r.truth ? r.truth->object : "");
+    if (!r.truth) continue;
+    const FixationTruth& t = *r.truth;
+    if (f.kind == "card" && f.same_object) {
+      ++m.card_fixations;
+      if (std::isfinite(t.vergence_error_deg)) card_verg.push_back(t.vergence_error_deg);
+      if (t.depth_m >= 0.4 && t.depth_m <= 2.5) {
+        card_depth.push_back(std::abs(r.event.depth_m - t.depth_m) / t.depth_m);
+        ++m.depth_fixations;
+      }
+    }
+    if (f.kind == "round" && f.same_object) {
+      ++m.round_fixations;
+      round_point.push_back(0.5 * (t.pointing_error_deg[0] + t.pointing_error_deg[1]));
+    }
+  }
+  m.verified_same_object = all.empty() ? NAN : double(same) / all.size();
+  m.card_vergence_median_deg = quantile(card_verg, 0.5);
+  m.card_vergence_p95_deg = quantile(card_verg, 0.95);
+  m.card_depth_error_median = quantile(card_depth, 0.5);
+  m.round_pointing_median_deg = quantile(round_point, 0.5);
+  m.convergence_median_ms = quantile(conv, 0.5);
+  int scenes_with_5 = 0, distinct5 = 0;
+  for (const auto& [scene, objects] : objects_by_scene) {
+    if (objects.size() < 5) continue;
+    ++scenes_with_5;
+    std::set<std::string> first(objects.begin(), objects.begin() + 5);
+    distinct5 += first.size() == 5 && !first.count("");
+  }
+  m.first5_distinct_share = scenes_with_5 ? double(distinct5) / scenes_with_5 : NAN;
+  return m;
+}
+
+VergenceEvalResult evaluateVergence(
+    const VergenceEvalOptions& o,
+    const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress) {
+  namespace fs = std::filesystem;
+  std::vector<fs::path> scenes;
+  if (o.include_hand_made)
+    for (const char* name : {"table_top", "occlusion", "near_far", "outdoor"})
+      scenes.push_back(projectDataDir() / "scenes" / (std::string(name) + ".xml"));
+  scenes.insert(scenes.end(), o.extra_scenes.begin(), o.extra_scenes.end());
+  fs::path gen_dir = o.out_dir.empty() ? fs::temp_directory_path() / "smart-eval-scenes" : o.out_dir / "scenes";
+  fs::create_directories(gen_dir);
+  for (int i = 0; i < o.generated_scenes; ++i) {
+    SceneGeneratorOptions g;
+    g.seed = o.seed + i;
+    g.objects = 8;
+    char name[32];
+    std::snprintf(name, sizeof name, "generated_%03d.xml", i);
+    const fs::path file = gen_dir / name;
+    g.head_include = headIncludePathFor(file, headModelFile());
+    writeTextAtomically(file, generateScene(g));
+    scenes.push_back(file);
+  }
+  VergenceEvalResult result;
+  std::vector<double> grab, sal, sel, track, cmd, total;
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    RunSummary s;
+    auto fixations = runVergenceScene(scenes[i], o, &s);
+    result.fixations.insert(result.fixations.end(), fixations.begin(), fixations.end());
+    result.metrics.frames += s.frames;
+    result.metrics.rejections += s.rejections;
+    result.metrics.wall_s += s.wall_s;
+    // Per-scene medians weighted equally: a fair summary of the per-frame cost.
+    grab.push_back(s.median.grab_ms);
+    sal.push_back(s.median.saliency_ms);
+    sel.push_back(s.median.select_ms);
+    track.push_back(s.median.track_ms);
+    cmd.push_back(s.median.command_ms);
+    total.push_back(s.median.total_ms);
+    VergenceMetrics so_far = scoreFixations(result.fixations);
+    so_far.scenes = static_cast<int>(i + 1);
+    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
+  }
+  const VergenceMetrics totals = result.metrics;
+  result.metrics = scoreFixations(result.fixations);
+  result.metrics.scenes = static_cast<int>(scenes.size());
+  result.metrics.frames = totals.frames;
+  result.metrics.rejections = totals.rejections;
+  result.metrics.wall_s = totals.wall_s;
+  result.metrics.frames_per_wall_s = totals.wall_s > 0 ? totals.frames / totals.wall_s : 0;
+  result.metrics.stage_median = {quantile(grab, 0.5), quantile(sal, 0.5), quantile(sel, 0.5),
+                                 quantile(track, 0.5), quantile(cmd, 0.5), quantile(total, 0.5)};
+
+  if (!o.out_dir.empty()) {
+    writeTextAtomically(o.out_dir / "summary.json", result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / "results.md", result.markdown());
+    if (o.plots) {
+      std::vector<double> verg, est, truth, conv;
+      for (const ScoredFixation& f : result.fixations) {
+        conv.push_back(1000 * f.record.event.convergence_s);
+        if (!f.record.truth || !f.same_object) continue;
+        if (f.kind == "card" && std::isfinite(f.record.truth->vergence_error_deg))
+          verg.push_back(f.record.truth->vergence_error_deg);
+        if (std::isfinite(f.record.truth->depth_m)) {
+          est.push_back(f.record.event.depth_m);
+          truth.push_back(f.record.truth->depth_m);
+        }
+      }
+      plotHistogram(o.out_dir / "vergence_error_cards.png", verg, 30,
+                    {"Vergence error on cards", "residual disparity at the image centre (deg)", "fixations"}, 0.1);
+      plotScatterWithIdentity(o.out_dir / "depth_estimated_vs_true.png", truth, est,
+                              {"Depth by triangulation", "true depth (m)", "estimated depth (m)"});
+      plotHistogram(o.out_dir / "convergence_time.png", conv, 25,
+                    {"Convergence after a new landmark", "simulated time (ms)", "fixations"}, 200);
+    }
+  }
+  return result;
+}
+
+nlohmann::json VergenceEvalResult::json() const {
+  const VergenceMetrics& m = metrics;
+  auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
+  nlohmann::json j = {
+      {"scenes", m.scenes},
+      {"fixations", m.fixations},
+      {"rejections", m.rejections},
+      {"frames", m.frames},
+      {"wall_s", m.wall_s},
+      {"frames_per_wall_s", m.frames_per_wall_s},
+      {"verified_same_object", num(m.verified_same_object)},
+      {"monocular_fixations", m.monocular_fixations},
+      {"cards", {{"fixations", m.card_fixations},
+                 {"vergence_error_median_deg", num(m.card_vergence_median_deg)},
+                 {"vergence_error_p95_deg", num(m.card_vergence_p95_deg)},
+                 {"depth_fixations_0.4_to_2.5m", m.depth_fixations},
+                 {"depth_error_median", num(m.card_depth_error_median)}}},
+      {"round", {{"fixations", m.round_fixations}, {"pointing_error_median_deg", num(m.round_pointing_median_deg)}}},
+      {"convergence_median_ms", num(m.convergence_median_ms)},
+      {"first5_distinct_share", num(m.first5_distinct_share)},
+      {"ms_per_stage", {{"grab", m.stage_median.grab_ms}, {"saliency", m.stage_median.saliency_ms},
+                        {"select", m.stage_median.select_ms}, {"track", m.stage_median.track_ms},
+                        {"command_physics", m.stage_median.command_ms}, {"frame", m.stage_median.total_ms}}}};
+  nlohmann::json list = nlohmann::json::array();
+  for (const ScoredFixation& f : fixations) {
+    nlohmann::json e = RunLog::fixationJson(f.record);
+    e["scene"] = f.scene;
+    e["kind"] = f.kind;
+    e["same_object"] = f.same_object;
+    e["monocular"] = f.monocular;
+    list.push_back(e);
+  }
+  j["fixation_list"] = list;
+  return j;
+}
+
+std::string VergenceEvalResult::markdown() const {
+  const VergenceMetrics& m = metrics;
+  std::ostringstream md;
+  auto cell = [](double v, const char* fmt) {
+    if (!std::isfinite(v)) return std::string("n/a");
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return std::string(buf);
+  };
+  auto verdict = [](bool ok) { return ok ? "pass" : "**fail**"; };
+  md << "# Vergence evaluation\n\n" << m.scenes << " scenes, " << m.fixations << " fixations, "
+     << m.rejections << " rejected candidates, " << m.frames << " control frames in "
+     << cell(m.wall_s, "%.1f") << " s wall.\n\n"
+     << "| measure | measured | bar | verdict |\n|---|---|---|---|\n"
+     << "| fixations verified on the same object in both eyes | " << cell(100 * m.verified_same_object, "%.1f %%")
+     << " | >= 95 % | " << verdict(m.verified_same_object >= 0.95) << " |\n"
+     << "| fixations on an object only one eye sees | " << m.monocular_fixations << " | 0 | "
+     << verdict(m.monocular_fixations == 0) << " |\n"
+     << "| cards: vergence error median (" << m.card_fixations << " fixations) | "
+     << cell(m.card_vergence_median_deg, "%.3f deg") << " | <= 0.1 deg | " << verdict(m.card_vergence_median_deg <= 0.1) << " |\n"
+     << "| cards: vergence error 95th percentile | " << cell(m.card_vergence_p95_deg, "%.3f deg")
+     << " | <= 0.25 deg | " << verdict(m.card_vergence_p95_deg <= 0.25) << " |\n"
+     << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
+     << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | " << verdict(m.card_depth_error_median <= 0.02) << " |\n"
+     << "| round objects: pointing error median (" << m.round_fixations << " fixations) | "
+     << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | " << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
+     << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
+     << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
+     << "| scenes whose first 5 fixations are on 5 different objects | " << cell(100 * m.first5_distinct_share, "%.0f %%")
+     << " | all | " << verdict(m.first5_distinct_share >= 1.0) << " |\n"
+     << "| control frames per wall second (one thread, rendering included) | " << cell(m.frames_per_wall_s, "%.1f")
+     << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30) << " |\n\n"
+     << "Median ms per control frame and stage (median over scenes): grab "
+     << cell(m.stage_median.grab_ms, "%.2f") << ", saliency " << cell(m.stage_median.saliency_ms, "%.2f")
+     << " (search frames), select " << cell(m.stage_median.select_ms, "%.2f") << ", track "
+     << cell(m.stage_median.track_ms, "%.2f") << ", command + physics " << cell(m.stage_median.command_ms, "%.2f")
+     << ", whole frame " << cell(m.stage_median.total_ms, "%.2f") << ".\n\n"
+     << "Plots: `vergence_error_cards.png`, `depth_estimated_vs_true.png`, `convergence_time.png`.\n";
+  return md.str();
+}
+
+}  // namespace smart

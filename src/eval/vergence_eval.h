@@ -1,0 +1,76 @@
+// VergenceEvaluation: `smart eval vergence`. Runs the closed loop on the hand-made scenes and N
+// generated ones, scores every fixation against the simulator's ground truth with the issue's
+// bars (cards: vergence and depth error; round objects: pointing error; verification; speed),
+// and writes summary.json, results.md and PNG plots.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "controllers/vergence_controller.h"
+#include "eval/run_log.h"
+
+namespace smart {
+
+struct VergenceEvalOptions {
+  int generated_scenes = 20;
+  uint64_t seed = 1;
+  int fixations_per_scene = 5;
+  int max_frames_per_scene = 250;
+  bool include_hand_made = true;
+  std::vector<std::filesystem::path> extra_scenes;  // instead of / besides the hand-made ones
+  int width = 320, height = 240;
+  std::string model = "icos-ica";
+  std::filesystem::path out_dir;  // empty: nothing written
+  bool plots = true;
+  VergenceParams params;
+};
+
+struct ScoredFixation {
+  std::string scene;
+  FixationRecord record;
+  bool same_object = false;   // both eyes' axes on the same object
+  bool monocular = false;     // the left eye's object is not visible to the right eye at all
+  std::string kind;           // "card", "round" or "other" (by object class)
+};
+
+struct VergenceMetrics {
+  int scenes = 0, fixations = 0, rejections = 0, frames = 0;
+  double wall_s = 0;
+  double verified_same_object = 0;  // share of fixations
+  int monocular_fixations = 0;
+  int card_fixations = 0, round_fixations = 0, depth_fixations = 0;
+  double card_vergence_median_deg = NAN, card_vergence_p95_deg = NAN;
+  double card_depth_error_median = NAN;  // relative, cards at 0.4-2.5 m
+  double round_pointing_median_deg = NAN;
+  double convergence_median_ms = NAN;
+  double first5_distinct_share = NAN;  // scenes whose first 5 fixations are on 5 objects
+  double frames_per_wall_s = 0;
+  StageTimes stage_median;  // over all frames of all scenes
+};
+
+struct VergenceEvalResult {
+  VergenceMetrics metrics;
+  std::vector<ScoredFixation> fixations;
+  nlohmann::json json() const;
+  std::string markdown() const;  // the table with the bars and pass/fail
+};
+
+// progress(i, n, scene, metrics so far) is called after each scene.
+VergenceEvalResult evaluateVergence(
+    const VergenceEvalOptions& options,
+    const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress = {});
+
+// One scene: the closed loop from the rest pose until fixations_per_scene fixations or
+// max_frames_per_scene frames; every fixation scored. summary may be null.
+std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
+                                             const VergenceEvalOptions& options, RunSummary* summary);
+
+// Scores a set of fixations (used by the regression tests on their own short runs).
+VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& fixations);
+
+}  // namespace smart

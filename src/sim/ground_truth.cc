@@ -1,0 +1,62 @@
+#include "sim/ground_truth.h"
+
+#include <mujoco/mujoco.h>
+
+#include <cmath>
+
+namespace smart {
+namespace {
+
+constexpr double kDeg = 180.0 / M_PI;
+
+// Horizontal angle (camera x/z) of a world point seen from a camera, radians.
+double horizontalAngleOf(const Eigen::Isometry3d& world_T_camera, const Eigen::Vector3d& p_world) {
+  const Eigen::Vector3d p = world_T_camera.inverse() * p_world;
+  return std::atan2(p.x(), p.z());
+}
+
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
+}  // namespace
+
+AxisHit castOpticalAxis(const MujocoHead& head, Eye eye) {
+  const Eigen::Isometry3d pose = head.cameraPose(eye);
+  const Eigen::Vector3d origin = pose.translation(), axis = pose.linear().col(2);
+  mjtNum pnt[3] = {origin.x(), origin.y(), origin.z()}, vec[3] = {axis.x(), axis.y(), axis.z()};
+  int geom = -1;
+  // The head's own geoms lie behind the optical centres; exclude the head base's tree anyway.
+  const mjtNum distance = mj_ray(head.model(), head.data(), pnt, vec, nullptr, 1, -1, &geom);
+  AxisHit hit;
+  if (geom < 0 || distance < 0) return hit;
+  hit.hit = true;
+  hit.point = origin + distance * axis;
+  hit.object = head.objectOfBody(head.model()->geom_bodyid[geom]);
+  return hit;
+}
+
+FixationTruth fixationTruth(const MujocoHead& head) {
+  FixationTruth t;
+  const Eigen::Isometry3d left = head.cameraPose(Eye::Left), right = head.cameraPose(Eye::Right);
+  const AxisHit hit_l = castOpticalAxis(head, Eye::Left), hit_r = castOpticalAxis(head, Eye::Right);
+  if (hit_l.object) {
+    t.object = hit_l.object->name;
+    t.object_class = hit_l.object->object_class;
+  }
+  const Eigen::Vector3d mid = 0.5 * (left.translation() + right.translation());
+  if (hit_l.hit) t.depth_m = (hit_l.point - mid).norm();
+  if (hit_l.hit && hit_r.hit)
+    t.vergence_error_deg = 0.5 * kDeg *
+                           (std::abs(horizontalAngleOf(left, hit_r.point)) +
+                            std::abs(horizontalAngleOf(right, hit_l.point)));
+  if (hit_l.object) {
+    const mjtNum* c = head.data()->xpos + 3 * hit_l.object->id;
+    const Eigen::Vector3d centre(c[0], c[1], c[2]);
+    t.pointing_error_deg[0] = kDeg * angleBetween(left.linear().col(2), centre - left.translation());
+    t.pointing_error_deg[1] = kDeg * angleBetween(right.linear().col(2), centre - right.translation());
+  }
+  return t;
+}
+
+}  // namespace smart

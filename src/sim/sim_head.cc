@@ -1,0 +1,75 @@
+#include "sim/sim_head.h"
+
+#include <thread>
+
+#include "core/error.h"
+#include "sim/egl_context.h"
+
+namespace smart {
+
+SimHead::SimHead(const SimHeadOptions& options) : options_(options), mujoco_(options.scene) {
+  mujoco_.setBaseline(options.baseline_m);
+  sharedEglContext();
+  renderer_ = std::make_unique<StereoRenderer>(mujoco_, options.width, options.height);
+  limits_.lower = mujoco_.lowerLimits();
+  limits_.upper = mujoco_.upperLimits();
+  limits_.velocity = mujoco_.velocityLimits();
+  encoder_.counts_per_revolution = mujoco_.encoderCountsPerRevolution();
+  goal_ = mujoco_.jointTargets();
+  wall_start_ = std::chrono::steady_clock::now();
+  sim_start_ = mujoco_.time();
+}
+
+SimHead::~SimHead() = default;
+
+HeadState SimHead::read() {
+  HeadState s;
+  // The controller sees what encoders would report: angles quantised to counts.
+  s.counts = encoder_.toCounts(mujoco_.jointAngles());
+  s.angles = encoder_.toRadians(s.counts);
+  s.velocities = mujoco_.jointVelocities();
+  s.tilt_acceleration = mujoco_.tiltAcceleration();
+  s.time = mujoco_.time();
+  return s;
+}
+
+void SimHead::write(const JointVector& targets) {
+  for (int i = 0; i < kHeadJointCount; ++i)
+    if (!std::isfinite(targets[i]) || targets[i] < limits_.lower[i] || targets[i] > limits_.upper[i])
+      throw SmartError("joint " + std::string(kHeadJointNames[i]) + ": target " +
+                       std::to_string(targets[i]) + " rad is outside its range [" +
+                       std::to_string(limits_.lower[i]) + ", " + std::to_string(limits_.upper[i]) + "]");
+  // Targets travel as encoder counts, as on the real head; clamp the rounding back into range.
+  goal_ = limits_.clamp(encoder_.toRadians(encoder_.toCounts(targets)));
+}
+
+void SimHead::grab(StereoFrame& frame) { renderer_->render(frame, options_.channels); }
+
+void SimHead::wait(double seconds) {
+  const double dt = mujoco_.timestep();
+  const int steps = std::max(1, static_cast<int>(std::lround(seconds / dt)));
+  for (int k = 0; k < steps; ++k) {
+    // Velocity-limited trajectory to the goal, as the firmware's PID set-point generator.
+    JointVector ctrl = mujoco_.jointTargets();
+    const JointVector step = limits_.velocity * dt;
+    ctrl += (goal_ - ctrl).cwiseMax(-step).cwiseMin(step);
+    mujoco_.setJointTargets(limits_.clamp(ctrl));
+    mujoco_.step();
+  }
+  if (options_.realtime) {
+    const auto due = wall_start_ + std::chrono::duration<double>(mujoco_.time() - sim_start_);
+    std::this_thread::sleep_until(due);
+  }
+}
+
+void SimHead::stop() {
+  goal_ = limits_.clamp(mujoco_.jointAngles());
+  mujoco_.setJointTargets(goal_);
+}
+
+void SimHead::setPose(const JointVector& q) {
+  mujoco_.setPose(q);
+  goal_ = q;
+}
+
+}  // namespace smart

@@ -1,0 +1,58 @@
+// SimHead: the HeadBackend of the simulated head. MuJoCo physics steps in wait() (faster than
+// real time unless realtime is set); grab() renders both eyes through EGL; joint targets are
+// quantised to encoder counts and slewed at the model's velocity limits, as the firmware does.
+#pragma once
+
+#include <chrono>
+#include <filesystem>
+#include <memory>
+
+#include "head/head_backend.h"
+#include "head/head_kinematics.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
+
+namespace smart {
+
+struct SimHeadOptions {
+  std::filesystem::path scene;
+  int width = 320, height = 240;
+  double baseline_m = 0.12;
+  bool realtime = false;  // wait() also waits on the wall clock
+  // Channels grab() renders; segmentation costs one more pass and is only for ground truth.
+  unsigned channels = kRenderColor | kRenderDepth;
+};
+
+class SimHead : public HeadBackend {
+ public:
+  explicit SimHead(const SimHeadOptions& options);
+  ~SimHead() override;
+
+  std::string name() const override { return "sim"; }
+  HeadState read() override;
+  void write(const JointVector& targets) override;
+  void grab(StereoFrame& frame) override;
+  void wait(double seconds) override;
+  void stop() override;
+  JointLimits limits() const override { return limits_; }
+  EncoderCalibration encoder() const override { return encoder_; }
+  double baseline() const override { return mujoco_.baseline(); }
+
+  // For ground truth and recording only: a controller must not use these.
+  MujocoHead& mujoco() { return mujoco_; }
+  StereoRenderer& renderer() { return *renderer_; }
+  // Places the joints (and targets) at q at rest: the start pose of a run.
+  void setPose(const JointVector& q);
+
+ private:
+  SimHeadOptions options_;
+  MujocoHead mujoco_;
+  std::unique_ptr<StereoRenderer> renderer_;
+  JointLimits limits_;
+  EncoderCalibration encoder_;
+  JointVector goal_;  // last commanded targets (count-quantised); ctrl slews towards it
+  std::chrono::steady_clock::time_point wall_start_;
+  double sim_start_ = 0;
+};
+
+}  // namespace smart

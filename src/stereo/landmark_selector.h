@@ -1,0 +1,93 @@
+// LandmarkSelector: the stereo landmark of paper section 3.1. The master eye is the one with
+// the larger maximum saliency; the slave eye's successive regions within a y threshold of a master
+// region are candidates, verified by NCC of the IOR regions; depth decides with S*exp(-z/tau).
+#pragma once
+
+#include <array>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+#include <opencv2/core.hpp>
+
+#include "head/head_kinematics.h"
+#include "saliency/scan_path.h"
+#include "stereo/blob_localizer.h"
+#include "stereo/template_matching.h"
+#include "stereo/triangulation.h"
+
+namespace smart {
+
+struct LandmarkParams {
+  int master_regions = 3;         // master regions considered per selection
+  int slave_regions = 5;          // successive slave regions compared with each
+  double y_threshold_fraction = 0.05;  // |y_master - y_slave| limit, fraction of image height
+  // Verification: the central part of the master's IOR region (half the IOR radius on a side)
+  // is searched by colour NCC inside the candidate's IOR region; this score or better verifies,
+  // and the best slave patch, searched back in the master, must land within consistency_px of
+  // where it came from (a left-right check that unmasks matches on repetitive or flat areas).
+  double verify_min_ncc = 0.8;
+  double consistency_px = 1.5;
+  double min_contrast = 4.0;      // grey-level std dev the master patch needs to be compared
+  double min_depth_m = 0.15, max_depth_m = 30.0;  // plausible triangulated depths
+  // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
+  // each region's peak (area within a factor, mean colour close, centroids within the y band).
+  BlobParams blob;
+  double tau_m = 1.5;             // stereo SM time constant (section 2.4), metres
+};
+
+// One eye's attended regions for this frame, rank order.
+struct EyeRegions {
+  std::vector<AttendedRegion> regions;
+  double max_saliency() const { return regions.empty() ? 0.0 : regions.front().saliency; }
+};
+
+struct StereoLandmark {
+  Eye master = Eye::Left;
+  AttendedRegion master_region;
+  cv::Point2d position[2];  // sub-pixel, pixel centres at integers, per eye (left, right)
+  double ncc = 0;
+  double saliency = 0;         // bottom-up (+ top-down) SM value in the master eye
+  double stereo_saliency = 0;  // saliency * exp(-z / tau)
+  StereoPoint point;           // triangulated at the joint angles of the frame
+};
+
+struct RejectedCandidate {
+  Eye master = Eye::Left;
+  AttendedRegion region;
+  std::string reason;      // "no slave region within the y threshold", "NCC below threshold", ...
+  double best_ncc = -1;
+};
+
+struct LandmarkSelection {
+  std::optional<StereoLandmark> landmark;
+  std::vector<RejectedCandidate> rejected;
+};
+
+class LandmarkSelector {
+ public:
+  explicit LandmarkSelector(const LandmarkParams& params) : params_(params), blobs_(params.blob) {}
+  const LandmarkParams& params() const { return params_; }
+
+  // images: both eyes' colour images (CV_8UC3). q: joint angles when they were taken.
+  LandmarkSelection select(const std::array<cv::Mat, 2>& images, const std::array<EyeRegions, 2>& regions,
+                           const HeadKinematics& kinematics, const JointVector& q,
+                           const PinholeCamera& camera);
+
+ private:
+  std::optional<StereoLandmark> verifyByBlob(const std::array<cv::Mat, 2>& images,
+                                             const std::array<EyeRegions, 2>& regions, Eye master,
+                                             const AttendedRegion& m, int n_slave, double y_threshold);
+
+  LandmarkParams params_;
+  cv::Mat scratch_;
+  BlobLocalizer blobs_;
+};
+
+// Pixel centres at integers (saliency, template matching) <-> continuous pixel coordinates
+// (PinholeCamera: pixel i spans [i, i+1)).
+inline Eigen::Vector2d toContinuousPixel(cv::Point2d p) { return {p.x + 0.5, p.y + 0.5}; }
+inline cv::Point2d toIndexPixel(const Eigen::Vector2d& p) { return {p.x() - 0.5, p.y() - 0.5}; }
+
+}  // namespace smart

@@ -1,0 +1,83 @@
+#include "stereo/landmark_tracker.h"
+
+#include <cmath>
+
+namespace smart {
+
+double LandmarkTracker::scaled(int px) const { return px * width_ / 320.0; }
+
+bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLandmark& l,
+                            std::string* reason) {
+  width_ = images[0].cols;
+  const int mi = static_cast<int>(l.master), si = 1 - mi;
+  position_[0] = l.position[0];
+  position_[1] = l.position[1];
+  // A plain face: both eyes find a blob there and the two agree.
+  const Blob master_blob = blobs_.find(images[mi], l.position[mi]);
+  const Blob slave_blob = blobs_.find(images[si], l.position[si]);
+  if (blobsAgree(master_blob, slave_blob)) {
+    mode_ = Mode::Blob;
+    reference_blob_ = master_blob;
+    position_[mi] = master_blob.centroid;
+    position_[si] = slave_blob.centroid;
+    score_[0] = score_[1] = 1;
+    extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+    return true;
+  }
+  // Otherwise texture: the smallest template with enough contrast (small keeps the background,
+  // which has another disparity, out of it).
+  const int half_min = static_cast<int>(std::lround(scaled(params_.template_half_min)));
+  const int half_max = static_cast<int>(std::lround(scaled(params_.template_half_max)));
+  cv::Mat patch;
+  for (int half = half_min; half <= half_max; half += 2) {
+    patch = centeredPatch(images[mi], l.position[mi], half);
+    if (patch.empty() || patchContrast(patch) >= params_.template_min_contrast) break;
+  }
+  if (patch.empty() || patchContrast(patch) < params_.template_min_contrast) {
+    if (reason) *reason = "landmark has neither a plain face nor texture to localise it";
+    return false;
+  }
+  patch.copyTo(template_);
+  mode_ = Mode::Template;
+  score_[0] = score_[1] = l.ncc;
+  extent_px_ = M_SQRT2 * (template_.cols / 2);
+  return true;
+}
+
+bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted) {
+  return mode_ == Mode::Blob ? updateBlob(images, predicted) : updateTemplate(images, predicted);
+}
+
+bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted) {
+  bool ok = true;
+  for (int e = 0; e < 2; ++e) {
+    // Seed where the landmark should be now; failing that, where it was.
+    Blob b = blobs_.find(images[e], predicted[e]);
+    if (!blobsAgree(b, reference_blob_)) b = blobs_.find(images[e], position_[e]);
+    if (blobsAgree(b, reference_blob_)) {
+      position_[e] = b.centroid;
+      score_[e] = 1;
+      if (e == 0) extent_px_ = 0.5 * std::hypot(b.box.width, b.box.height);
+    } else {
+      score_[e] = 0;
+      ok = false;
+    }
+  }
+  return ok;
+}
+
+bool LandmarkTracker::updateTemplate(const std::array<cv::Mat, 2>& images,
+                                     const std::array<cv::Point2d, 2>& predicted) {
+  bool ok = true;
+  const int sx = static_cast<int>(std::lround(scaled(params_.search_x)));
+  const int sy = static_cast<int>(std::lround(scaled(params_.search_y)));
+  for (int e = 0; e < 2; ++e) {
+    const TemplateMatch m = matchTemplateNear(images[e], template_, predicted[e], sx, sy, scratch_);
+    score_[e] = m.found ? m.score : -1;
+    if (m.found && m.score >= params_.min_ncc) position_[e] = m.center;
+    else ok = false;
+  }
+  return ok;
+}
+
+}  // namespace smart

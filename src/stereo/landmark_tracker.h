@@ -1,0 +1,63 @@
+// LandmarkTracker: follows a verified landmark in both eyes frame after frame while they verge.
+// Plain faces are localised by their blob's centroid (BlobLocalizer), textured ones by colour
+// NCC of a template cut from the master image; each gives a sub-pixel position per eye.
+#pragma once
+
+#include <array>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "stereo/blob_localizer.h"
+#include "stereo/landmark_selector.h"
+
+namespace smart {
+
+struct TrackerParams {
+  int template_half_min = 7;     // px at 320 wide; grows until the template has contrast
+  int template_half_max = 40;
+  double template_min_contrast = 6.0;
+  int search_x = 24, search_y = 8;  // px at 320 wide around the predicted position
+  double min_ncc = 0.6;          // below: lost
+  BlobParams blob;
+};
+
+class LandmarkTracker {
+ public:
+  enum class Mode { Blob, Template };
+
+  explicit LandmarkTracker(const TrackerParams& params = {}) : params_(params), blobs_(params.blob) {}
+
+  // Starts on a verified landmark in images (both eyes, CV_8UC3). Returns false, with the reason,
+  // when the landmark can be localised neither as a blob nor by a template.
+  bool start(const std::array<cv::Mat, 2>& images, const StereoLandmark& landmark, std::string* reason);
+
+  // Localises the landmark in both eyes near predicted[] (pixel centres at integers). Returns
+  // false when it is lost in either eye; positions are updated where found.
+  bool update(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
+
+  Mode mode() const { return mode_; }
+  cv::Point2d position(int eye) const { return position_[eye]; }
+  // How well each eye's view agrees with the reference: NCC (template) or 1 for an agreeing blob.
+  double score(int eye) const { return score_[eye]; }
+  // Radius (px) of the disc that covers what is tracked: the blob's box or the template.
+  double extentPx() const { return extent_px_; }
+
+ private:
+  double scaled(int px) const;
+  bool updateBlob(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
+  bool updateTemplate(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
+
+  TrackerParams params_;
+  BlobLocalizer blobs_;
+  Mode mode_ = Mode::Template;
+  Blob reference_blob_;
+  cv::Mat template_;
+  cv::Mat scratch_;
+  int width_ = 320;
+  cv::Point2d position_[2];
+  double score_[2] = {0, 0};
+  double extent_px_ = 0;
+};
+
+}  // namespace smart

@@ -67,8 +67,9 @@ void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, Reg
 }
 
 AttendedRegion ScanPath::candidateAt(cv::Point peak) const {
-  // Sub-pixel peak from the modified SM (no IOR holes to bias it).
-  const cv::Point2d map_px = subPixelPeak(modified_, peak);
+  // Sub-pixel peak on the map the WTA sees: inhibited pixels (zero) must not pull the peak back
+  // into an earlier region's IOR disc.
+  const cv::Point2d map_px = subPixelPeak(inhibited_, peak);
   const cv::Point2d image_px = maps_->mapToImage(map_px);
   AttendedRegion region;
   region.x = image_px.x;

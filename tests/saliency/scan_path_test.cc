@@ -49,6 +49,23 @@ TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
   }
 }
 
+TEST(ScanPath, AlongALongObjectTheNextPeakStaysOutsideTheIorDisc) {
+  // A tall bar is attended more than once; a later peak must not be pulled back into an earlier
+  // region's disc by the inhibited pixels next to it (seen before as up to 6 px inside).
+  struct Bar { int width, length, top; };
+  for (const Bar bar : {Bar{6, 120, 20}, Bar{10, 120, 33}, Bar{10, 120, 20}}) {
+    cv::Mat image(240, 320, CV_8UC3, test::kGrey);
+    cv::rectangle(image, cv::Rect(153, bar.top, bar.width, bar.length), cv::Scalar(0, 0, 230), cv::FILLED);
+    const SaliencyMaps maps = mapsOf(image);
+    const auto regions = computeScanPath(maps, 4, ScanPathParams{});
+    ASSERT_EQ(regions.size(), 4u);
+    for (size_t i = 1; i < regions.size(); ++i)
+      for (size_t j = 0; j < i; ++j)
+        EXPECT_GE(distance(regions[i], regions[j]), regions[j].radius - 0.5)
+            << "bar " << bar.width << "x" << bar.length << ": " << i << " vs " << j;
+  }
+}
+
 TEST(ScanPath, EndsWhenEverythingIsInhibited) {
   const SaliencyMaps maps = mapsOf(sixDiscs());
   ScanPath path(maps, ScanPathParams{});

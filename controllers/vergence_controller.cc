@@ -9,6 +9,7 @@
 #include <spdlog/spdlog.h>
 
 #include "core/error.h"
+#include "stereo/zero_disparity.h"
 
 namespace smart {
 namespace {
@@ -28,11 +29,39 @@ double median(std::vector<double> v) {
 
 int eyeIndex(Eye e) { return static_cast<int>(e); }
 
+// Moves a region's position from its SM peak to the centroid of the SM's blob around the peak
+// (above half the peak, connected to it): for a compact object that is its centre, where the
+// peak may sit on a rim or a highlight. `saliency` is the map-scale SM of `maps`.
+void centreOnSaliencyBlob(const SaliencyMaps& maps, AttendedRegion& region, cv::Mat& mask) {
+  const cv::Mat& sm = maps.saliency;
+  const cv::Point2d c = maps.imageToMap({region.x, region.y});
+  const cv::Point seed(std::clamp(static_cast<int>(std::lround(c.x)), 0, sm.cols - 1),
+                       std::clamp(static_cast<int>(std::lround(c.y)), 0, sm.rows - 1));
+  const float peak = sm.at<float>(seed);
+  if (!(peak > 0)) return;
+  mask.create(sm.rows + 2, sm.cols + 2, CV_8UC1);
+  mask.setTo(0);
+  cv::Rect box;
+  // Fixed range: everything connected to the seed whose value lies in [peak/2, peak*2].
+  cv::floodFill(sm, mask, seed, cv::Scalar(), &box, cv::Scalar(0.5 * peak), cv::Scalar(peak),
+                4 | (255 << 8) | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE);
+  const cv::Moments m = cv::moments(mask(cv::Rect(box.x + 1, box.y + 1, box.width, box.height)), true);
+  if (m.m00 <= 0) return;
+  // Only within the IOR disc: a blob that spreads further is not one compact thing.
+  const cv::Point2d centroid = maps.mapToImage({box.x + m.m10 / m.m00, box.y + m.m01 / m.m00});
+  if (std::hypot(centroid.x - region.x, centroid.y - region.y) > 0.5 * region.radius) return;
+  region.x = centroid.x;
+  region.y = centroid.y;
+}
+
 // A masked place in head-base coordinates with its angular radius: it stays masked however the
 // eyes and neck move (the IOR of the converged region, section 3).
+// Rejected or lost candidates are masked only for a while (the scene or the view may change);
+// fixated ones for the rest of the run.
 struct IorPoint {
   Eigen::Vector3d base_point;
   double angular_radius;
+  double expires = INFINITY;  // backend time
 };
 
 }  // namespace
@@ -51,11 +80,13 @@ struct VergenceController::Impl {
   StereoFrame frame;
   LandmarkSelector selector;
   std::vector<IorPoint> ior;
+  cv::Mat blob_mask;
   JointLimits limits;
 
   // Tracking state of the landmark being verged on.
   bool tracking = false;
   LandmarkTracker tracker;
+  ZeroDisparityFilter zero_disparity;
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // head-base frame
   Eye master = Eye::Left;
   double start_time = 0;
@@ -83,9 +114,19 @@ struct VergenceController::Impl {
 
   // Masks a place for the rest of the run; the disc is at least the scan path's IOR radius and
   // covers `extent_px` (the fixated object) when that is larger.
-  void addIor(const Eigen::Vector3d& base_point, double extent_px = 0) {
+  void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY) {
     const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
-    ior.push_back({base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx)});
+    ior.push_back({base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx), expires});
+  }
+  void addTemporaryIor(const Eigen::Vector3d& base_point, double now) {
+    addIor(base_point, 0, now + params.rejected_ior_s);
+  }
+  // When everything is masked the search has run out: forget the temporary masks first, then
+  // the oldest fixation.
+  void relieveIor() {
+    const size_t before = ior.size();
+    std::erase_if(ior, [](const IorPoint& p) { return std::isfinite(p.expires); });
+    if (ior.size() == before && !ior.empty()) ior.erase(ior.begin());
   }
 
   // A point along the master's line of sight through an image position, at a nominal distance:
@@ -130,6 +171,7 @@ struct VergenceController::Impl {
   void search(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
     const JointVector& q = state.angles;
     auto t0 = Clock::now();
+    std::erase_if(ior, [&](const IorPoint& p) { return p.expires <= state.time; });
     for (int e = 0; e < 2; ++e) {
       builders[e].compute(frame.eye(static_cast<Eye>(e)).color, maps[e]);
       scans[e].reset(maps[e], saliency_params.scan_path, topdown);
@@ -142,6 +184,7 @@ struct VergenceController::Impl {
       for (int k = 0; k < params.search_regions; ++k) {
         auto r = scans[e].next();
         if (!r) break;
+        if (params.centre_on_saliency_blob) centreOnSaliencyBlob(maps[e], *r, blob_mask);
         regions[e].regions.push_back(*r);
       }
     }
@@ -150,10 +193,20 @@ struct VergenceController::Impl {
     LandmarkSelection selection = selector.select(color, regions, kinematics, q, camera());
     for (const RejectedCandidate& r : selection.rejected) {
       emitRejection(obs, state, r.master, r.region, r.reason, r.best_ncc);
-      addIor(pointAlongSight(r.master, q, {r.region.x, r.region.y}, 1.5));
+      addTemporaryIor(pointAlongSight(r.master, q, {r.region.x, r.region.y}, 1.5), state.time);
     }
-    if (regions[0].regions.empty() && regions[1].regions.empty() && !ior.empty()) ior.clear();
-    if (selection.landmark) startTracking(*selection.landmark, state, obs);
+    if (regions[0].regions.empty() && regions[1].regions.empty()) relieveIor();
+    if (selection.landmark) {
+      for (const IorPoint& p : ior) {
+        const double angle = std::acos(std::clamp(
+            (p.base_point - kinematics.baseTcamera(selection.landmark->master, q).translation()).normalized().dot(
+                (selection.landmark->point.base_point - kinematics.baseTcamera(selection.landmark->master, q).translation()).normalized()),
+            -1.0, 1.0));
+        if (angle < 1.5 * p.angular_radius)
+          spdlog::debug("landmark {:.1f} deg from an IOR point of radius {:.1f} deg", angle * 57.3, p.angular_radius * 57.3);
+      }
+      startTracking(*selection.landmark, state, obs);
+    }
     times.select_ms = msSince(t0);
   }
 
@@ -161,7 +214,7 @@ struct VergenceController::Impl {
     std::string reason;
     if (!tracker.start(color, l, &reason)) {
       emitRejection(obs, state, l.master, l.master_region, reason, l.ncc);
-      addIor(l.point.base_point);
+      addTemporaryIor(l.point.base_point, state.time);
       return;
     }
     tracking = true;
@@ -183,7 +236,7 @@ struct VergenceController::Impl {
     r.y = position[eyeIndex(master)].y;
     emitRejection(obs, state, master, r, reason, ncc);
     ++summary.abandoned;
-    addIor(estimate);
+    addTemporaryIor(estimate, state.time);
     tracking = false;
   }
 
@@ -242,7 +295,15 @@ struct VergenceController::Impl {
       f.position[0] = position[0];
       f.position[1] = position[1];
       ++summary.fixations;
-      addIor(p.base_point, tracker.extentPx());
+      // IOR covers the converged region: what the tracker followed, or the surface around it
+      // that has zero disparity, whichever is larger (up to 1.5 IOR radii).
+      const ZeroDisparityRegion zdr = zero_disparity.region(color[0], color[1], position[0], position[1]);
+      const double ior_px = scans[0].iorRadius();
+      const double extent = std::max(tracker.extentPx(), zdr.valid ? std::min(zdr.radius_px, 1.5 * ior_px) : 0.0);
+      addIor(p.base_point, extent);
+      spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}), mode {}",
+                    p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
+                    tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
       if (obs) obs->onFixation(f);
       return;

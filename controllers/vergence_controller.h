@@ -35,7 +35,10 @@ struct VergenceParams {
   double neck_recenter_deg = 12.0;
   // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
+  double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
   int search_regions = 6;  // regions taken from each eye's scan path per search frame
+  // Aim at the centroid of the SM blob around each region's peak rather than the peak itself.
+  bool centre_on_saliency_blob = false;
   LandmarkParams landmark;
   TrackerParams tracker;
 };

@@ -4,5 +4,6 @@ add_library(smart_stereo
   landmark_selector.cc
   blob_localizer.cc
   landmark_tracker.cc
+  zero_disparity.cc
 )
 target_link_libraries(smart_stereo PUBLIC smart_core smart_head smart_saliency opencv_imgproc)

@@ -100,6 +100,12 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
       out.rejected.push_back(rejected);
       continue;
     }
+    if (best.score - best.second_score < params_.min_uniqueness) {
+      rejected.reason = "ambiguous match (another place in the slave region fits as well)";
+      rejected.best_ncc = best.score;
+      out.rejected.push_back(rejected);
+      continue;
+    }
     // Left-right consistency: the slave's patch at the match must lead back to the master's.
     const cv::Mat back_templ = centeredPatch(images[si], best.center, half);
     const TemplateMatch back = back_templ.empty()

@@ -29,7 +29,8 @@ struct LandmarkParams {
   // where it came from (a left-right check that unmasks matches on repetitive or flat areas).
   double verify_min_ncc = 0.8;
   double consistency_px = 1.5;
-  double min_contrast = 4.0;      // grey-level std dev the master patch needs to be compared
+  double min_uniqueness = 0.12;   // best NCC minus the runner-up elsewhere in the search window
+  double min_contrast = 8.0;      // grey-level std dev the master patch needs to be compared
   double min_depth_m = 0.15, max_depth_m = 30.0;  // plausible triangulated depths
   // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
   // each region's peak (area within a factor, mean colour close, centroids within the y band).

@@ -8,7 +8,7 @@
 namespace smart {
 
 struct BlobParams {
-  int step_tolerance = 6;      // colour difference allowed between neighbouring pixels (floating)
+  int step_tolerance = 8;      // colour difference allowed between neighbouring pixels (floating)
   double min_area_px = 25;     // smaller: too few pixels for a reliable centroid
   double max_area_fraction = 0.08;  // larger share of the image: background (wall, floor, sky)
 };

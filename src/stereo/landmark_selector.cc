@@ -16,7 +16,10 @@ std::optional<StereoLandmark> LandmarkSelector::verifyByBlob(const std::array<cv
   for (int j = 0; j < n_slave; ++j) {
     const AttendedRegion& s = regions[si].regions[j];
     if (std::abs(s.y - m.y) >= y_threshold) continue;
-    const Blob sb = blobs_.find(images[si], {s.x, s.y});
+    // The slave's peak may sit on the blob's rim: seed there, and failing that at the slave
+    // peak moved by the master's peak-to-centroid offset.
+    Blob sb = blobs_.find(images[si], {s.x, s.y});
+    if (!blobsAgree(mb, sb)) sb = blobs_.find(images[si], {s.x + mb.centroid.x - m.x, s.y + mb.centroid.y - m.y});
     if (!blobsAgree(mb, sb) || std::abs(sb.centroid.y - mb.centroid.y) >= y_threshold) continue;
     const cv::Scalar d = mb.mean_color - sb.mean_color;
     const double distance = std::sqrt(d.dot(d));

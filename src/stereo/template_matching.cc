@@ -59,12 +59,14 @@ TemplateMatch matchTemplateNear(const cv::Mat& image, const cv::Mat& templ, cv::
   if (at.y > 0 && at.y < scratch.rows - 1)
     dy = parabolicOffset(scratch.at<float>(at.y - 1, at.x), best, scratch.at<float>(at.y + 1, at.x));
   m.center = {x0 + at.x + dx + (tw - 1) / 2.0, y0 + at.y + dy + (th - 1) / 2.0};
-  // The runner-up outside the peak's neighbourhood.
+  // The runner-up at least half a template away: nearer positions overlap the peak's patch
+  // and score high on any smooth surface without being another candidate.
+  const int ex = std::max(2, tw / 2), ey = std::max(2, th / 2);
   float second = -1;
   for (int y = 0; y < scratch.rows; ++y) {
     const float* row = scratch.ptr<float>(y);
     for (int x = 0; x < scratch.cols; ++x)
-      if ((std::abs(x - at.x) > 2 || std::abs(y - at.y) > 2) && row[x] > second) second = row[x];
+      if ((std::abs(x - at.x) > ex || std::abs(y - at.y) > ey) && row[x] > second) second = row[x];
   }
   m.second_score = second;
   m.score = best;

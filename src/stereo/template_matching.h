@@ -10,7 +10,7 @@ namespace smart {
 struct TemplateMatch {
   cv::Point2d center;  // sub-pixel centre of the best match, image pixels (centres at integers)
   double score = -1;   // NCC at the peak, -1..1
-  double second_score = -1;  // best NCC more than 2 px from the peak: how ambiguous the match is
+  double second_score = -1;  // best NCC half a template or more from the peak: ambiguity
   bool found = false;  // false when the search window does not fit a template position
 };
 

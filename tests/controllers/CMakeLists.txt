@@ -1,0 +1,1 @@
+smart_add_test(vergence_regression_test vergence vergence_regression_test.cc LIBS smart_eval smart_test_support)

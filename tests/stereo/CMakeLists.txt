@@ -1,0 +1,1 @@
+smart_add_test(stereo_unit_test unit triangulation_test.cc LIBS smart_stereo opencv_imgproc)

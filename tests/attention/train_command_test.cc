@@ -7,8 +7,8 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
-#include <regex>
 #include <string>
+#include <vector>
 
 #include "core/image_io.h"
 #include "support/run_smart.h"
@@ -18,14 +18,22 @@ namespace {
 
 namespace fs = std::filesystem;
 
+// Under the ASan build, LeakSanitizer reports 112 bytes of indirect, unsymbolised leaks
+// (attributed to libubsan, reachable from a suppressed Mesa leak) when a `smart train` process
+// exits, though the same work in one test process (preference_scene_test) is clean. The child's
+// leak check is off here; the library's own leaks are checked in process by the other tests.
+const std::vector<std::string> kChildEnv = {"ASAN_OPTIONS=detect_leaks=0"};
+
 std::string scene() { return (projectDataDir() / "scenes" / "table_top.xml").string(); }
 
 // The category counts of `smart train`'s summary: preferred, was, refused, was.
 std::array<int, 4> categoryCounts(const std::string& out) {
-  std::smatch m;
-  const std::regex re(R"(categories (\d+) preferred \(was (\d+)\), (\d+) refused \(was (\d+)\))");
-  if (!std::regex_search(out, m, re)) return {-1, -1, -1, -1};
-  return {std::stoi(m[1]), std::stoi(m[2]), std::stoi(m[3]), std::stoi(m[4])};
+  std::array<int, 4> n{-1, -1, -1, -1};
+  const size_t at = out.find("categories ");
+  if (at != std::string::npos)
+    std::sscanf(out.c_str() + at, "categories %d preferred (was %d), %d refused (was %d)", &n[0], &n[1],
+                &n[2], &n[3]);
+  return n;
 }
 
 std::string readBytes(const fs::path& p) {
@@ -37,7 +45,7 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
   const fs::path dir = test::makeTempDir("smart-train");
   const std::string memory = (dir / "memory.art").string();
   auto r = test::runSmart({"train", "--scene", scene(), "--refuse", "mug", "--prefer", "fruit",
-                           "--prefer", "bottle", "--memory", memory, "--regions", "6"});
+                           "--prefer", "bottle", "--memory", memory, "--regions", "6"}, kChildEnv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("class \"bottle\": prefer"), std::string::npos) << r.out;
   const auto first = categoryCounts(r.out);
@@ -48,7 +56,7 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
   const auto size_first = fs::file_size(memory);
 
   r = test::runSmart({"train", "--scene", scene(), "--refuse", "book", "--refuse", "box",
-                      "--memory", memory, "--regions", "8"});
+                      "--memory", memory, "--regions", "8"}, kChildEnv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto second = categoryCounts(r.out);
   EXPECT_EQ(second[1], first[0]) << "the second run starts from the first's memory: " << r.out;
@@ -57,7 +65,7 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
   EXPECT_GT(second[2], first[2]) << r.out;
   EXPECT_GT(fs::file_size(memory), size_first);
 
-  r = test::runSmart({"saliency", (dir / "none.png").string(), "--memory", memory});
+  r = test::runSmart({"saliency", (dir / "none.png").string(), "--memory", memory}, kChildEnv);
   EXPECT_EQ(r.exit_code, 1);  // (image missing) the option itself is accepted
   fs::remove_all(dir);
 }
@@ -67,7 +75,7 @@ TEST(TrainCommand, RefusesABadMemoryFileAndLeavesIt) {
   const fs::path memory = dir / "memory.art";
   std::ofstream(memory) << "SMARTMEM but not really a memory file";
   const std::string before = readBytes(memory);
-  const auto r = test::runSmart({"train", "--scene", scene(), "--refuse", "mug", "--memory", memory.string()});
+  const auto r = test::runSmart({"train", "--scene", scene(), "--refuse", "mug", "--memory", memory.string()}, kChildEnv);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(memory.string()), std::string::npos) << r.err;
   EXPECT_EQ(readBytes(memory), before);
@@ -78,7 +86,7 @@ TEST(TrainCommand, RefusesABadMemoryFileAndLeavesIt) {
 TEST(TrainCommand, InteractiveAsksPerRegionAndShowsItInAPng) {
   const fs::path dir = test::makeTempDir("smart-train");
   const fs::path memory = dir / "memory.art", review = dir / "review";
-  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | '" + std::string(SMART_BINARY_PATH) +
+  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | ASAN_OPTIONS=detect_leaks=0 '" + std::string(SMART_BINARY_PATH) +
                               "' train --interactive --scene '" + scene() + "' --memory '" +
                               memory.string() + "' --review-dir '" + review.string() +
                               "' --regions 3 2>&1";
@@ -100,7 +108,7 @@ TEST(TrainCommand, InteractiveAsksPerRegionAndShowsItInAPng) {
   // Standard input closed before an answer: an error, and no memory written.
   fs::remove(memory);
   const auto r = test::runSmart({"train", "--interactive", "--scene", scene(), "--memory", memory.string(),
-                                 "--review-dir", review.string()});
+                                 "--review-dir", review.string()}, kChildEnv);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("standard input closed"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(memory));

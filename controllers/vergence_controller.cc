@@ -1,12 +1,12 @@
 #include "controllers/vergence_controller.h"
 
+#include <spdlog/spdlog.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <optional>
-
 #include <opencv2/imgproc.hpp>
-#include <spdlog/spdlog.h>
+#include <optional>
 
 #include "core/error.h"
 #include "stereo/zero_disparity.h"
@@ -45,7 +45,8 @@ void centreOnSaliencyBlob(const SaliencyMaps& maps, AttendedRegion& region, cv::
   // Fixed range: everything connected to the seed whose value lies in [peak/2, peak*2].
   cv::floodFill(sm, mask, seed, cv::Scalar(), &box, cv::Scalar(0.5 * peak), cv::Scalar(peak),
                 4 | (255 << 8) | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE);
-  const cv::Moments m = cv::moments(mask(cv::Rect(box.x + 1, box.y + 1, box.width, box.height)), true);
+  const cv::Moments m =
+      cv::moments(mask(cv::Rect(box.x + 1, box.y + 1, box.width, box.height)), true);
   if (m.m00 <= 0) return;
   // Only within the IOR disc: a blob that spreads further is not one compact thing.
   const cv::Point2d centroid = maps.mapToImage({box.x + m.m10 / m.m00, box.y + m.m01 / m.m00});
@@ -101,7 +102,12 @@ struct VergenceController::Impl {
 
   Impl(HeadBackend& h, const HeadKinematics& k, const VergenceParams& p, const SaliencyParams& s,
        RegionModulator* td)
-      : head(h), kinematics(k), params(p), saliency_params(s), topdown(td), selector(p.landmark),
+      : head(h),
+        kinematics(k),
+        params(p),
+        saliency_params(s),
+        topdown(td),
+        selector(p.landmark),
         tracker(p.tracker) {
     builders.emplace_back(s);
     builders.emplace_back(s);
@@ -116,7 +122,8 @@ struct VergenceController::Impl {
   // covers `extent_px` (the fixated object) when that is larger.
   void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY) {
     const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
-    ior.push_back({base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx), expires});
+    ior.push_back(
+        {base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx), expires});
   }
   void addTemporaryIor(const Eigen::Vector3d& base_point, double now) {
     addIor(base_point, 0, now + params.rejected_ior_s);
@@ -131,13 +138,15 @@ struct VergenceController::Impl {
 
   // A point along the master's line of sight through an image position, at a nominal distance:
   // the IOR of a region that has no depth (rejected, lost).
-  Eigen::Vector3d pointAlongSight(Eye eye, const JointVector& q, cv::Point2d index_px, double dist) const {
+  Eigen::Vector3d pointAlongSight(Eye eye, const JointVector& q, cv::Point2d index_px,
+                                  double dist) const {
     const Eigen::Vector2d uv = toContinuousPixel(index_px);
     const Eigen::Vector3d ray = camera().ray(uv.x(), uv.y()).normalized();
     return kinematics.baseTcamera(eye, q) * (dist * ray);
   }
 
-  std::optional<cv::Point2d> projectToEye(Eye eye, const JointVector& q, const Eigen::Vector3d& p) const {
+  std::optional<cv::Point2d> projectToEye(Eye eye, const JointVector& q,
+                                          const Eigen::Vector3d& p) const {
     const Eigen::Vector3d pc = kinematics.baseTcamera(eye, q).inverse() * p;
     if (pc.z() <= 0.05) return std::nullopt;
     return toIndexPixel(camera().project(pc));
@@ -148,7 +157,8 @@ struct VergenceController::Impl {
   void commandTowards(const HeadState& state, bool allow_neck_pan) {
     const JointVector& q = state.angles;
     JointVector target = q;
-    const Eigen::Vector2d uv_l = toContinuousPixel(position[0]), uv_r = toContinuousPixel(position[1]);
+    const Eigen::Vector2d uv_l = toContinuousPixel(position[0]),
+                          uv_r = toContinuousPixel(position[1]);
     target[2] = q[2] - camera().horizontalAngle(uv_l.x());
     target[3] = q[3] - camera().horizontalAngle(uv_r.x());
     const Eigen::Vector2d uv_m = master == Eye::Left ? uv_l : uv_r;
@@ -162,8 +172,8 @@ struct VergenceController::Impl {
     head.write(limits.clamp(target));
   }
 
-  void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye, const AttendedRegion& region,
-                     const std::string& reason, double ncc) {
+  void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye,
+                     const AttendedRegion& region, const std::string& reason, double ncc) {
     ++summary.rejections;
     if (obs) obs->onRejection({state.time, eye, region, reason, ncc});
   }
@@ -178,7 +188,6 @@ struct VergenceController::Impl {
       for (const IorPoint& p : ior) {
         const auto px = projectToEye(static_cast<Eye>(e), q, p.base_point);
         if (px) scans[e].inhibit(*px, camera().fx * std::tan(p.angular_radius));
-        if (px) spdlog::debug("ior eye {} at ({:.1f}, {:.1f}) r {:.1f}", e, px->x, px->y, camera().fx * std::tan(p.angular_radius));
       }
       regions[e].regions.clear();
       for (int k = 0; k < params.search_regions; ++k) {
@@ -197,14 +206,6 @@ struct VergenceController::Impl {
     }
     if (regions[0].regions.empty() && regions[1].regions.empty()) relieveIor();
     if (selection.landmark) {
-      for (const IorPoint& p : ior) {
-        const double angle = std::acos(std::clamp(
-            (p.base_point - kinematics.baseTcamera(selection.landmark->master, q).translation()).normalized().dot(
-                (selection.landmark->point.base_point - kinematics.baseTcamera(selection.landmark->master, q).translation()).normalized()),
-            -1.0, 1.0));
-        if (angle < 1.5 * p.angular_radius)
-          spdlog::debug("landmark {:.1f} deg from an IOR point of radius {:.1f} deg", angle * 57.3, p.angular_radius * 57.3);
-      }
       startTracking(*selection.landmark, state, obs);
     }
     times.select_ms = msSince(t0);
@@ -230,7 +231,8 @@ struct VergenceController::Impl {
     commandTowards(state, true);
   }
 
-  void abandon(const HeadState& state, VergenceObserver* obs, const std::string& reason, double ncc) {
+  void abandon(const HeadState& state, VergenceObserver* obs, const std::string& reason,
+               double ncc) {
     AttendedRegion r;
     r.x = position[eyeIndex(master)].x;
     r.y = position[eyeIndex(master)].y;
@@ -258,8 +260,8 @@ struct VergenceController::Impl {
       abandon(state, obs, "landmark lost while verging", std::min(ncc[0], ncc[1]));
       return;
     }
-    const StereoPoint p = triangulateLandmark(kinematics, q, camera(), toContinuousPixel(position[0]),
-                                              toContinuousPixel(position[1]));
+    const StereoPoint p = triangulateLandmark(
+        kinematics, q, camera(), toContinuousPixel(position[0]), toContinuousPixel(position[1]));
     if (p.valid) {
       estimate = p.base_point;
       depth_estimate = p.depth_m;
@@ -267,11 +269,14 @@ struct VergenceController::Impl {
     const double deg = 180.0 / M_PI;
     const double e_l = camera().horizontalAngle(toContinuousPixel(position[0]).x()) * deg;
     const double e_r = camera().horizontalAngle(toContinuousPixel(position[1]).x()) * deg;
-    const double e_v = camera().verticalAngle(toContinuousPixel(position[eyeIndex(master)]).y()) * deg;
+    const double e_v =
+        camera().verticalAngle(toContinuousPixel(position[eyeIndex(master)]).y()) * deg;
     const bool settled = state.velocities.cwiseAbs().maxCoeff() < params.settled_velocity_rad_s;
-    spdlog::debug("track t={:.3f} frame {} err L {:.3f} R {:.3f} V {:.3f} deg, ncc {:.2f}/{:.2f}, |v| {:.3f}, depth {:.3f}",
-                  state.time, frames, e_l, e_r, e_v, ncc[0], ncc[1], state.velocities.cwiseAbs().maxCoeff(),
-                  depth_estimate);
+    spdlog::debug(
+        "track t={:.3f} frame {} err L {:.3f} R {:.3f} V {:.3f} deg, ncc {:.2f}/{:.2f}, |v| "
+        "{:.3f}, depth {:.3f}",
+        state.time, frames, e_l, e_r, e_v, ncc[0], ncc[1], state.velocities.cwiseAbs().maxCoeff(),
+        depth_estimate);
     if (std::abs(e_l) < params.converged_deg && std::abs(e_r) < params.converged_deg &&
         std::abs(e_v) < params.converged_vertical_deg && settled && p.valid) {
       if (std::min(ncc[0], ncc[1]) < params.fixate_min_ncc) {
@@ -297,19 +302,23 @@ struct VergenceController::Impl {
       ++summary.fixations;
       // IOR covers the converged region: what the tracker followed, or the surface around it
       // that has zero disparity, whichever is larger (up to 1.5 IOR radii).
-      const ZeroDisparityRegion zdr = zero_disparity.region(color[0], color[1], position[0], position[1]);
+      const ZeroDisparityRegion zdr =
+          zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();
-      const double extent = std::max(tracker.extentPx(), zdr.valid ? std::min(zdr.radius_px, 1.5 * ior_px) : 0.0);
+      const double extent =
+          std::max(tracker.extentPx(), zdr.valid ? std::min(zdr.radius_px, 1.5 * ior_px) : 0.0);
       addIor(p.base_point, extent);
-      spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}), mode {}",
-                    p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
-                    tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
+      spdlog::debug(
+          "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}), mode {}",
+          p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
+          tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
       if (obs) obs->onFixation(f);
       return;
     }
     if (frames >= params.max_frames_per_fixation) {
-      abandon(state, obs, "not converged within " + std::to_string(frames) + " frames", std::min(ncc[0], ncc[1]));
+      abandon(state, obs, "not converged within " + std::to_string(frames) + " frames",
+              std::min(ncc[0], ncc[1]));
       return;
     }
     t0 = Clock::now();
@@ -326,8 +335,10 @@ struct VergenceController::Impl {
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_tracking = tracking;
-    if (tracking) track(state, obs, times);
-    else search(state, obs, times);
+    if (tracking)
+      track(state, obs, times);
+    else
+      search(state, obs, times);
     t0 = Clock::now();
     head.wait(params.control_period_s);
     times.command_ms += msSince(t0);
@@ -378,8 +389,8 @@ RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserv
   for (int k = 0; k < max_frames && s.summary.fixations < target; ++k) s.stepFrame(observer);
   s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
   RunSummary out = s.summary;
-  out.median = {median(s.t_grab), median(s.t_saliency), median(s.t_select), median(s.t_track),
-                median(s.t_command), median(s.t_total)};
+  out.median = {median(s.t_grab),  median(s.t_saliency), median(s.t_select),
+                median(s.t_track), median(s.t_command),  median(s.t_total)};
   return out;
 }
 

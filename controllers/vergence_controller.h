@@ -3,13 +3,12 @@
 // onto it, depth by triangulation, IOR in head coordinates, and on to the next landmark.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <memory>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "head/head_backend.h"
 #include "head/head_kinematics.h"
@@ -21,7 +20,7 @@
 namespace smart {
 
 struct VergenceParams {
-  double control_period_s = 0.02;  // one control frame: grab, compute, command (50 Hz)
+  double control_period_s = 0.02;    // one control frame: grab, compute, command (50 Hz)
   int max_frames_per_fixation = 25;  // a landmark not converged by then is given up
   // Converged when both eyes hold the landmark within this of their optical axis (horizontal)
   // and the master within converged_vertical_deg vertically, and the eyes have slowed down.
@@ -36,7 +35,7 @@ struct VergenceParams {
   // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
-  int search_regions = 6;  // regions taken from each eye's scan path per search frame
+  int search_regions = 6;       // regions taken from each eye's scan path per search frame
   // Aim at the centroid of the SM blob around each region's peak rather than the peak itself.
   bool centre_on_saliency_blob = false;
   LandmarkParams landmark;
@@ -49,17 +48,17 @@ struct StageTimes {
 
 struct FixationEvent {
   int index = 0;
-  double t = 0;                 // backend clock at the depth estimate
+  double t = 0;  // backend clock at the depth estimate
   Eye master = Eye::Left;
-  int frames = 0;               // control frames from selection to convergence
-  double convergence_s = 0;     // backend time from selection to convergence
+  int frames = 0;                            // control frames from selection to convergence
+  double convergence_s = 0;                  // backend time from selection to convergence
   JointVector joints = JointVector::Zero();  // at the depth estimate
   double depth_m = 0;
   int fig9_case = 0;
   Eigen::Vector3d base_point = Eigen::Vector3d::Zero();
-  double ncc[2] = {0, 0};       // final verification per eye
+  double ncc[2] = {0, 0};  // final verification per eye
   double saliency = 0, stereo_saliency = 0;
-  cv::Point2d position[2];      // landmark in each image at the estimate (pixel centres at integers)
+  cv::Point2d position[2];  // landmark in each image at the estimate (pixel centres at integers)
 };
 
 struct RejectionEvent {
@@ -75,12 +74,12 @@ struct FrameView {
   int frame = 0;
   double t = 0;
   const StereoFrame* images = nullptr;
-  const std::array<SaliencyMaps, 2>* maps = nullptr;         // null on tracking frames
-  const std::array<EyeRegions, 2>* regions = nullptr;        // null on tracking frames
+  const std::array<SaliencyMaps, 2>* maps = nullptr;   // null on tracking frames
+  const std::array<EyeRegions, 2>* regions = nullptr;  // null on tracking frames
   bool tracking = false;
-  cv::Point2d landmark[2];      // current landmark estimate per eye (when tracking)
+  cv::Point2d landmark[2];  // current landmark estimate per eye (when tracking)
   Eye master = Eye::Left;
-  double depth_m = NAN;         // latest estimate
+  double depth_m = NAN;  // latest estimate
   StageTimes times;
 };
 

@@ -82,7 +82,7 @@ void runIcaTrain(IcaTrainArgs a) {
   if (a.scenes > 0) {
     const fs::path folder = fs::temp_directory_path() / ("smart-ica-train-" + std::to_string(::getpid()));
     fs::create_directories(folder);
-    EglContext gl;
+    sharedEglContext();  // one per process, never destroyed (see egl_context.h)
     for (int seed = 1; seed <= a.scenes; ++seed) {
       SceneGeneratorOptions scene;
       scene.seed = static_cast<uint64_t>(seed);

@@ -73,7 +73,7 @@ void runTrain(const TrainArgs& a) {
   params.ica_filter_file = a.filters;
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
-  EglContext gl;
+  sharedEglContext();  // one per process, never destroyed (see egl_context.h)
   StereoFrame frame;
   const fs::path review_dir = !a.review_dir.empty() ? fs::path(a.review_dir)
                                                     : fs::path(a.memory).parent_path() / "train_review";

@@ -1,7 +1,6 @@
 #include "eval/frame_recorder.h"
 
 #include <cstdio>
-
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -44,7 +43,8 @@ void FrameRecorder::compose(const FrameView& v, const FixationEvent* last, cv::M
       img.copyTo(tile);
     }
     if (v.tracking) {
-      const cv::Point c(static_cast<int>(std::lround(v.landmark[e].x)), static_cast<int>(std::lround(v.landmark[e].y)));
+      const cv::Point c(static_cast<int>(std::lround(v.landmark[e].x)),
+                        static_cast<int>(std::lround(v.landmark[e].y)));
       const cv::Scalar colour = eye == v.master ? cv::Scalar(0, 255, 255) : cv::Scalar(255, 255, 0);
       cv::drawMarker(tile, c, colour, cv::MARKER_CROSS, 18, 1);
     }

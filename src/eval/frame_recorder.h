@@ -4,7 +4,6 @@
 #pragma once
 
 #include <filesystem>
-
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -19,7 +18,10 @@ class FrameRecorder : public VergenceObserver {
   ~FrameRecorder() override;
 
   void onFrame(const FrameView& view) override;
-  void onFixation(const FixationEvent& f) override { last_fixation_ = f; have_fixation_ = true; }
+  void onFixation(const FixationEvent& f) override {
+    last_fixation_ = f;
+    have_fixation_ = true;
+  }
 
   // The picture of one frame (also what the viewer shows).
   static void compose(const FrameView& view, const FixationEvent* last_fixation, cv::Mat& out);

@@ -54,7 +54,8 @@ void runGnuplot(const std::filesystem::path& png, const std::string& script_body
     fs::remove(tmp_png, ec);
     for (char& c : output)
       if (c == '\n') c = ' ';
-    throw SmartError("gnuplot failed for " + png.string() + " (is gnuplot-nox installed? scripts/setup): " + output);
+    throw SmartError("gnuplot failed for " + png.string() +
+                     " (is gnuplot-nox installed? scripts/setup): " + output);
   }
   fs::rename(tmp_png, png, ec);
   require(!ec, "cannot rename the plot to " + png.string());
@@ -66,13 +67,15 @@ void plotHistogram(const std::filesystem::path& png, const std::vector<double>& 
                    const PlotLabels& labels, double mark) {
   if (values.empty()) return;
   const auto [lo_it, hi_it] = std::minmax_element(values.begin(), values.end());
-  const double lo = std::min(0.0, *lo_it), hi = std::max(*hi_it, std::isfinite(mark) ? mark * 1.2 : *hi_it);
+  const double lo = std::min(0.0, *lo_it),
+               hi = std::max(*hi_it, std::isfinite(mark) ? mark * 1.2 : *hi_it);
   const double width = (hi - lo) / std::max(1, bins) + 1e-12;
   std::string body = "set title " + quoted(labels.title) + "\nset xlabel " + quoted(labels.x) +
                      "\nset ylabel " + quoted(labels.y) + "\nset style fill solid 0.6\n" +
-                     "set boxwidth " + std::to_string(width * 0.9) + "\nbin(x) = " + std::to_string(lo) +
-                     " + " + std::to_string(width) + " * (floor((x - " + std::to_string(lo) + ") / " +
-                     std::to_string(width) + ") + 0.5)\nset xrange [" + std::to_string(lo) + ":" +
+                     "set boxwidth " + std::to_string(width * 0.9) +
+                     "\nbin(x) = " + std::to_string(lo) + " + " + std::to_string(width) +
+                     " * (floor((x - " + std::to_string(lo) + ") / " + std::to_string(width) +
+                     ") + 0.5)\nset xrange [" + std::to_string(lo) + ":" +
                      std::to_string(hi + width) + "]\nset yrange [0:*]\n";
   if (std::isfinite(mark))
     body += "set arrow from " + std::to_string(mark) + ", graph 0 to " + std::to_string(mark) +
@@ -84,10 +87,11 @@ void plotHistogram(const std::filesystem::path& png, const std::vector<double>& 
 void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector<double>& x,
                              const std::vector<double>& y, const PlotLabels& labels) {
   if (x.empty()) return;
-  const std::string body = "set title " + quoted(labels.title) + "\nset xlabel " + quoted(labels.x) +
-                           "\nset ylabel " + quoted(labels.y) + "\nset key left top\n" +
-                           "plot datafile using 1:2 with points pt 7 ps 0.8 lc rgb '#4477aa' title 'fixations', "
-                           "x with lines lw 1 lc rgb 'red' title 'y = x'\n";
+  const std::string body =
+      "set title " + quoted(labels.title) + "\nset xlabel " + quoted(labels.x) + "\nset ylabel " +
+      quoted(labels.y) + "\nset key left top\n" +
+      "plot datafile using 1:2 with points pt 7 ps 0.8 lc rgb '#4477aa' title 'fixations', "
+      "x with lines lw 1 lc rgb 'red' title 'y = x'\n";
   runGnuplot(png, body, {x, y});
 }
 

@@ -7,13 +7,17 @@
 namespace smart {
 namespace {
 
-nlohmann::json numberOrNull(double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); }
+nlohmann::json numberOrNull(double v) {
+  return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
+}
 
 }  // namespace
 
 RunLog::RunLog(const std::filesystem::path& path, TruthProvider truth,
                RightObjectProvider right_object, std::string scene_label)
-    : path_(path), truth_(std::move(truth)), right_object_(std::move(right_object)),
+    : path_(path),
+      truth_(std::move(truth)),
+      right_object_(std::move(right_object)),
       scene_(std::move(scene_label)) {
   if (path_.empty()) return;
   std::error_code ec;
@@ -55,7 +59,8 @@ nlohmann::json RunLog::fixationJson(const FixationRecord& r) {
                {"right_object", r.right_object},
                {"depth_m", numberOrNull(t.depth_m)},
                {"vergence_error_deg", numberOrNull(t.vergence_error_deg)},
-               {"pointing_error_deg", {numberOrNull(t.pointing_error_deg[0]), numberOrNull(t.pointing_error_deg[1])}}};
+               {"pointing_error_deg",
+                {numberOrNull(t.pointing_error_deg[0]), numberOrNull(t.pointing_error_deg[1])}}};
   }
   return j;
 }
@@ -92,8 +97,12 @@ nlohmann::json RunLog::summaryJson(const RunSummary& s) {
           {"wall_s", s.wall_s},
           {"frames_per_wall_s", s.wall_s > 0 ? s.frames / s.wall_s : 0.0},
           {"ms_per_stage",
-           {{"grab", m.grab_ms}, {"saliency", m.saliency_ms}, {"select", m.select_ms},
-            {"track", m.track_ms}, {"command_physics", m.command_ms}, {"frame", m.total_ms}}}};
+           {{"grab", m.grab_ms},
+            {"saliency", m.saliency_ms},
+            {"select", m.select_ms},
+            {"track", m.track_ms},
+            {"command_physics", m.command_ms},
+            {"frame", m.total_ms}}}};
 }
 
 void RunLog::finish(const RunSummary& summary, const nlohmann::json& extra) {
@@ -104,7 +113,8 @@ void RunLog::finish(const RunSummary& summary, const nlohmann::json& extra) {
   out_.close();
   std::error_code ec;
   std::filesystem::rename(partial_, path_, ec);
-  require(!ec, "cannot rename " + partial_.string() + " to " + path_.string() + ": " + ec.message());
+  require(!ec,
+          "cannot rename " + partial_.string() + " to " + path_.string() + ": " + ec.message());
 }
 
 }  // namespace smart

@@ -6,11 +6,10 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "controllers/vergence_controller.h"
 #include "sim/ground_truth.h"
@@ -59,10 +58,18 @@ class RunLog : public VergenceObserver {
 // Forwards every event to several observers.
 class ObserverList : public VergenceObserver {
  public:
-  void add(VergenceObserver* o) { if (o) observers_.push_back(o); }
-  void onFixation(const FixationEvent& f) override { for (auto* o : observers_) o->onFixation(f); }
-  void onRejection(const RejectionEvent& r) override { for (auto* o : observers_) o->onRejection(r); }
-  void onFrame(const FrameView& v) override { for (auto* o : observers_) o->onFrame(v); }
+  void add(VergenceObserver* o) {
+    if (o) observers_.push_back(o);
+  }
+  void onFixation(const FixationEvent& f) override {
+    for (auto* o : observers_) o->onFixation(f);
+  }
+  void onRejection(const RejectionEvent& r) override {
+    for (auto* o : observers_) o->onRejection(r);
+  }
+  void onFrame(const FrameView& v) override {
+    for (auto* o : observers_) o->onFrame(v);
+  }
 
  private:
   std::vector<VergenceObserver*> observers_;

@@ -30,8 +30,8 @@ double quantile(std::vector<double> v, double q) {
 }
 
 std::string kindOfClass(const std::string& cls) {
-  static const std::set<std::string> round = {"ball", "sphere", "cylinder", "capsule", "ellipsoid",
-                                              "fruit", "mug", "bottle"};
+  static const std::set<std::string> round = {"ball",      "sphere", "cylinder", "capsule",
+                                              "ellipsoid", "fruit",  "mug",      "bottle"};
   if (cls == "card") return "card";
   return round.count(cls) ? "round" : "other";
 }
@@ -51,11 +51,12 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   SaliencyParams saliency;
   saliency.model = parseSaliencyModel(o.model);
   VergenceController controller(head, HeadKinematics(world.geometry()), o.params, saliency);
-  RunLog log({}, [&world] { return std::optional<FixationTruth>(fixationTruth(world)); },
-             [&world] {
-               const AxisHit hit = castOpticalAxis(world, Eye::Right);
-               return hit.object ? hit.object->name : std::string();
-             });
+  RunLog log(
+      {}, [&world] { return std::optional<FixationTruth>(fixationTruth(world)); },
+      [&world] {
+        const AxisHit hit = castOpticalAxis(world, Eye::Right);
+        return hit.object ? hit.object->name : std::string();
+      });
   // Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
   std::vector<bool> monocular;
   struct VisibilityProbe : VergenceObserver {
@@ -146,7 +147,8 @@ VergenceEvalResult evaluateVergence(
     for (const char* name : {"table_top", "occlusion", "near_far", "outdoor"})
       scenes.push_back(projectDataDir() / "scenes" / (std::string(name) + ".xml"));
   scenes.insert(scenes.end(), o.extra_scenes.begin(), o.extra_scenes.end());
-  fs::path gen_dir = o.out_dir.empty() ? fs::temp_directory_path() / "smart-eval-scenes" : o.out_dir / "scenes";
+  fs::path gen_dir =
+      o.out_dir.empty() ? fs::temp_directory_path() / "smart-eval-scenes" : o.out_dir / "scenes";
   fs::create_directories(gen_dir);
   for (int i = 0; i < o.generated_scenes; ++i) {
     SceneGeneratorOptions g;
@@ -177,7 +179,8 @@ VergenceEvalResult evaluateVergence(
     total.push_back(s.median.total_ms);
     VergenceMetrics so_far = scoreFixations(result.fixations);
     so_far.scenes = static_cast<int>(i + 1);
-    if (progress) progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
+    if (progress)
+      progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
   }
   const VergenceMetrics totals = result.metrics;
   result.metrics = scoreFixations(result.fixations);
@@ -186,7 +189,7 @@ VergenceEvalResult evaluateVergence(
   result.metrics.rejections = totals.rejections;
   result.metrics.wall_s = totals.wall_s;
   result.metrics.frames_per_wall_s = totals.wall_s > 0 ? totals.frames / totals.wall_s : 0;
-  result.metrics.stage_median = {quantile(grab, 0.5), quantile(sal, 0.5), quantile(sel, 0.5),
+  result.metrics.stage_median = {quantile(grab, 0.5),  quantile(sal, 0.5), quantile(sel, 0.5),
                                  quantile(track, 0.5), quantile(cmd, 0.5), quantile(total, 0.5)};
 
   if (!o.out_dir.empty()) {
@@ -204,8 +207,10 @@ VergenceEvalResult evaluateVergence(
           truth.push_back(f.record.truth->depth_m);
         }
       }
-      plotHistogram(o.out_dir / "vergence_error_cards.png", verg, 30,
-                    {"Vergence error on cards", "residual disparity at the image centre (deg)", "fixations"}, 0.1);
+      plotHistogram(
+          o.out_dir / "vergence_error_cards.png", verg, 30,
+          {"Vergence error on cards", "residual disparity at the image centre (deg)", "fixations"},
+          0.1);
       plotScatterWithIdentity(o.out_dir / "depth_estimated_vs_true.png", truth, est,
                               {"Depth by triangulation", "true depth (m)", "estimated depth (m)"});
       plotHistogram(o.out_dir / "convergence_time.png", conv, 25,
@@ -218,26 +223,32 @@ VergenceEvalResult evaluateVergence(
 nlohmann::json VergenceEvalResult::json() const {
   const VergenceMetrics& m = metrics;
   auto num = [](double v) { return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json(); };
-  nlohmann::json j = {
-      {"scenes", m.scenes},
-      {"fixations", m.fixations},
-      {"rejections", m.rejections},
-      {"frames", m.frames},
-      {"wall_s", m.wall_s},
-      {"frames_per_wall_s", m.frames_per_wall_s},
-      {"verified_same_object", num(m.verified_same_object)},
-      {"monocular_fixations", m.monocular_fixations},
-      {"cards", {{"fixations", m.card_fixations},
-                 {"vergence_error_median_deg", num(m.card_vergence_median_deg)},
-                 {"vergence_error_p95_deg", num(m.card_vergence_p95_deg)},
-                 {"depth_fixations_0.4_to_2.5m", m.depth_fixations},
-                 {"depth_error_median", num(m.card_depth_error_median)}}},
-      {"round", {{"fixations", m.round_fixations}, {"pointing_error_median_deg", num(m.round_pointing_median_deg)}}},
-      {"convergence_median_ms", num(m.convergence_median_ms)},
-      {"first5_distinct_share", num(m.first5_distinct_share)},
-      {"ms_per_stage", {{"grab", m.stage_median.grab_ms}, {"saliency", m.stage_median.saliency_ms},
-                        {"select", m.stage_median.select_ms}, {"track", m.stage_median.track_ms},
-                        {"command_physics", m.stage_median.command_ms}, {"frame", m.stage_median.total_ms}}}};
+  nlohmann::json j = {{"scenes", m.scenes},
+                      {"fixations", m.fixations},
+                      {"rejections", m.rejections},
+                      {"frames", m.frames},
+                      {"wall_s", m.wall_s},
+                      {"frames_per_wall_s", m.frames_per_wall_s},
+                      {"verified_same_object", num(m.verified_same_object)},
+                      {"monocular_fixations", m.monocular_fixations},
+                      {"cards",
+                       {{"fixations", m.card_fixations},
+                        {"vergence_error_median_deg", num(m.card_vergence_median_deg)},
+                        {"vergence_error_p95_deg", num(m.card_vergence_p95_deg)},
+                        {"depth_fixations_0.4_to_2.5m", m.depth_fixations},
+                        {"depth_error_median", num(m.card_depth_error_median)}}},
+                      {"round",
+                       {{"fixations", m.round_fixations},
+                        {"pointing_error_median_deg", num(m.round_pointing_median_deg)}}},
+                      {"convergence_median_ms", num(m.convergence_median_ms)},
+                      {"first5_distinct_share", num(m.first5_distinct_share)},
+                      {"ms_per_stage",
+                       {{"grab", m.stage_median.grab_ms},
+                        {"saliency", m.stage_median.saliency_ms},
+                        {"select", m.stage_median.select_ms},
+                        {"track", m.stage_median.track_ms},
+                        {"command_physics", m.stage_median.command_ms},
+                        {"frame", m.stage_median.total_ms}}}};
   nlohmann::json list = nlohmann::json::array();
   for (const ScoredFixation& f : fixations) {
     nlohmann::json e = RunLog::fixationJson(f.record);
@@ -261,34 +272,44 @@ std::string VergenceEvalResult::markdown() const {
     return std::string(buf);
   };
   auto verdict = [](bool ok) { return ok ? "pass" : "**fail**"; };
-  md << "# Vergence evaluation\n\n" << m.scenes << " scenes, " << m.fixations << " fixations, "
-     << m.rejections << " rejected candidates, " << m.frames << " control frames in "
-     << cell(m.wall_s, "%.1f") << " s wall.\n\n"
+  md << "# Vergence evaluation\n\n"
+     << m.scenes << " scenes, " << m.fixations << " fixations, " << m.rejections
+     << " rejected candidates, " << m.frames << " control frames in " << cell(m.wall_s, "%.1f")
+     << " s wall.\n\n"
      << "| measure | measured | bar | verdict |\n|---|---|---|---|\n"
-     << "| fixations verified on the same object in both eyes | " << cell(100 * m.verified_same_object, "%.1f %%")
-     << " | >= 95 % | " << verdict(m.verified_same_object >= 0.95) << " |\n"
+     << "| fixations verified on the same object in both eyes | "
+     << cell(100 * m.verified_same_object, "%.1f %%") << " | >= 95 % | "
+     << verdict(m.verified_same_object >= 0.95) << " |\n"
      << "| fixations on an object only one eye sees | " << m.monocular_fixations << " | 0 | "
      << verdict(m.monocular_fixations == 0) << " |\n"
      << "| cards: vergence error median (" << m.card_fixations << " fixations) | "
-     << cell(m.card_vergence_median_deg, "%.3f deg") << " | <= 0.1 deg | " << verdict(m.card_vergence_median_deg <= 0.1) << " |\n"
+     << cell(m.card_vergence_median_deg, "%.3f deg") << " | <= 0.1 deg | "
+     << verdict(m.card_vergence_median_deg <= 0.1) << " |\n"
      << "| cards: vergence error 95th percentile | " << cell(m.card_vergence_p95_deg, "%.3f deg")
      << " | <= 0.25 deg | " << verdict(m.card_vergence_p95_deg <= 0.25) << " |\n"
      << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
-     << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | " << verdict(m.card_depth_error_median <= 0.02) << " |\n"
+     << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | "
+     << verdict(m.card_depth_error_median <= 0.02) << " |\n"
      << "| round objects: pointing error median (" << m.round_fixations << " fixations) | "
-     << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | " << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
+     << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | "
+     << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
      << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
-     << "| scenes whose first 5 fixations are on 5 different objects | " << cell(100 * m.first5_distinct_share, "%.0f %%")
-     << " | all | " << verdict(m.first5_distinct_share >= 1.0) << " |\n"
-     << "| control frames per wall second (one thread, rendering included) | " << cell(m.frames_per_wall_s, "%.1f")
-     << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30) << " |\n\n"
+     << "| scenes whose first 5 fixations are on 5 different objects | "
+     << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
+     << verdict(m.first5_distinct_share >= 1.0) << " |\n"
+     << "| control frames per wall second (one thread, rendering included) | "
+     << cell(m.frames_per_wall_s, "%.1f") << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30)
+     << " |\n\n"
      << "Median ms per control frame and stage (median over scenes): grab "
-     << cell(m.stage_median.grab_ms, "%.2f") << ", saliency " << cell(m.stage_median.saliency_ms, "%.2f")
-     << " (search frames), select " << cell(m.stage_median.select_ms, "%.2f") << ", track "
-     << cell(m.stage_median.track_ms, "%.2f") << ", command + physics " << cell(m.stage_median.command_ms, "%.2f")
-     << ", whole frame " << cell(m.stage_median.total_ms, "%.2f") << ".\n\n"
-     << "Plots: `vergence_error_cards.png`, `depth_estimated_vs_true.png`, `convergence_time.png`.\n";
+     << cell(m.stage_median.grab_ms, "%.2f") << ", saliency "
+     << cell(m.stage_median.saliency_ms, "%.2f") << " (search frames), select "
+     << cell(m.stage_median.select_ms, "%.2f") << ", track "
+     << cell(m.stage_median.track_ms, "%.2f") << ", command + physics "
+     << cell(m.stage_median.command_ms, "%.2f") << ", whole frame "
+     << cell(m.stage_median.total_ms, "%.2f") << ".\n\n"
+     << "Plots: `vergence_error_cards.png`, `depth_estimated_vs_true.png`, "
+        "`convergence_time.png`.\n";
   return md.str();
 }
 

@@ -6,10 +6,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "controllers/vergence_controller.h"
 #include "eval/run_log.h"
@@ -33,9 +32,9 @@ struct VergenceEvalOptions {
 struct ScoredFixation {
   std::string scene;
   FixationRecord record;
-  bool same_object = false;   // both eyes' axes on the same object
-  bool monocular = false;     // the left eye's object is not visible to the right eye at all
-  std::string kind;           // "card", "round" or "other" (by object class)
+  bool same_object = false;  // both eyes' axes on the same object
+  bool monocular = false;    // the left eye's object is not visible to the right eye at all
+  std::string kind;          // "card", "round" or "other" (by object class)
 };
 
 struct VergenceMetrics {
@@ -68,7 +67,8 @@ VergenceEvalResult evaluateVergence(
 // One scene: the closed loop from the rest pose until fixations_per_scene fixations or
 // max_frames_per_scene frames; every fixation scored. summary may be null.
 std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
-                                             const VergenceEvalOptions& options, RunSummary* summary);
+                                             const VergenceEvalOptions& options,
+                                             RunSummary* summary);
 
 // Scores a set of fixations (used by the regression tests on their own short runs).
 VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& fixations);

@@ -1,14 +1,14 @@
 #include "stereo/blob_localizer.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace smart {
 
 Blob BlobLocalizer::find(const cv::Mat& bgr, cv::Point2d seed_px) {
   Blob b;
-  const cv::Point seed(static_cast<int>(std::lround(seed_px.x)), static_cast<int>(std::lround(seed_px.y)));
+  const cv::Point seed(static_cast<int>(std::lround(seed_px.x)),
+                       static_cast<int>(std::lround(seed_px.y)));
   if (seed.x < 1 || seed.y < 1 || seed.x >= bgr.cols - 1 || seed.y >= bgr.rows - 1) return b;
   mask_.create(bgr.rows + 2, bgr.cols + 2, CV_8UC1);
   mask_.setTo(0);
@@ -21,7 +21,8 @@ Blob BlobLocalizer::find(const cv::Mat& bgr, cv::Point2d seed_px) {
   b.area = area;
   b.box = box;
   if (area < params_.min_area_px || area > params_.max_area_fraction * bgr.total()) return b;
-  if (box.x <= 0 || box.y <= 0 || box.x + box.width >= bgr.cols || box.y + box.height >= bgr.rows) return b;
+  if (box.x <= 0 || box.y <= 0 || box.x + box.width >= bgr.cols || box.y + box.height >= bgr.rows)
+    return b;
   const cv::Mat region_mask = mask_(cv::Rect(box.x + 1, box.y + 1, box.width, box.height));
   const cv::Moments m = cv::moments(region_mask, true);
   if (m.m00 <= 0) return b;

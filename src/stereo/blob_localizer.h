@@ -8,17 +8,17 @@
 namespace smart {
 
 struct BlobParams {
-  int step_tolerance = 8;      // colour difference allowed between neighbouring pixels (floating)
-  double min_area_px = 25;     // smaller: too few pixels for a reliable centroid
+  int step_tolerance = 8;   // colour difference allowed between neighbouring pixels (floating)
+  double min_area_px = 25;  // smaller: too few pixels for a reliable centroid
   double max_area_fraction = 0.08;  // larger share of the image: background (wall, floor, sky)
 };
 
 struct Blob {
-  cv::Point2d centroid;        // pixel centres at integers
-  double area = 0;             // pixels
+  cv::Point2d centroid;  // pixel centres at integers
+  double area = 0;       // pixels
   cv::Rect box;
-  cv::Scalar mean_color;       // BGR
-  bool valid = false;          // a compact region that does not touch the image border
+  cv::Scalar mean_color;  // BGR
+  bool valid = false;     // a compact region that does not touch the image border
 };
 
 class BlobLocalizer {
@@ -33,6 +33,7 @@ class BlobLocalizer {
 };
 
 // Whether two blobs look like the same face: areas within a factor and mean colours close.
-bool blobsAgree(const Blob& a, const Blob& b, double max_area_ratio = 1.6, double max_color_distance = 30);
+bool blobsAgree(const Blob& a, const Blob& b, double max_area_ratio = 1.6,
+                double max_color_distance = 30);
 
 }  // namespace smart

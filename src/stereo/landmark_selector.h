@@ -3,13 +3,12 @@
 // region are candidates, verified by NCC of the IOR regions; depth decides with S*exp(-z/tau).
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <string>
 #include <vector>
-
-#include <Eigen/Core>
-#include <opencv2/core.hpp>
 
 #include "head/head_kinematics.h"
 #include "saliency/scan_path.h"
@@ -20,8 +19,8 @@
 namespace smart {
 
 struct LandmarkParams {
-  int master_regions = 3;         // master regions considered per selection
-  int slave_regions = 5;          // successive slave regions compared with each
+  int master_regions = 3;              // master regions considered per selection
+  int slave_regions = 5;               // successive slave regions compared with each
   double y_threshold_fraction = 0.05;  // |y_master - y_slave| limit, fraction of image height
   // Verification: the central part of the master's IOR region (half the IOR radius on a side)
   // is searched by colour NCC inside the candidate's IOR region; this score or better verifies,
@@ -29,13 +28,13 @@ struct LandmarkParams {
   // where it came from (a left-right check that unmasks matches on repetitive or flat areas).
   double verify_min_ncc = 0.8;
   double consistency_px = 1.5;
-  double min_uniqueness = 0.12;   // best NCC minus the runner-up elsewhere in the search window
-  double min_contrast = 8.0;      // grey-level std dev the master patch needs to be compared
+  double min_uniqueness = 0.12;  // best NCC minus the runner-up elsewhere in the search window
+  double min_contrast = 8.0;     // grey-level std dev the master patch needs to be compared
   double min_depth_m = 0.15, max_depth_m = 30.0;  // plausible triangulated depths
   // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
   // each region's peak (area within a factor, mean colour close, centroids within the y band).
   BlobParams blob;
-  double tau_m = 1.5;             // stereo SM time constant (section 2.4), metres
+  double tau_m = 1.5;  // stereo SM time constant (section 2.4), metres
 };
 
 // One eye's attended regions for this frame, rank order.
@@ -57,7 +56,7 @@ struct StereoLandmark {
 struct RejectedCandidate {
   Eye master = Eye::Left;
   AttendedRegion region;
-  std::string reason;      // "no slave region within the y threshold", "NCC below threshold", ...
+  std::string reason;  // "no slave region within the y threshold", "NCC below threshold", ...
   double best_ncc = -1;
 };
 
@@ -72,14 +71,16 @@ class LandmarkSelector {
   const LandmarkParams& params() const { return params_; }
 
   // images: both eyes' colour images (CV_8UC3). q: joint angles when they were taken.
-  LandmarkSelection select(const std::array<cv::Mat, 2>& images, const std::array<EyeRegions, 2>& regions,
+  LandmarkSelection select(const std::array<cv::Mat, 2>& images,
+                           const std::array<EyeRegions, 2>& regions,
                            const HeadKinematics& kinematics, const JointVector& q,
                            const PinholeCamera& camera);
 
  private:
   std::optional<StereoLandmark> verifyByBlob(const std::array<cv::Mat, 2>& images,
                                              const std::array<EyeRegions, 2>& regions, Eye master,
-                                             const AttendedRegion& m, int n_slave, double y_threshold);
+                                             const AttendedRegion& m, int n_slave,
+                                             double y_threshold);
 
   LandmarkParams params_;
   cv::Mat scratch_;

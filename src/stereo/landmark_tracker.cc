@@ -44,11 +44,13 @@ bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLa
   return true;
 }
 
-bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted) {
+bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images,
+                             const std::array<cv::Point2d, 2>& predicted) {
   return mode_ == Mode::Blob ? updateBlob(images, predicted) : updateTemplate(images, predicted);
 }
 
-bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted) {
+bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images,
+                                 const std::array<cv::Point2d, 2>& predicted) {
   bool ok = true;
   for (int e = 0; e < 2; ++e) {
     // Seed where the landmark should be now; failing that, where it was.
@@ -74,8 +76,10 @@ bool LandmarkTracker::updateTemplate(const std::array<cv::Mat, 2>& images,
   for (int e = 0; e < 2; ++e) {
     const TemplateMatch m = matchTemplateNear(images[e], template_, predicted[e], sx, sy, scratch_);
     score_[e] = m.found ? m.score : -1;
-    if (m.found && m.score >= params_.min_ncc) position_[e] = m.center;
-    else ok = false;
+    if (m.found && m.score >= params_.min_ncc)
+      position_[e] = m.center;
+    else
+      ok = false;
   }
   return ok;
 }

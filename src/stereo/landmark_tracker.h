@@ -4,9 +4,8 @@
 #pragma once
 
 #include <array>
-#include <string>
-
 #include <opencv2/core.hpp>
+#include <string>
 
 #include "stereo/blob_localizer.h"
 #include "stereo/landmark_selector.h"
@@ -14,11 +13,11 @@
 namespace smart {
 
 struct TrackerParams {
-  int template_half_min = 7;     // px at 320 wide; grows until the template has contrast
+  int template_half_min = 7;  // px at 320 wide; grows until the template has contrast
   int template_half_max = 40;
   double template_min_contrast = 6.0;
   int search_x = 24, search_y = 8;  // px at 320 wide around the predicted position
-  double min_ncc = 0.6;          // below: lost
+  double min_ncc = 0.6;             // below: lost
   BlobParams blob;
 };
 
@@ -26,11 +25,13 @@ class LandmarkTracker {
  public:
   enum class Mode { Blob, Template };
 
-  explicit LandmarkTracker(const TrackerParams& params = {}) : params_(params), blobs_(params.blob) {}
+  explicit LandmarkTracker(const TrackerParams& params = {})
+      : params_(params), blobs_(params.blob) {}
 
   // Starts on a verified landmark in images (both eyes, CV_8UC3). Returns false, with the reason,
   // when the landmark can be localised neither as a blob nor by a template.
-  bool start(const std::array<cv::Mat, 2>& images, const StereoLandmark& landmark, std::string* reason);
+  bool start(const std::array<cv::Mat, 2>& images, const StereoLandmark& landmark,
+             std::string* reason);
 
   // Localises the landmark in both eyes near predicted[] (pixel centres at integers). Returns
   // false when it is lost in either eye; positions are updated where found.
@@ -45,8 +46,10 @@ class LandmarkTracker {
 
  private:
   double scaled(int px) const;
-  bool updateBlob(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
-  bool updateTemplate(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
+  bool updateBlob(const std::array<cv::Mat, 2>& images,
+                  const std::array<cv::Point2d, 2>& predicted);
+  bool updateTemplate(const std::array<cv::Mat, 2>& images,
+                      const std::array<cv::Point2d, 2>& predicted);
 
   TrackerParams params_;
   BlobLocalizer blobs_;

@@ -1,7 +1,6 @@
 #include "stereo/template_matching.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace smart {
@@ -17,14 +16,16 @@ double parabolicOffset(double l, double c, double r) {
 }  // namespace
 
 cv::Mat centeredPatch(const cv::Mat& image, cv::Point2d center, int half) {
-  const int cx = static_cast<int>(std::lround(center.x)), cy = static_cast<int>(std::lround(center.y));
+  const int cx = static_cast<int>(std::lround(center.x)),
+            cy = static_cast<int>(std::lround(center.y));
   const cv::Rect r(cx - half, cy - half, 2 * half + 1, 2 * half + 1);
   if (r.x < 0 || r.y < 0 || r.x + r.width > image.cols || r.y + r.height > image.rows) return {};
   return image(r);
 }
 
 cv::Mat fittedPatch(const cv::Mat& image, cv::Point2d center, int half, int min_half) {
-  const int cx = static_cast<int>(std::lround(center.x)), cy = static_cast<int>(std::lround(center.y));
+  const int cx = static_cast<int>(std::lround(center.x)),
+            cy = static_cast<int>(std::lround(center.y));
   const int fit = std::min({half, cx, cy, image.cols - 1 - cx, image.rows - 1 - cy});
   if (fit < min_half) return {};
   return image(cv::Rect(cx - fit, cy - fit, 2 * fit + 1, 2 * fit + 1));
@@ -43,10 +44,14 @@ TemplateMatch matchTemplateNear(const cv::Mat& image, const cv::Mat& templ, cv::
   TemplateMatch m;
   const int tw = templ.cols, th = templ.rows;
   // Window of top-left corners whose centres lie within the search range, clipped to the image.
-  const int x0 = std::max(0, static_cast<int>(std::lround(predicted.x - (tw - 1) / 2.0)) - search_x);
-  const int y0 = std::max(0, static_cast<int>(std::lround(predicted.y - (th - 1) / 2.0)) - search_y);
-  const int x1 = std::min(image.cols - tw, static_cast<int>(std::lround(predicted.x - (tw - 1) / 2.0)) + search_x);
-  const int y1 = std::min(image.rows - th, static_cast<int>(std::lround(predicted.y - (th - 1) / 2.0)) + search_y);
+  const int x0 =
+      std::max(0, static_cast<int>(std::lround(predicted.x - (tw - 1) / 2.0)) - search_x);
+  const int y0 =
+      std::max(0, static_cast<int>(std::lround(predicted.y - (th - 1) / 2.0)) - search_y);
+  const int x1 = std::min(image.cols - tw,
+                          static_cast<int>(std::lround(predicted.x - (tw - 1) / 2.0)) + search_x);
+  const int y1 = std::min(image.rows - th,
+                          static_cast<int>(std::lround(predicted.y - (th - 1) / 2.0)) + search_y);
   if (x1 < x0 || y1 < y0) return m;
   const cv::Mat window = image(cv::Rect(x0, y0, x1 - x0 + tw, y1 - y0 + th));
   cv::matchTemplate(window, templ, scratch, cv::TM_CCOEFF_NORMED);
@@ -55,9 +60,11 @@ TemplateMatch matchTemplateNear(const cv::Mat& image, const cv::Mat& templ, cv::
   cv::minMaxLoc(scratch, nullptr, &best, nullptr, &at);
   double dx = 0, dy = 0;
   if (at.x > 0 && at.x < scratch.cols - 1)
-    dx = parabolicOffset(scratch.at<float>(at.y, at.x - 1), best, scratch.at<float>(at.y, at.x + 1));
+    dx =
+        parabolicOffset(scratch.at<float>(at.y, at.x - 1), best, scratch.at<float>(at.y, at.x + 1));
   if (at.y > 0 && at.y < scratch.rows - 1)
-    dy = parabolicOffset(scratch.at<float>(at.y - 1, at.x), best, scratch.at<float>(at.y + 1, at.x));
+    dy =
+        parabolicOffset(scratch.at<float>(at.y - 1, at.x), best, scratch.at<float>(at.y + 1, at.x));
   m.center = {x0 + at.x + dx + (tw - 1) / 2.0, y0 + at.y + dy + (th - 1) / 2.0};
   // The runner-up at least half a template away: nearer positions overlap the peak's patch
   // and score high on any smooth surface without being another candidate.

@@ -11,7 +11,7 @@ struct TemplateMatch {
   cv::Point2d center;  // sub-pixel centre of the best match, image pixels (centres at integers)
   double score = -1;   // NCC at the peak, -1..1
   double second_score = -1;  // best NCC half a template or more from the peak: ambiguity
-  bool found = false;  // false when the search window does not fit a template position
+  bool found = false;        // false when the search window does not fit a template position
 };
 
 // Finds templ in image (both CV_8UC1, or both CV_8UC3: then the correlation runs over the three

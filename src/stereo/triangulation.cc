@@ -31,21 +31,26 @@ StereoPoint triangulateLandmark(const HeadKinematics& kinematics, const JointVec
   // lines of sight lie in its x-y plane once the landmark is centred vertically.
   const HeadGeometry& g = kinematics.geometry();
   const double s = (g.left_eye_offset - g.right_eye_offset).norm();
-  const double psi_l = q[static_cast<int>(HeadJoint::LeftEyePan)] - camera.horizontalAngle(uv_left.x());
-  const double psi_r = q[static_cast<int>(HeadJoint::RightEyePan)] - camera.horizontalAngle(uv_right.x());
+  const double psi_l =
+      q[static_cast<int>(HeadJoint::LeftEyePan)] - camera.horizontalAngle(uv_left.x());
+  const double psi_r =
+      q[static_cast<int>(HeadJoint::RightEyePan)] - camera.horizontalAngle(uv_right.x());
   // The baseline runs along -y (left -> right); a heading psi (from +x, positive left) is
   // 90 deg + psi from it.
   out.top_view = triangulateTopView(M_PI_2 + psi_r, M_PI_2 + psi_l, s);
   if (!out.top_view.valid) return out;
   // Height above the visual plane from the left ray's elevation.
-  const double xn = (uv_left.x() - camera.cx) / camera.fx, yn = (uv_left.y() - camera.cy) / camera.fy;
+  const double xn = (uv_left.x() - camera.cx) / camera.fx,
+               yn = (uv_left.y() - camera.cy) / camera.fy;
   const double range_l = std::hypot(out.top_view.x, out.top_view.y);
   const double height = -range_l * yn / std::sqrt(1.0 + xn * xn);
-  const Eigen::Vector3d in_tilt = g.left_eye_offset + Eigen::Vector3d(out.top_view.y, -out.top_view.x, height);
+  const Eigen::Vector3d in_tilt =
+      g.left_eye_offset + Eigen::Vector3d(out.top_view.y, -out.top_view.x, height);
   out.depth_m = std::hypot(out.top_view.distance, height);
   // Tilt link -> base: neck pan, the tilt axis offset, neck tilt.
   const Eigen::Isometry3d base_T_tilt =
-      Eigen::Isometry3d(Eigen::AngleAxisd(q[static_cast<int>(HeadJoint::NeckPan)], Eigen::Vector3d::UnitZ())) *
+      Eigen::Isometry3d(
+          Eigen::AngleAxisd(q[static_cast<int>(HeadJoint::NeckPan)], Eigen::Vector3d::UnitZ())) *
       Eigen::Translation3d(g.tilt_offset) *
       Eigen::AngleAxisd(q[static_cast<int>(HeadJoint::NeckTilt)], Eigen::Vector3d::UnitY());
   out.base_point = base_T_tilt * in_tilt;

@@ -14,15 +14,15 @@ namespace smart {
 // a: angle of the right camera's line of sight, b: the left camera's, both measured at the camera
 // from the baseline direction left -> right (90 degrees = straight ahead).
 struct TopViewPoint {
-  double x = 0, y = 0;    // the landmark (Eqs. 8-10)
-  double distance = 0;    // from the midpoint (s/2, 0): the three cases of Fig. 9, exactly
-  int fig9_case = 0;      // 1: a, b > 90 deg; 2: a > 90 > b (between the eyes); 3: a, b < 90 deg
-  bool valid = false;     // false when the lines of sight do not meet in front of the cameras
+  double x = 0, y = 0;  // the landmark (Eqs. 8-10)
+  double distance = 0;  // from the midpoint (s/2, 0): the three cases of Fig. 9, exactly
+  int fig9_case = 0;    // 1: a, b > 90 deg; 2: a > 90 > b (between the eyes); 3: a, b < 90 deg
+  bool valid = false;   // false when the lines of sight do not meet in front of the cameras
 };
 TopViewPoint triangulateTopView(double a_rad, double b_rad, double baseline_m);
 
 struct StereoPoint {
-  double depth_m = 0;                         // midpoint of the optical centres -> landmark
+  double depth_m = 0;  // midpoint of the optical centres -> landmark
   Eigen::Vector3d base_point = Eigen::Vector3d::Zero();  // in the head-base frame
   TopViewPoint top_view;
   bool valid = false;

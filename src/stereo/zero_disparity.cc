@@ -1,7 +1,6 @@
 #include "stereo/zero_disparity.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 namespace smart {
@@ -10,13 +9,16 @@ ZeroDisparityRegion ZeroDisparityFilter::region(const cv::Mat& left, const cv::M
                                                 cv::Point2d at_left, cv::Point2d at_right) {
   ZeroDisparityRegion out;
   const int half = static_cast<int>(std::lround(0.5 * params_.window_fraction * left.rows));
-  const cv::Point cl(static_cast<int>(std::lround(at_left.x)), static_cast<int>(std::lround(at_left.y)));
-  const cv::Point cr(static_cast<int>(std::lround(at_right.x)), static_cast<int>(std::lround(at_right.y)));
+  const cv::Point cl(static_cast<int>(std::lround(at_left.x)),
+                     static_cast<int>(std::lround(at_left.y)));
+  const cv::Point cr(static_cast<int>(std::lround(at_right.x)),
+                     static_cast<int>(std::lround(at_right.y)));
   // The largest window around both landmarks that fits in both images.
   const int h = std::min({half, cl.x, cl.y, left.cols - 1 - cl.x, left.rows - 1 - cl.y, cr.x, cr.y,
                           right.cols - 1 - cr.x, right.rows - 1 - cr.y});
   if (h < 4) return out;
-  const cv::Rect wl(cl.x - h, cl.y - h, 2 * h + 1, 2 * h + 1), wr(cr.x - h, cr.y - h, 2 * h + 1, 2 * h + 1);
+  const cv::Rect wl(cl.x - h, cl.y - h, 2 * h + 1, 2 * h + 1),
+      wr(cr.x - h, cr.y - h, 2 * h + 1, 2 * h + 1);
   cv::absdiff(left(wl), right(wr), diff_);
   cv::blur(diff_, diff_, {3, 3});
   channel_max_.create(diff_.size(), CV_8UC1);
@@ -32,8 +34,9 @@ ZeroDisparityRegion ZeroDisparityFilter::region(const cv::Mat& left, const cv::M
   cv::threshold(channel_max_, agree, params_.max_difference, 255, cv::THRESH_BINARY_INV);
   if (agree.at<uint8_t>(h, h) == 0) return out;
   cv::Rect box;
-  const int area = cv::floodFill(agree, mask_, {h, h}, cv::Scalar(), &box, cv::Scalar(0), cv::Scalar(0),
-                                 4 | (255 << 8) | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE);
+  const int area =
+      cv::floodFill(agree, mask_, {h, h}, cv::Scalar(), &box, cv::Scalar(0), cv::Scalar(0),
+                    4 | (255 << 8) | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE);
   if (area <= 0) return out;
   double r2 = 0, sx = 0, sy = 0;
   for (int y = box.y; y < box.y + box.height; ++y) {

@@ -13,8 +13,8 @@ struct ZeroDisparityParams {
 };
 
 struct ZeroDisparityRegion {
-  double radius_px = 0;       // farthest pixel of the region from the landmark
-  cv::Point2d centroid;       // in the left image, pixel centres at integers
+  double radius_px = 0;  // farthest pixel of the region from the landmark
+  cv::Point2d centroid;  // in the left image, pixel centres at integers
   double area_px = 0;
   bool valid = false;
 };

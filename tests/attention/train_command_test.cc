@@ -18,11 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-// Under the ASan build, LeakSanitizer reports 112 bytes of indirect, unsymbolised leaks
-// (attributed to libubsan, reachable from a suppressed Mesa leak) when a `smart train` process
-// exits, though the same work in one test process (preference_scene_test) is clean. The child's
-// leak check is off here; the library's own leaks are checked in process by the other tests.
-const std::vector<std::string> kChildEnv = {"ASAN_OPTIONS=detect_leaks=0"};
+// The children run with the leak check on: `smart train` uses the process's shared EGL context,
+// which outlives LeakSanitizer's exit scan (sim/egl_context.h), so Mesa's allocations stay
+// attributable to the suppressed driver.
+const std::vector<std::string> kChildEnv = {};
 
 std::string scene() { return (projectDataDir() / "scenes" / "table_top.xml").string(); }
 
@@ -86,7 +85,7 @@ TEST(TrainCommand, RefusesABadMemoryFileAndLeavesIt) {
 TEST(TrainCommand, InteractiveAsksPerRegionAndShowsItInAPng) {
   const fs::path dir = test::makeTempDir("smart-train");
   const fs::path memory = dir / "memory.art", review = dir / "review";
-  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | ASAN_OPTIONS=detect_leaks=0 '" + std::string(SMART_BINARY_PATH) +
+  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | '" + std::string(SMART_BINARY_PATH) +
                               "' train --interactive --scene '" + scene() + "' --memory '" +
                               memory.string() + "' --review-dir '" + review.string() +
                               "' --regions 3 2>&1";

@@ -1,6 +1,7 @@
 #include "head_bench.h"
 
 #include <fcntl.h>
+#include <sys/stat.h>
 #include <pty.h>
 #include <termios.h>
 #include <unistd.h>
@@ -333,7 +334,13 @@ void HeadBench::run(int command_fd, std::FILE* events) {
     while (commands_open) {
       char c;
       const ssize_t n = read(command_fd, &c, 1);
-      if (n == 0) commands_open = false;  // end of input: keep running
+      if (n == 0) {
+        // End of a pipe means whoever drives the bench is gone (a test that died): stop with
+        // it rather than run on forever. Other input (/dev/null, a file) just ends.
+        struct stat st {};
+        if (fstat(command_fd, &st) == 0 && S_ISFIFO(st.st_mode)) quit_ = true;
+        commands_open = false;
+      }
       if (n <= 0) break;
       if (c == '\n') {
         handleCommand(command_line, events);

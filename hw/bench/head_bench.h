@@ -44,7 +44,7 @@ class HeadBench {
   const std::string& ptyPath() const { return pty_path_; }
   double simulatedTime() const;
 
-  // Runs until "quit" on commands (or the duration). Commands, one a line: cut | restore |
+  // Runs until "quit" on commands, the end of a command pipe, or the duration. Commands, one a line: cut | restore |
   // ber RATE | drop RATE | status | stats | quit. Events go to `events`, one a line, each
   // starting with t=SECONDS (simulated): "link cut", "link restored", "motors active",
   // "motors idle", "mcu reset", "status ...", "stats ...".

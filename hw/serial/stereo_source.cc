@@ -58,6 +58,7 @@ class SimStereoSource final : public StereoSource {
  public:
   SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline)
       : head_(scene) {
+    sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
     head_.setBaseline(baseline);
     renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
   }
@@ -67,7 +68,6 @@ class SimStereoSource final : public StereoSource {
   }
 
  private:
-  EglContext gl_;  // before the renderer: it must be current when the renderer is made
   MujocoHead head_;
   std::unique_ptr<StereoRenderer> renderer_;
 };

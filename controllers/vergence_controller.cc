@@ -29,34 +29,6 @@ double median(std::vector<double> v) {
 
 int eyeIndex(Eye e) { return static_cast<int>(e); }
 
-// Moves a region's position from its SM peak to the centroid of the SM's blob around the peak
-// (above half the peak, connected to it): for a compact object that is its centre, where the
-// peak may sit on a rim or a highlight. `saliency` is the map-scale SM of `maps`.
-void centreOnSaliencyBlob(const SaliencyMaps& maps, AttendedRegion& region, cv::Mat& mask) {
-  const cv::Mat& sm = maps.saliency;
-  const cv::Point2d c = maps.imageToMap({region.x, region.y});
-  const cv::Point seed(std::clamp(static_cast<int>(std::lround(c.x)), 0, sm.cols - 1),
-                       std::clamp(static_cast<int>(std::lround(c.y)), 0, sm.rows - 1));
-  const float peak = sm.at<float>(seed);
-  if (!(peak > 0)) return;
-  mask.create(sm.rows + 2, sm.cols + 2, CV_8UC1);
-  mask.setTo(0);
-  cv::Rect box;
-  // Fixed range: everything connected to the seed whose value lies in [peak/2, peak*2].
-  cv::floodFill(sm, mask, seed, cv::Scalar(), &box, cv::Scalar(0.5 * peak), cv::Scalar(peak),
-                4 | (255 << 8) | cv::FLOODFILL_MASK_ONLY | cv::FLOODFILL_FIXED_RANGE);
-  const cv::Moments m =
-      cv::moments(mask(cv::Rect(box.x + 1, box.y + 1, box.width, box.height)), true);
-  if (m.m00 <= 0) return;
-  // Only within the IOR disc: a blob that spreads further is not one compact thing.
-  const cv::Point2d centroid = maps.mapToImage({box.x + m.m10 / m.m00, box.y + m.m01 / m.m00});
-  if (std::hypot(centroid.x - region.x, centroid.y - region.y) > 0.5 * region.radius) return;
-  region.x = centroid.x;
-  region.y = centroid.y;
-}
-
-// A masked place in head-base coordinates with its angular radius: it stays masked however the
-// eyes and neck move (the IOR of the converged region, section 3).
 // Rejected or lost candidates are masked only for a while (the scene or the view may change);
 // fixated ones for the rest of the run.
 struct IorPoint {
@@ -81,7 +53,6 @@ struct VergenceController::Impl {
   StereoFrame frame;
   LandmarkSelector selector;
   std::vector<IorPoint> ior;
-  cv::Mat blob_mask;
   JointLimits limits;
 
   // Tracking state of the landmark being verged on.
@@ -193,7 +164,6 @@ struct VergenceController::Impl {
       for (int k = 0; k < params.search_regions; ++k) {
         auto r = scans[e].next();
         if (!r) break;
-        if (params.centre_on_saliency_blob) centreOnSaliencyBlob(maps[e], *r, blob_mask);
         regions[e].regions.push_back(*r);
       }
     }

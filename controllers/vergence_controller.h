@@ -21,7 +21,7 @@ namespace smart {
 
 struct VergenceParams {
   double control_period_s = 0.02;    // one control frame: grab, compute, command (50 Hz)
-  int max_frames_per_fixation = 25;  // a landmark not converged by then is given up
+  int max_frames_per_fixation = 40;  // a landmark not converged by then is given up
   // Converged when both eyes hold the landmark within this of their optical axis (horizontal)
   // and the master within converged_vertical_deg vertically, and the eyes have slowed down.
   double converged_deg = 0.03;
@@ -36,8 +36,6 @@ struct VergenceParams {
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
   int search_regions = 6;       // regions taken from each eye's scan path per search frame
-  // Aim at the centroid of the SM blob around each region's peak rather than the peak itself.
-  bool centre_on_saliency_blob = false;
   LandmarkParams landmark;
   TrackerParams tracker;
 };

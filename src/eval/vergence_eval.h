@@ -19,7 +19,7 @@ struct VergenceEvalOptions {
   int generated_scenes = 20;
   uint64_t seed = 1;
   int fixations_per_scene = 5;
-  int max_frames_per_scene = 250;
+  int max_frames_per_scene = 500;
   bool include_hand_made = true;
   std::vector<std::filesystem::path> extra_scenes;  // instead of / besides the hand-made ones
   int width = 320, height = 240;

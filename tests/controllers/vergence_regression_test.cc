@@ -13,12 +13,12 @@ namespace {
 std::vector<ScoredFixation> run(const std::string& scene, int fixations) {
   VergenceEvalOptions o;
   o.fixations_per_scene = fixations;
-  o.max_frames_per_scene = 250;
+  o.max_frames_per_scene = 500;
   return runVergenceScene(projectDataDir() / "scenes" / (scene + ".xml"), o, nullptr);
 }
 
 TEST(VergenceRegression, CardsInTheNearFarSceneAreVergedAndRangedWithinTheBars) {
-  const auto fixations = run("near_far", 4);
+  const auto fixations = run("near_far", 6);
   int cards = 0;
   for (const ScoredFixation& f : fixations) {
     ASSERT_TRUE(f.record.truth.has_value());

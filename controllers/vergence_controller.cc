@@ -258,7 +258,9 @@ struct VergenceController::Impl {
       f.t = state.time;
       f.master = master;
       f.frames = frames;
-      f.convergence_s = state.time - start_time;
+      // Both times are sums of physics steps: round away their float residue (10 frames of
+      // 20 ms are 200 ms, not 200.0000000003).
+      f.convergence_s = std::round((state.time - start_time) * 1e6) * 1e-6;
       f.joints = q;
       f.depth_m = p.depth_m;
       f.fig9_case = p.top_view.fig9_case;

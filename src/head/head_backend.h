@@ -10,6 +10,7 @@
 
 #include "head/encoder.h"
 #include "head/head_joints.h"
+#include "head/joint_limits.h"
 #include "head/stereo_frame.h"
 
 namespace smart {
@@ -23,15 +24,6 @@ struct HeadState {
   double time = 0;                                // seconds on the backend's clock
 };
 
-struct JointLimits {
-  JointVector lower = JointVector::Constant(-M_PI);
-  JointVector upper = JointVector::Constant(M_PI);
-  JointVector velocity = JointVector::Constant(1.0);  // rad/s
-  bool contains(const JointVector& q) const {
-    return (q.array() >= lower.array()).all() && (q.array() <= upper.array()).all();
-  }
-  JointVector clamp(const JointVector& q) const { return q.cwiseMax(lower).cwiseMin(upper); }
-};
 
 class HeadBackend {
  public:

@@ -75,11 +75,11 @@ void MujocoHead::validateHead() {
       throw SmartError(scene_file_.string() + ": actuator '" + std::string(kHeadJointNames[i]) +
                        "' does not drive joint '" + std::string(kHeadJointNames[i]) + "'");
     if (m->jnt_limited[j]) {
-      lower_[i] = m->jnt_range[2 * j];
-      upper_[i] = m->jnt_range[2 * j + 1];
+      limits_.lower[i] = m->jnt_range[2 * j];
+      limits_.upper[i] = m->jnt_range[2 * j + 1];
     } else {
-      lower_[i] = -M_PI;
-      upper_[i] = M_PI;
+      limits_.lower[i] = -M_PI;
+      limits_.upper[i] = M_PI;
     }
   }
   for (int e = 0; e < 2; ++e) {
@@ -100,7 +100,7 @@ void MujocoHead::validateHead() {
   for (int i = 0; i < kHeadJointCount; ++i) {
     require(v[i] > 0, scene_file_.string() + ": smart_velocity_limit of " +
                           std::string(kHeadJointNames[i]) + " must be positive");
-    velocity_limits_[i] = v[i];
+    limits_.velocity[i] = v[i];
   }
 }
 
@@ -161,13 +161,7 @@ JointVector MujocoHead::jointTargets() const {
 }
 
 void MujocoHead::setJointTargets(const JointVector& targets) {
-  for (int i = 0; i < kHeadJointCount; ++i) {
-    if (!std::isfinite(targets[i]) || targets[i] < lower_[i] - 1e-9 ||
-        targets[i] > upper_[i] + 1e-9)
-      throw SmartError("joint " + std::string(kHeadJointNames[i]) + ": target " +
-                       std::to_string(targets[i]) + " rad is outside its range [" +
-                       std::to_string(lower_[i]) + ", " + std::to_string(upper_[i]) + "]");
-  }
+  limits_.requireWithin(targets);
   for (int i = 0; i < kHeadJointCount; ++i) data_->ctrl[actuator_ids_[i]] = targets[i];
 }
 

@@ -14,6 +14,7 @@
 #include "core/pinhole_camera.h"
 #include "head/head_joints.h"
 #include "head/head_kinematics.h"
+#include "head/joint_limits.h"
 
 struct mjModel_;
 struct mjData_;
@@ -59,9 +60,10 @@ class MujocoHead {
   void setJointTargets(const JointVector& targets);
   // Places the joints at q with zero velocity and targets q, then recomputes kinematics.
   void setPose(const JointVector& q);
-  const JointVector& lowerLimits() const { return lower_; }
-  const JointVector& upperLimits() const { return upper_; }
-  const JointVector& velocityLimits() const { return velocity_limits_; }
+  const JointLimits& limits() const { return limits_; }
+  const JointVector& lowerLimits() const { return limits_.lower; }
+  const JointVector& upperLimits() const { return limits_.upper; }
+  const JointVector& velocityLimits() const { return limits_.velocity; }
   double encoderCountsPerRevolution() const { return encoder_counts_per_rev_; }
 
   // Accelerometer on the head plate (m/s^2, sensor frame): gravity when the head is still.
@@ -102,7 +104,7 @@ class MujocoHead {
   int head_body_id_ = -1;
   int tilt_body_id_ = -1;
   int tilt_sensor_adr_ = -1;
-  JointVector lower_, upper_, velocity_limits_;
+  JointLimits limits_;
   double encoder_counts_per_rev_ = 0;
   std::vector<SceneObject> objects_;
   std::vector<int> object_index_of_body_;  // -1 where the body is no object

@@ -11,9 +11,7 @@ SimHead::SimHead(const SimHeadOptions& options) : options_(options), mujoco_(opt
   mujoco_.setBaseline(options.baseline_m);
   sharedEglContext();
   renderer_ = std::make_unique<StereoRenderer>(mujoco_, options.width, options.height);
-  limits_.lower = mujoco_.lowerLimits();
-  limits_.upper = mujoco_.upperLimits();
-  limits_.velocity = mujoco_.velocityLimits();
+  limits_ = mujoco_.limits();
   encoder_.counts_per_revolution = mujoco_.encoderCountsPerRevolution();
   goal_ = mujoco_.jointTargets();
   wall_start_ = std::chrono::steady_clock::now();
@@ -34,11 +32,7 @@ HeadState SimHead::read() {
 }
 
 void SimHead::write(const JointVector& targets) {
-  for (int i = 0; i < kHeadJointCount; ++i)
-    if (!std::isfinite(targets[i]) || targets[i] < limits_.lower[i] || targets[i] > limits_.upper[i])
-      throw SmartError("joint " + std::string(kHeadJointNames[i]) + ": target " +
-                       std::to_string(targets[i]) + " rad is outside its range [" +
-                       std::to_string(limits_.lower[i]) + ", " + std::to_string(limits_.upper[i]) + "]");
+  limits_.requireWithin(targets);
   // Targets travel as encoder counts, as on the real head; clamp the rounding back into range.
   goal_ = limits_.clamp(encoder_.toRadians(encoder_.toCounts(targets)));
 }

@@ -87,8 +87,6 @@ struct VergenceController::Impl {
 
   const PinholeCamera& camera() const { return frame.left.camera; }
 
-  double scaled(double px_at_320) const { return px_at_320 * camera().width / 320.0; }
-
   // Masks a place for the rest of the run; the disc is at least the scan path's IOR radius and
   // covers `extent_px` (the fixated object) when that is larger.
   void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY) {

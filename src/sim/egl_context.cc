@@ -2,7 +2,6 @@
 
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
-#include <GL/gl.h>
 
 #include <vector>
 
@@ -126,12 +125,6 @@ EglContext::~EglContext() {
 void EglContext::makeCurrent() {
   require(eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, context_) == EGL_TRUE,
           "EGL: cannot make the context current: " + eglErrorName(eglGetError()));
-}
-
-std::string EglContext::rendererDescription() const {
-  const auto* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-  const auto* version = reinterpret_cast<const char*>(glGetString(GL_VERSION));
-  return std::string(renderer ? renderer : "?") + ", OpenGL " + (version ? version : "?");
 }
 
 EglContext& sharedEglContext() {

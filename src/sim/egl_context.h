@@ -18,8 +18,6 @@ class EglContext {
   void makeCurrent();
   // "surfaceless", "device" or "default": the platform that worked.
   const std::string& platform() const { return platform_; }
-  // GL_RENDERER and GL_VERSION, for logs.
-  std::string rendererDescription() const;
 
  private:
   void* display_ = nullptr;  // EGLDisplay

@@ -18,6 +18,7 @@
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
 #include "support/run_smart.h"
+#include "sim/egl_context.h"
 #include "support/scene_files.h"
 
 namespace smart {
@@ -72,7 +73,7 @@ struct RenderedScene {
 class PreferenceSceneTest : public ::testing::Test {
  protected:
   void SetUp() override {
-    test::sharedGl();
+    sharedEglContext();
     dir_ = test::makeTempDir("preference_scene");
     SaliencyMapBuilder builder(params_);
     for (int s = 0; s < kTrainScenes + kTestScenes; ++s) {

@@ -9,6 +9,7 @@
 
 #include "core/error.h"
 #include "support/run_smart.h"
+#include "sim/egl_context.h"
 #include "support/scene_files.h"
 
 namespace smart {
@@ -45,7 +46,7 @@ double raySphereDepth(const PinholeCamera& cam, double u, double v, const Eigen:
 
 void expectTargetWhereThePinholeModelSaysIt(const std::filesystem::path& scene, int width, int height,
                                             const JointVector& q) {
-  test::sharedGl();
+  sharedEglContext();
   MujocoHead head(scene);
   head.setPose(q);
   StereoRenderer renderer(head, width, height);
@@ -108,7 +109,7 @@ TEST_F(StereoRendererTest, IntrinsicsComeFromTheModelsFieldOfView) {
 }
 
 TEST_F(StereoRendererTest, WallDepthIsMetricAndBackgroundIsNoObject) {
-  test::sharedGl();
+  sharedEglContext();
   MujocoHead head(scene_);
   StereoRenderer renderer(head, 320, 240);
   StereoFrame frame;
@@ -120,7 +121,7 @@ TEST_F(StereoRendererTest, WallDepthIsMetricAndBackgroundIsNoObject) {
 }
 
 TEST_F(StereoRendererTest, RefusesAResolutionAboveTheOffscreenBuffer) {
-  test::sharedGl();
+  sharedEglContext();
   MujocoHead head(scene_);
   try {
     StereoRenderer renderer(head, 1280, 960);

@@ -17,6 +17,4 @@ std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const
   return path;
 }
 
-EglContext& sharedGl() { return sharedEglContext(); }
-
 }  // namespace smart::test

@@ -1,11 +1,9 @@
-// Test support: small MJCF scenes written to a temp folder that include the real head model,
-// and one shared EGL context per test process (creating one costs ~50 ms).
+// Test support: small MJCF scenes written to a temp folder that include the real head model.
 #pragma once
 
 #include <filesystem>
 #include <string>
 
-#include "sim/egl_context.h"
 
 namespace smart::test {
 
@@ -13,7 +11,5 @@ namespace smart::test {
 // <asset>) into dir/name and returns its path.
 std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const std::string& name,
                                          const std::string& body, const std::string& assets = "");
-
-EglContext& sharedGl();
 
 }  // namespace smart::test

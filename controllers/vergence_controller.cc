@@ -59,13 +59,17 @@ struct VergenceController::Impl {
   bool tracking = false;
   LandmarkTracker tracker;
   ZeroDisparityFilter zero_disparity;
+  ObjectCentreFinder object_centre;
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // head-base frame
   Eye master = Eye::Left;
   double start_time = 0;
   int frames = 0;
   double saliency = 0, stereo_saliency = 0;
-  cv::Point2d position[2];
+  cv::Point2d feature[2];   // the tracked landmark in each eye
+  cv::Point2d aim_offset;   // from the landmark to where the eyes verge (the object's middle)
+  cv::Point2d position[2];  // where the eyes verge: feature + aim_offset
   double depth_estimate = NAN;
+  double neck_pan_target = 0;  // held while verging on one landmark
 
   int fixation_index = 0;
   RunSummary summary;
@@ -122,8 +126,10 @@ struct VergenceController::Impl {
   }
 
   // Joint targets that centre position[] in each eye: exact pinhole angles, the neck tilt
-  // centring the master's view vertically, the neck pan taking over large eye turns.
-  void commandTowards(const HeadState& state, bool allow_neck_pan) {
+  // centring the master's view vertically. The neck pan target is not changed here: the eyes'
+  // targets take off what the neck has still to turn towards it, so the two do not fight when
+  // the neck lags behind (the real head's neck is slow and its angles arrive late over the link).
+  void commandTowards(const HeadState& state) {
     const JointVector& q = state.angles;
     JointVector target = q;
     const Eigen::Vector2d uv_l = toContinuousPixel(position[0]),
@@ -132,13 +138,26 @@ struct VergenceController::Impl {
     target[3] = q[3] - camera().horizontalAngle(uv_r.x());
     const Eigen::Vector2d uv_m = master == Eye::Left ? uv_l : uv_r;
     target[1] = q[1] + camera().verticalAngle(uv_m.y());
-    const double version = 0.5 * (target[2] + target[3]);
-    if (allow_neck_pan && std::abs(version) > params.neck_recenter_deg * M_PI / 180.0) {
-      target[0] = q[0] + version;
-      target[2] -= version;
-      target[3] -= version;
-    }
+    target[0] = neck_pan_target;
+    target[2] -= neck_pan_target - q[0];
+    target[3] -= neck_pan_target - q[0];
     head.write(limits.clamp(target));
+  }
+
+  // After a fixation, the neck pan takes over a large eye turn (the eyes counter-rotate), so the
+  // landmarks stay near the centre of the field; the neck moves while the search goes on, as a
+  // head catches up after the eyes.
+  void recentreNeck(const HeadState& state) {
+    const JointVector& q = state.angles;
+    const double version = 0.5 * (q[2] + q[3]);
+    if (std::abs(version) <= params.neck_recenter_deg * M_PI / 180.0) return;
+    neck_pan_target = q[0] + version;
+    JointVector target = q;
+    target[0] = neck_pan_target;
+    target[2] -= version;
+    target[3] -= version;
+    head.write(limits.clamp(target));
+    neck_pan_target = limits.clamp(target)[0];
   }
 
   void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye,
@@ -179,6 +198,32 @@ struct VergenceController::Impl {
     times.select_ms = msSince(t0);
   }
 
+  // Where the eyes should verge relative to the tracked landmark: on the middle of its object
+  // when that can be told (see ObjectCentre), else on the landmark itself. The landmark stays
+  // what is tracked (the salient spot has the texture or edge that localises well); the offset
+  // is kept in pixels, which hold while the eyes turn by a few degrees at a fixed depth.
+  cv::Point2d objectCentreOffset(const StereoLandmark& l) {
+    // A plain face's blob centroid is its middle already.
+    if (!params.aim_at_object_centre || tracker.mode() == LandmarkTracker::Mode::Blob) return {0, 0};
+    const int mi = eyeIndex(l.master), si = 1 - mi;
+    const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
+    const ObjectCentre c =
+        object_centre.find(color[mi], color[si], l.position[mi], l.position[si],
+                           static_cast<int>(std::lround(params.object_window_ior_radii * ior_px)));
+    if (!c.valid) return {0, 0};
+    spdlog::debug("aiming at the object's centre, ({:.1f}, {:.1f}) px from the landmark ({} px)",
+                  c.master.x - l.position[mi].x, c.master.y - l.position[mi].y, c.pixels);
+    return c.master - l.position[mi];
+  }
+
+  // The tracked landmark (feature[]) and the aimed point (position[] = feature + aim_offset).
+  void updatePositions() {
+    for (int e = 0; e < 2; ++e) {
+      feature[e] = tracker.position(e);
+      position[e] = feature[e] + aim_offset;
+    }
+  }
+
   void startTracking(const StereoLandmark& l, const HeadState& state, VergenceObserver* obs) {
     std::string reason;
     if (!tracker.start(color, l, &reason)) {
@@ -190,13 +235,13 @@ struct VergenceController::Impl {
     master = l.master;
     estimate = l.point.base_point;
     depth_estimate = l.point.depth_m;
-    position[0] = tracker.position(0);
-    position[1] = tracker.position(1);
+    aim_offset = objectCentreOffset(l);
+    updatePositions();
     saliency = l.saliency;
     stereo_saliency = l.stereo_saliency;
     start_time = state.time;
     frames = 0;
-    commandTowards(state, true);
+    commandTowards(state);
   }
 
   void abandon(const HeadState& state, VergenceObserver* obs, const std::string& reason,
@@ -217,23 +262,24 @@ struct VergenceController::Impl {
     std::array<cv::Point2d, 2> predicted;
     for (int e = 0; e < 2; ++e) {
       const auto px = projectToEye(static_cast<Eye>(e), q, estimate);
-      predicted[e] = px ? *px : position[e];
+      predicted[e] = px ? *px : feature[e];
     }
     const bool found = tracker.update(color, predicted);
     const double ncc[2] = {tracker.score(0), tracker.score(1)};
-    position[0] = tracker.position(0);
-    position[1] = tracker.position(1);
+    updatePositions();
     times.track_ms = msSince(t0);
     if (!found) {
       abandon(state, obs, "landmark lost while verging", std::min(ncc[0], ncc[1]));
       return;
     }
+    // The tracked landmark's point predicts where to look for it next frame; the aimed point's
+    // is the fixation's depth.
+    const StereoPoint tracked = triangulateLandmark(
+        kinematics, q, camera(), toContinuousPixel(feature[0]), toContinuousPixel(feature[1]));
+    if (tracked.valid) estimate = tracked.base_point;
     const StereoPoint p = triangulateLandmark(
         kinematics, q, camera(), toContinuousPixel(position[0]), toContinuousPixel(position[1]));
-    if (p.valid) {
-      estimate = p.base_point;
-      depth_estimate = p.depth_m;
-    }
+    if (p.valid) depth_estimate = p.depth_m;
     const double deg = 180.0 / M_PI;
     const double e_l = camera().horizontalAngle(toContinuousPixel(position[0]).x()) * deg;
     const double e_r = camera().horizontalAngle(toContinuousPixel(position[1]).x()) * deg;
@@ -283,6 +329,7 @@ struct VergenceController::Impl {
           p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
           tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
+      recentreNeck(state);
       if (obs) obs->onFixation(f);
       return;
     }
@@ -292,7 +339,7 @@ struct VergenceController::Impl {
       return;
     }
     t0 = Clock::now();
-    commandTowards(state, false);
+    commandTowards(state);
     times.command_ms += msSince(t0);
   }
 
@@ -300,8 +347,12 @@ struct VergenceController::Impl {
     StageTimes times;
     const auto t_start = Clock::now();
     auto t0 = Clock::now();
-    head.grab(frame);
+    // State first, then the images: a backend whose cameras follow the encoders (the serial
+    // head with --cameras sim) renders at the angles just read, so the geometry of this frame
+    // uses the angles its images were taken at.
     const HeadState state = head.read();
+    if (summary.frames == 0) neck_pan_target = state.angles[0];
+    head.grab(frame);
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_tracking = tracking;

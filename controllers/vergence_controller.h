@@ -16,6 +16,7 @@
 #include "saliency/scan_path.h"
 #include "stereo/landmark_selector.h"
 #include "stereo/landmark_tracker.h"
+#include "stereo/object_centre.h"
 
 namespace smart {
 
@@ -36,6 +37,10 @@ struct VergenceParams {
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
   int search_regions = 6;       // regions taken from each eye's scan path per search frame
+  // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
+  // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
+  bool aim_at_object_centre = true;
+  double object_window_ior_radii = 0.6;  // half side of the window searched, in IOR radii
   LandmarkParams landmark;
   TrackerParams tracker;
 };

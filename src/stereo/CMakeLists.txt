@@ -5,5 +5,6 @@ add_library(smart_stereo
   blob_localizer.cc
   landmark_tracker.cc
   zero_disparity.cc
+  object_centre.cc
 )
 target_link_libraries(smart_stereo PUBLIC smart_core smart_head smart_saliency opencv_imgproc)

@@ -38,6 +38,90 @@ std::optional<StereoLandmark> LandmarkSelector::verifyByBlob(
   return best;
 }
 
+bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
+                                        const std::array<EyeRegions, 2>& regions, Eye master,
+                                        const AttendedRegion& m, const cv::Mat& templ,
+                                        int n_slave, double y_threshold,
+                                        const HeadKinematics& kinematics, const JointVector& q,
+                                        const PinholeCamera& camera, StereoLandmark& candidate,
+                                        RejectedCandidate& rejected, bool& ambiguous) {
+  const int mi = static_cast<int>(master), si = 1 - mi;
+  const int half = templ.cols / 2;
+  const int y_reach = static_cast<int>(std::ceil(y_threshold));
+  ambiguous = false;
+  TemplateMatch best;
+  bool any_in_band = false;
+  for (int j = 0; j < n_slave; ++j) {
+    const AttendedRegion& s = regions[si].regions[j];
+    if (std::abs(s.y - m.y) >= y_threshold) continue;
+    any_in_band = true;
+    // Compare the IOR regions: the master's central patch anywhere inside the slave's region.
+    const int reach = std::max(2, static_cast<int>(std::lround(s.radius - half)));
+    const TemplateMatch match =
+        matchTemplateNear(images[si], templ, {s.x, s.y}, reach, y_reach, scratch_);
+    if (match.found && match.score > best.score) best = match;
+  }
+  rejected.best_ncc = best.score;
+  if (!any_in_band) {
+    rejected.reason = "no slave region within the y threshold";
+    return false;
+  }
+  if (!best.found || best.score < params_.verify_min_ncc) {
+    rejected.reason = "IOR regions differ (NCC below threshold)";
+    return false;
+  }
+  if (best.score - best.second_score < params_.min_uniqueness) {
+    rejected.reason = "ambiguous match (another place in the slave region fits as well)";
+    ambiguous = true;
+    return false;
+  }
+  // The epipolar check: along the slave's line of sight of the master's landmark, from the
+  // nearest to the farthest plausible depth (the y band around it), the match must be the best
+  // place and stand out. A slave region elsewhere on a textured background fits the patch
+  // fairly well; the true correspondence, when it lies outside the slave's regions, fits better.
+  const EpipolarSegment seg = epipolarSegment(kinematics, q, camera, master, {m.x, m.y},
+                                              params_.min_depth_m, params_.max_depth_m);
+  if (seg.valid) {
+    const Eigen::Vector2d c = 0.5 * (seg.near_px + seg.far_px), extent = (seg.near_px - seg.far_px).cwiseAbs();
+    const cv::Point2d mid(c.x(), c.y());
+    const int x_reach = static_cast<int>(std::ceil(extent.x() / 2)) + 2;
+    const int y_reach_line = static_cast<int>(std::ceil(extent.y() / 2)) + y_reach;
+    const TemplateMatch line =
+        matchTemplateNear(images[si], templ, mid, x_reach, y_reach_line, scratch_);
+    if (line.found &&
+        std::hypot(line.center.x - best.center.x, line.center.y - best.center.y) >
+            params_.consistency_px &&
+        line.score > best.score) {
+      rejected.reason = "a better match lies elsewhere on the epipolar line";
+      rejected.best_ncc = line.score;
+      return false;
+    }
+    if (line.found && line.score - line.second_score < params_.min_uniqueness) {
+      rejected.reason = "ambiguous match along the epipolar line (repeating texture)";
+      ambiguous = true;
+      return false;
+    }
+  }
+  // Left-right consistency: the slave's patch at the match must lead back to the master's.
+  const cv::Mat back_templ = centeredPatch(images[si], best.center, half);
+  const TemplateMatch back = back_templ.empty()
+                                 ? TemplateMatch{}
+                                 : matchTemplateNear(images[mi], back_templ, {m.x, m.y}, 4, 4,
+                                                     scratch_);
+  if (!back.found ||
+      std::hypot(back.center.x - m.x, back.center.y - m.y) > params_.consistency_px) {
+    rejected.reason = "left-right check failed (the match does not lead back)";
+    return false;
+  }
+  candidate.master = master;
+  candidate.master_region = m;
+  candidate.position[mi] = {m.x, m.y};
+  candidate.position[si] = best.center;
+  candidate.ncc = best.score;
+  candidate.saliency = m.saliency;
+  return true;
+}
+
 LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
                                            const std::array<EyeRegions, 2>& regions,
                                            const HeadKinematics& kinematics, const JointVector& q,
@@ -53,82 +137,45 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
 
   for (int i = 0; i < n_master; ++i) {
     const AttendedRegion& m = regions[mi].regions[i];
-    // The central half of the IOR region; a plain face grows it to the whole region so that the
-    // silhouette is part of what is compared.
-    cv::Mat templ;
-    for (double f : {0.5, 0.75, 1.0}) {
-      templ = fittedPatch(images[mi], {m.x, m.y},
-                          std::max(4, static_cast<int>(std::lround(f * m.radius))), 4);
-      if (templ.empty() || patchContrast(templ) >= params_.min_contrast) break;
-    }
     RejectedCandidate rejected{master, m, "", -1};
-    if (templ.empty()) {
-      rejected.reason = "region too close to the image border to compare";
+    StereoLandmark candidate;
+    // The central half of the IOR region first; a plain face, or a texture that repeats, grows
+    // it up to the whole region so that more of the object (its silhouette) is compared.
+    bool verified = false, compared = false;
+    for (double f : {0.5, 0.75, 1.0}) {
+      const cv::Mat templ = fittedPatch(images[mi], {m.x, m.y},
+                                        std::max(4, static_cast<int>(std::lround(f * m.radius))), 4);
+      if (templ.empty()) {
+        if (!compared) rejected.reason = "region too close to the image border to compare";
+        break;
+      }
+      if (patchContrast(templ) < params_.min_contrast) {
+        if (f < 1.0) continue;
+        const auto by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold);
+        if (by_blob) {
+          candidate = *by_blob;
+          verified = true;
+        } else if (!compared) {
+          rejected.reason = "region too flat to compare, and no matching plain face in the slave eye";
+        }
+        break;
+      }
+      compared = true;
+      bool ambiguous = false;
+      verified = verifyByTemplate(images, regions, master, m, templ, n_slave, y_threshold,
+                                  kinematics, q, camera, candidate, rejected, ambiguous);
+      if (verified || !ambiguous) break;
+      // Ambiguous: a smoothly shaded face (a ball) fits its neighbourhood everywhere; compared
+      // as a plain face, by its blob, its silhouette settles it.
+      if (const auto by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold)) {
+        candidate = *by_blob;
+        verified = true;
+        break;
+      }
+    }
+    if (!verified) {
       out.rejected.push_back(rejected);
       continue;
-    }
-    std::optional<StereoLandmark> by_blob;
-    if (patchContrast(templ) < params_.min_contrast) {
-      by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold);
-      if (!by_blob) {
-        rejected.reason = "region too flat to compare, and no matching plain face in the slave eye";
-        out.rejected.push_back(rejected);
-        continue;
-      }
-    }
-    const int half = templ.cols / 2;
-    StereoLandmark candidate;
-    if (by_blob) {
-      candidate = *by_blob;
-    } else {
-      TemplateMatch best;
-      bool any_in_band = false;
-      for (int j = 0; j < n_slave; ++j) {
-        const AttendedRegion& s = regions[si].regions[j];
-        if (std::abs(s.y - m.y) >= y_threshold) continue;
-        any_in_band = true;
-        // Compare the IOR regions: the master's central patch anywhere inside the slave's region.
-        const int reach = std::max(2, static_cast<int>(std::lround(s.radius - half)));
-        const TemplateMatch match =
-            matchTemplateNear(images[si], templ, {s.x, s.y}, reach,
-                              static_cast<int>(std::ceil(y_threshold)), scratch_);
-        if (match.found && match.score > best.score) best = match;
-      }
-      if (!any_in_band) {
-        rejected.reason = "no slave region within the y threshold";
-        out.rejected.push_back(rejected);
-        continue;
-      }
-      if (!best.found || best.score < params_.verify_min_ncc) {
-        rejected.reason = "IOR regions differ (NCC below threshold)";
-        rejected.best_ncc = best.score;
-        out.rejected.push_back(rejected);
-        continue;
-      }
-      if (best.score - best.second_score < params_.min_uniqueness) {
-        rejected.reason = "ambiguous match (another place in the slave region fits as well)";
-        rejected.best_ncc = best.score;
-        out.rejected.push_back(rejected);
-        continue;
-      }
-      // Left-right consistency: the slave's patch at the match must lead back to the master's.
-      const cv::Mat back_templ = centeredPatch(images[si], best.center, half);
-      const TemplateMatch back = back_templ.empty() ? TemplateMatch{}
-                                                    : matchTemplateNear(images[mi], back_templ,
-                                                                        {m.x, m.y}, 4, 4, scratch_);
-      if (!back.found ||
-          std::hypot(back.center.x - m.x, back.center.y - m.y) > params_.consistency_px) {
-        rejected.reason = "left-right check failed (the match does not lead back)";
-        rejected.best_ncc = best.score;
-        out.rejected.push_back(rejected);
-        continue;
-      }
-      candidate.master = master;
-      candidate.master_region = m;
-      candidate.position[mi] = {m.x, m.y};
-      candidate.position[si] = best.center;
-      candidate.ncc = best.score;
-      candidate.saliency = m.saliency;
     }
     candidate.point =
         triangulateLandmark(kinematics, q, camera, toContinuousPixel(candidate.position[0]),

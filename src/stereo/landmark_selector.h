@@ -82,6 +82,16 @@ class LandmarkSelector {
                                              const AttendedRegion& m, int n_slave,
                                              double y_threshold);
 
+  // Verifies master region m by template matching in the slave's regions, an epipolar check and
+  // a left-right check. False with the reason in `rejected`; `ambiguous` when a larger template
+  // may settle it.
+  bool verifyByTemplate(const std::array<cv::Mat, 2>& images,
+                        const std::array<EyeRegions, 2>& regions, Eye master,
+                        const AttendedRegion& m, const cv::Mat& templ, int n_slave,
+                        double y_threshold, const HeadKinematics& kinematics, const JointVector& q,
+                        const PinholeCamera& camera, StereoLandmark& candidate,
+                        RejectedCandidate& rejected, bool& ambiguous);
+
   LandmarkParams params_;
   cv::Mat scratch_;
   BlobLocalizer blobs_;

@@ -58,4 +58,21 @@ StereoPoint triangulateLandmark(const HeadKinematics& kinematics, const JointVec
   return out;
 }
 
+EpipolarSegment epipolarSegment(const HeadKinematics& kinematics, const JointVector& q,
+                                const PinholeCamera& camera, Eye master,
+                                const Eigen::Vector2d& index_px, double near_m, double far_m) {
+  const Eye slave = master == Eye::Left ? Eye::Right : Eye::Left;
+  const Eigen::Isometry3d slave_T_master =
+      kinematics.baseTcamera(slave, q).inverse() * kinematics.baseTcamera(master, q);
+  const Eigen::Vector3d ray = camera.ray(index_px.x() + 0.5, index_px.y() + 0.5);
+  EpipolarSegment seg;
+  const Eigen::Vector3d near = slave_T_master * (near_m * ray), far = slave_T_master * (far_m * ray);
+  if (near.z() <= 1e-3 || far.z() <= 1e-3) return seg;
+  const Eigen::Vector2d half(0.5, 0.5);
+  seg.near_px = camera.project(near) - half;
+  seg.far_px = camera.project(far) - half;
+  seg.valid = true;
+  return seg;
+}
+
 }  // namespace smart

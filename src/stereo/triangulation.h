@@ -36,6 +36,17 @@ StereoPoint triangulateLandmark(const HeadKinematics& kinematics, const JointVec
                                 const Eigen::Vector2d& uv_right);
 
 // Stereo saliency (section 2.4): S * exp(-z / tau), so near landmarks pop out.
+// The epipolar segment: where the points on the master's line of sight through index_px (pixel
+// centres at integers), from depth near_m to far_m along its optical axis, appear in the other
+// eye. Invalid when a point falls behind the other camera.
+struct EpipolarSegment {
+  Eigen::Vector2d near_px = Eigen::Vector2d::Zero(), far_px = Eigen::Vector2d::Zero();  // index px
+  bool valid = false;
+};
+EpipolarSegment epipolarSegment(const HeadKinematics& kinematics, const JointVector& q,
+                                const PinholeCamera& camera, Eye master,
+                                const Eigen::Vector2d& index_px, double near_m, double far_m);
+
 inline double stereoSaliency(double saliency, double depth_m, double tau_m) {
   return saliency * std::exp(-depth_m / tau_m);
 }

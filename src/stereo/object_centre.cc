@@ -1,0 +1,75 @@
+#include "stereo/object_centre.h"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace smart {
+namespace {
+
+// Max over the three channels of |a - b|, per pixel (CV_8UC3 in, CV_8UC1 out).
+void channelMaxAbsDiff(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Mat& out) {
+  cv::absdiff(a, b, diff);
+  out.create(diff.size(), CV_8UC1);
+  for (int y = 0; y < diff.rows; ++y) {
+    const cv::Vec3b* d = diff.ptr<cv::Vec3b>(y);
+    uint8_t* o = out.ptr<uint8_t>(y);
+    for (int x = 0; x < diff.cols; ++x) o[x] = std::max({d[x][0], d[x][1], d[x][2]});
+  }
+}
+
+}  // namespace
+
+ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slave,
+                                      cv::Point2d at_master, cv::Point2d at_slave,
+                                      int half_window) {
+  ObjectCentre out;
+  const int s = params_.shift_px;
+  const cv::Point cm(static_cast<int>(std::lround(at_master.x)),
+                     static_cast<int>(std::lround(at_master.y)));
+  const cv::Point cs(static_cast<int>(std::lround(at_slave.x)),
+                     static_cast<int>(std::lround(at_slave.y)));
+  // The largest window around both landmarks that fits in both images, the slave's with room
+  // for the shifted comparisons.
+  const int h = std::min({half_window, cm.x, cm.y, master.cols - 1 - cm.x, master.rows - 1 - cm.y,
+                          cs.x - s, cs.y, slave.cols - 1 - cs.x - s, slave.rows - 1 - cs.y});
+  if (h < 4) return out;
+  const int side = 2 * h + 1;
+  cv::blur(master(cv::Rect(cm.x - h, cm.y - h, side, side)), mean_m_, {3, 3});
+  cv::blur(slave(cv::Rect(cs.x - h - s, cs.y - h, side + 2 * s, side)), mean_s_, {3, 3});
+  channelMaxAbsDiff(mean_m_, mean_s_(cv::Rect(s, 0, side, side)), diff_, d0_);
+  // Disparity-specific: agrees at the landmark's disparity and differs at one of the neighbouring
+  // disparities at least (a plain area agrees at all of them; an edge differs on one side).
+  channelMaxAbsDiff(mean_m_, mean_s_(cv::Rect(0, 0, side, side)), diff_, dshift_);
+  channelMaxAbsDiff(mean_m_, mean_s_(cv::Rect(2 * s, 0, side, side)), diff_, dshift2_);
+  cv::max(dshift_, dshift2_, dshift_);
+  cv::compare(d0_, params_.max_difference, agree_, cv::CMP_LE);
+  cv::compare(dshift_, params_.min_contrast, specific_, cv::CMP_GE);
+  cv::bitwise_and(agree_, specific_, specific_);
+  // All of them in the window: an object's texture may not agree between the eyes (texels
+  // finer than a pixel alias differently in each eye), which leaves its edges unconnected.
+  double sx = 0, sy = 0;
+  int count = 0;
+  for (int y = 0; y < side; ++y) {
+    const uint8_t* sp = specific_.ptr<uint8_t>(y);
+    for (int x = 0; x < side; ++x)
+      if (sp[x]) sx += x, sy += y, ++count;
+  }
+  if (count < params_.min_pixels) return out;
+  const double mx = sx / count, my = sy / count;
+  double r2 = 0;
+  for (int y = 0; y < side; ++y) {
+    const uint8_t* sp = specific_.ptr<uint8_t>(y);
+    for (int x = 0; x < side; ++x)
+      if (sp[x]) r2 = std::max(r2, (x - mx) * (x - mx) + (y - my) * (y - my));
+  }
+  const cv::Point2d offset(cm.x - h + mx - at_master.x, cm.y - h + my - at_master.y);
+  out.master = at_master + offset;
+  out.slave = at_slave + offset;
+  out.radius_px = std::sqrt(r2);
+  out.pixels = count;
+  out.valid = true;
+  return out;
+}
+
+}  // namespace smart

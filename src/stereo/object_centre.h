@@ -1,0 +1,39 @@
+// ObjectCentre: where the middle of the object under a verified landmark is. The pixels whose
+// colour agrees between the eyes at the landmark's disparity, and not at a few pixels more or
+// less, belong to surfaces at that depth: the object's texture and silhouette, not the plain
+// or farther background. Their centroid in a window around the landmark is the object's middle.
+#pragma once
+
+#include <opencv2/core.hpp>
+
+namespace smart {
+
+struct ObjectCentreParams {
+  int max_difference = 18;    // agreement: max over channels of the 3x3 mean colour difference
+  int min_contrast = 30;      // ...and a difference this large at disparity + or - shift_px
+  int shift_px = 3;           // the other disparities compared with
+  int min_pixels = 12;        // fewer specific pixels: no estimate
+};
+
+struct ObjectCentre {
+  cv::Point2d master;   // centroid in the master image (pixel centres at integers)
+  cv::Point2d slave;    // the same point in the slave image, at the landmark's disparity
+  double radius_px = 0; // farthest specific pixel from the centroid
+  int pixels = 0;
+  bool valid = false;
+};
+
+class ObjectCentreFinder {
+ public:
+  explicit ObjectCentreFinder(const ObjectCentreParams& params = {}) : params_(params) {}
+  // master/slave: CV_8UC3 images; at_master/at_slave: the landmark in each (pixel centres at
+  // integers); half_window: half side of the square searched around the landmark.
+  ObjectCentre find(const cv::Mat& master, const cv::Mat& slave, cv::Point2d at_master,
+                    cv::Point2d at_slave, int half_window);
+
+ private:
+  ObjectCentreParams params_;
+  cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_;
+};
+
+}  // namespace smart

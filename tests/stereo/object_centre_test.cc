@@ -1,0 +1,105 @@
+// ObjectCentreFinder on rendered stereo pairs: from a landmark on an object's rim, the centroid
+// of the disparity-specific pixels is the middle of the object's silhouette (segmentation truth);
+// a plain wall has none.
+#include "stereo/object_centre.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sim/egl_context.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
+
+namespace smart {
+namespace {
+
+struct Silhouette {
+  cv::Point2d centroid;  // pixel centres at integers
+  cv::Point2d rim;       // the rightmost pixel on the centroid's row
+  int pixels = 0;
+};
+
+Silhouette silhouetteOf(const cv::Mat& segmentation, int id) {
+  Silhouette s;
+  double sx = 0, sy = 0;
+  for (int y = 0; y < segmentation.rows; ++y)
+    for (int x = 0; x < segmentation.cols; ++x)
+      if (segmentation.at<uint16_t>(y, x) == id) sx += x, sy += y, ++s.pixels;
+  if (s.pixels == 0) return s;
+  s.centroid = {sx / s.pixels, sy / s.pixels};
+  const int row = static_cast<int>(std::lround(s.centroid.y));
+  for (int x = 0; x < segmentation.cols; ++x)
+    if (segmentation.at<uint16_t>(row, x) == id) s.rim = {double(x), double(row)};
+  return s;
+}
+
+class ObjectCentreTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test::makeTempDir("object-centre-test");
+    scene_ = test::writeSceneWithHead(
+        dir_, "objects.xml",
+        "<geom name='wall' type='box' pos='4 0 1.2' size='0.05 4 2' material='wall_mat'/>\n"
+        "<body name='ball_red' pos='1.0 0.12 1.22'><geom type='sphere' size='0.05' "
+        "rgba='0.9 0.15 0.1 1'/></body>\n"
+        "<body name='card_noise' pos='1.4 -0.15 1.15' euler='0 0 -0.1'><geom type='box' "
+        "size='0.003 0.07 0.05' material='card_mat'/></body>",
+        "<texture name='wall_tex' type='2d' builtin='flat' rgb1='0.7 0.72 0.75' width='64' "
+        "height='64' mark='random' random='0.04' markrgb='0.6 0.62 0.65'/>\n"
+        "<material name='wall_mat' texture='wall_tex' texrepeat='6 6'/>\n"
+        "<texture name='card_tex' type='cube' builtin='flat' rgb1='0.2 0.5 0.9' width='128' "
+        "height='128' mark='random' random='0.3' markrgb='0.95 0.95 0.95'/>\n"
+        "<material name='card_mat' texture='card_tex'/>");
+    sharedEglContext();
+    head_ = new MujocoHead(scene_);
+    // Eyes turned so that both objects are well inside both views.
+    head_->setPose(JointVector(0, 0, 0.02, 0.06));
+    StereoRenderer renderer(*head_, 320, 240);
+    renderer.render(frame_, kRenderAll);
+  }
+  static void TearDownTestSuite() {
+    delete head_;
+    std::filesystem::remove_all(dir_);
+  }
+  static int idOf(const std::string& name) {
+    for (const SceneObject& o : head_->objects())
+      if (o.name == name) return o.id;
+    return -1;
+  }
+  // From the rim of the object in the left image, with the true disparity of its centroid.
+  static void expectCentreFoundFromTheRim(const std::string& name) {
+    const int id = idOf(name);
+    ASSERT_GE(id, 0);
+    const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
+                     r = silhouetteOf(frame_.right.segmentation, id);
+    ASSERT_GT(l.pixels, 50);
+    ASSERT_GT(r.pixels, 50);
+    ASSERT_GT(l.rim.x - l.centroid.x, 5) << "the rim must be away from the middle";
+    const cv::Point2d at_slave = l.rim + (r.centroid - l.centroid);
+    ObjectCentreFinder finder;
+    const ObjectCentre c = finder.find(frame_.left.color, frame_.right.color, l.rim, at_slave, 40);
+    ASSERT_TRUE(c.valid) << name;
+    EXPECT_NEAR(c.master.x, l.centroid.x, 1.5) << name;
+    EXPECT_NEAR(c.master.y, l.centroid.y, 1.5) << name;
+    EXPECT_NEAR(c.slave.x, r.centroid.x, 2.0) << name;
+  }
+  static inline std::filesystem::path dir_, scene_;
+  static inline MujocoHead* head_ = nullptr;
+  static inline StereoFrame frame_;
+};
+
+TEST_F(ObjectCentreTest, PlainShadedBallIsCentredFromItsRim) { expectCentreFoundFromTheRim("ball_red"); }
+
+TEST_F(ObjectCentreTest, TexturedCardIsCentredFromItsEdge) { expectCentreFoundFromTheRim("card_noise"); }
+
+TEST_F(ObjectCentreTest, PlainWallHasNoDisparitySpecificPixels) {
+  cv::Mat wall_l(240, 320, CV_8UC3, cv::Scalar(180, 184, 190)), wall_r = wall_l.clone();
+  ObjectCentreFinder finder;
+  EXPECT_FALSE(finder.find(wall_l, wall_r, {160, 120}, {150, 120}, 40).valid);
+}
+
+}  // namespace
+}  // namespace smart

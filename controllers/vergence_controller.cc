@@ -72,6 +72,7 @@ struct VergenceController::Impl {
   double neck_pan_target = 0;  // held while verging on one landmark
 
   int fixation_index = 0;
+  double first_frame_time = 0;
   RunSummary summary;
   std::vector<double> t_grab, t_saliency, t_select, t_track, t_command, t_total;
 
@@ -351,7 +352,11 @@ struct VergenceController::Impl {
     // head with --cameras sim) renders at the angles just read, so the geometry of this frame
     // uses the angles its images were taken at.
     const HeadState state = head.read();
-    if (summary.frames == 0) neck_pan_target = state.angles[0];
+    if (summary.frames == 0) {
+      neck_pan_target = state.angles[0];
+      first_frame_time = state.time;
+    }
+    summary.head_s = state.time - first_frame_time;
     head.grab(frame);
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);

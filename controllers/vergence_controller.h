@@ -97,6 +97,7 @@ class VergenceObserver {
 struct RunSummary {
   int fixations = 0, rejections = 0, frames = 0, abandoned = 0;
   double wall_s = 0;
+  double head_s = 0;  // on the backend's clock, from the first frame to the last
   StageTimes median;  // per control frame
 };
 

@@ -128,10 +128,18 @@ void SerialHead::grab(StereoFrame& frame) {
   cameras_->grab(last_angles_, frame);
 }
 
-// Waits in wall time but keeps the link alive, so the firmware's watchdog does not stop the
-// motors during a long wait.
+// Waits for the end of the control period: `seconds` after the end of the previous one, so the
+// time spent grabbing and computing is part of the period (a loop that overran starts its next
+// period now). Waits in wall time but keeps the link alive, so the firmware's watchdog does not
+// stop the motors during a long wait.
 void SerialHead::wait(double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  const auto now = std::chrono::steady_clock::now();
+  const auto period = std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+      std::chrono::duration<double>(seconds));
+  next_tick_ = next_tick_ == std::chrono::steady_clock::time_point{}
+                   ? now + period
+                   : std::max(now, next_tick_ + period);
+  const auto end = next_tick_;
   while (true) {
     const auto left = std::chrono::duration<double>(end - std::chrono::steady_clock::now()).count();
     if (left <= 0) break;
@@ -145,7 +153,7 @@ void SerialHead::stop() {
   require(ack.status == SMART_STATUS_OK, "serial: the firmware refused STOP");
 }
 
-std::unique_ptr<HeadBackend> makeSerialHead(const SerialHeadOptions& options) {
+std::unique_ptr<SerialHead> makeSerialHead(const SerialHeadOptions& options) {
   std::unique_ptr<StereoSource> cameras;
   if (!options.cameras.cameras.empty() && options.cameras.cameras != "none") {
     StereoSourceOptions c = options.cameras;

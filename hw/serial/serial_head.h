@@ -3,6 +3,7 @@
 // Out: encoder angles, velocities, tilt sensor and faults; stereo pairs from a StereoSource.
 #pragma once
 
+#include <chrono>
 #include <memory>
 #include <string>
 
@@ -37,6 +38,8 @@ class SerialHead final : public HeadBackend {
   double baseline() const override { return options_.baseline; }
 
   SerialLink& link() { return link_; }
+  // The simulated world behind `--cameras sim` (posed at the angles of the last grab), or null.
+  const MujocoHead* simulatedWorld() const { return cameras_ ? cameras_->world() : nullptr; }
   const smart_pong& firmware() const { return pong_; }
 
  private:
@@ -48,6 +51,7 @@ class SerialHead final : public HeadBackend {
   JointLimits limits_;
   CountVector lower_counts_, upper_counts_;
   JointVector last_angles_ = JointVector::Zero();
+  std::chrono::steady_clock::time_point next_tick_{};  // wait(): the end of the current period
 };
 
 // Joint limits as the firmware enforces them (generated from models/smart_head.xml) and its
@@ -58,6 +62,6 @@ JointLimits firmwareJointLimits();
 double tiltAngleFromAdc(uint16_t adc);
 
 // The backend for `smart run --backend serial`: opens the link and the cameras.
-std::unique_ptr<HeadBackend> makeSerialHead(const SerialHeadOptions& options);
+std::unique_ptr<SerialHead> makeSerialHead(const SerialHeadOptions& options);
 
 }  // namespace smart

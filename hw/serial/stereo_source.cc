@@ -53,26 +53,23 @@ class VideoCaptureStereoSource final : public StereoSource {
   int width_, height_;
 };
 
-// The MuJoCo scene rendered with the head at the angles the firmware reports.
-class SimStereoSource final : public StereoSource {
- public:
-  SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline)
-      : head_(scene) {
-    sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
-    head_.setBaseline(baseline);
-    renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
-  }
-  void grab(const JointVector& head_angles, StereoFrame& frame) override {
-    head_.setPose(head_.lowerLimits().cwiseMax(head_angles).cwiseMin(head_.upperLimits()));
-    renderer_->render(frame, kRenderAll);
-  }
-
- private:
-  MujocoHead head_;
-  std::unique_ptr<StereoRenderer> renderer_;
-};
-
 }  // namespace
+
+SimStereoSource::SimStereoSource(const std::filesystem::path& scene, int width, int height,
+                                 double baseline)
+    : head_(scene) {
+  sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
+  head_.setBaseline(baseline);
+  renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
+}
+
+SimStereoSource::~SimStereoSource() = default;
+
+void SimStereoSource::grab(const JointVector& head_angles, StereoFrame& frame) {
+  head_.setPose(head_.lowerLimits().cwiseMax(head_angles).cwiseMin(head_.upperLimits()));
+  // Colour only, as real cameras give; the ground truth casts rays in world() instead.
+  renderer_->render(frame, kRenderColor);
+}
 
 std::unique_ptr<StereoSource> makeStereoSource(const StereoSourceOptions& options) {
   if (options.cameras == "sim") {

@@ -10,6 +10,8 @@
 
 #include "head/head_joints.h"
 #include "head/stereo_frame.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
 
 namespace smart {
 
@@ -17,6 +19,24 @@ class StereoSource {
  public:
   virtual ~StereoSource() = default;
   virtual void grab(const JointVector& head_angles, StereoFrame& frame) = 0;
+  // The simulated world behind the cameras, posed at the last grab's angles: its geometry and
+  // ground truth. Null for real cameras.
+  virtual const MujocoHead* world() const { return nullptr; }
+};
+
+// The MuJoCo scene rendered with the head posed at the angles the firmware reports: a whole
+// closed loop through the real firmware and link (`--cameras sim --scene FILE`).
+class SimStereoSource final : public StereoSource {
+ public:
+  SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline);
+  ~SimStereoSource() override;
+  void grab(const JointVector& head_angles, StereoFrame& frame) override;
+  const MujocoHead* world() const override { return &head_; }
+  StereoRenderer& renderer() { return *renderer_; }
+
+ private:
+  MujocoHead head_;
+  std::unique_ptr<StereoRenderer> renderer_;
 };
 
 struct StereoSourceOptions {

@@ -6,6 +6,19 @@
 #include "sim/sim_head.h"
 
 namespace smart {
+namespace {
+
+// The simulator's ground truth of each fixation: world is posed at the frame's joint angles.
+void addGroundTruth(Backend& b, const MujocoHead& world) {
+  const MujocoHead* w = &world;
+  b.truth = [w] { return std::optional<FixationTruth>(fixationTruth(*w)); };
+  b.right_object = [w] {
+    const AxisHit hit = castOpticalAxis(*w, Eye::Right);
+    return hit.object ? hit.object->name : std::string();
+  };
+}
+
+}  // namespace
 
 void addBackendOptions(CLI::App& cmd, BackendOptions& o) {
   cmd.add_option("--backend", o.backend, "Head backend: sim (MuJoCo) or serial (real firmware)")
@@ -35,12 +48,7 @@ Backend makeBackend(const BackendOptions& o) {
     auto sim = std::make_unique<SimHead>(so);
     b.sim = sim.get();
     b.kinematics = HeadKinematics(sim->mujoco().geometry());
-    MujocoHead* world = &sim->mujoco();
-    b.truth = [world] { return std::optional<FixationTruth>(fixationTruth(*world)); };
-    b.right_object = [world] {
-      const AxisHit hit = castOpticalAxis(*world, Eye::Right);
-      return hit.object ? hit.object->name : std::string();
-    };
+    addGroundTruth(b, sim->mujoco());
     b.head = std::move(sim);
     return b;
   }
@@ -55,11 +63,19 @@ Backend makeBackend(const BackendOptions& o) {
     so.cameras.height = o.height;
     so.cameras.baseline = o.baseline;
     so.baseline = o.baseline;
-    HeadGeometry g;
-    g.left_eye_offset.y() = 0.5 * o.baseline;
-    g.right_eye_offset.y() = -0.5 * o.baseline;
-    b.kinematics = HeadKinematics(g);
-    b.head = makeSerialHead(so);
+    std::unique_ptr<SerialHead> serial = makeSerialHead(so);
+    if (const MujocoHead* world = serial->simulatedWorld()) {
+      // --cameras sim: the rendered head's exact geometry, and the simulator's ground truth at
+      // the angles the firmware reported.
+      b.kinematics = HeadKinematics(world->geometry());
+      addGroundTruth(b, *world);
+    } else {
+      HeadGeometry g;
+      g.left_eye_offset.y() = 0.5 * o.baseline;
+      g.right_eye_offset.y() = -0.5 * o.baseline;
+      b.kinematics = HeadKinematics(g);
+    }
+    b.head = std::move(serial);
     return b;
   }
   throw SmartError("unknown backend '" + o.backend + "' (sim or serial)");

@@ -18,6 +18,10 @@ void registerEvalCommand(CLI::App& app) {
   cmd->add_option("--seed", o->seed, "Seed of the first generated scene")->default_val(1);
   cmd->add_option("--fixations", o->fixations_per_scene, "Fixations per scene")->default_val(5);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
+  cmd->add_option("--port", o->serial_port,
+                  "Run through the firmware on this serial port (hw bench pty or the real head), "
+                  "the scenes rendered at the angles it reports");
+  cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(57600);
   cmd->add_option("--out", *out, "Output folder")->required();
   cmd->callback([o, out] {
     o->out_dir = *out;

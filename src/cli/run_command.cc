@@ -79,8 +79,9 @@ void runClosedLoop(const RunArgs& a) {
   backend.head->stop();
   log.finish(s, {{"backend", a.backend.backend}, {"scene", a.backend.scene}, {"model", a.model}});
 
-  std::printf("%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s simulated)\n",
-              s.fixations, s.rejections, s.abandoned, s.frames, s.frames * params.control_period_s);
+  std::printf("%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
+              s.fixations, s.rejections, s.abandoned, s.frames, s.head_s,
+              backend.sim ? "simulation" : "head's");
   std::printf("wall %.2f s: %.1f control frames per second\n", s.wall_s,
               s.wall_s > 0 ? s.frames / s.wall_s : 0.0);
   std::printf("median ms per stage: grab %.2f | saliency (both eyes) %.2f | select %.2f | track %.2f | "

@@ -95,6 +95,7 @@ nlohmann::json RunLog::summaryJson(const RunSummary& s) {
           {"rejections", s.rejections},
           {"abandoned", s.abandoned},
           {"wall_s", s.wall_s},
+          {"head_s", s.head_s},
           {"frames_per_wall_s", s.wall_s > 0 ? s.frames / s.wall_s : 0.0},
           {"ms_per_stage",
            {{"grab", m.grab_ms},

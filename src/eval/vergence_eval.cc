@@ -16,6 +16,7 @@
 #include "sim/ground_truth.h"
 #include "sim/scene_generator.h"
 #include "sim/sim_head.h"
+#include "serial_head.h"  // hw/serial
 
 namespace smart {
 namespace {
@@ -38,19 +39,53 @@ std::string kindOfClass(const std::string& cls) {
 
 std::string stem(const std::filesystem::path& p) { return p.stem().string(); }
 
+// A real head keeps its pose from one scene to the next: bring it to the rest pose first, as
+// every simulated scene starts.
+void moveToRest(HeadBackend& head) {
+  const JointVector rest = head.limits().clamp(JointVector::Zero());
+  head.write(rest);
+  for (int k = 0; k < 300; ++k) {
+    const HeadState s = head.read();
+    if ((s.angles - rest).cwiseAbs().maxCoeff() < 1e-3 &&
+        s.velocities.cwiseAbs().maxCoeff() < 1e-2)
+      return;
+    head.wait(0.01);
+  }
+  throw SmartError("eval: the head did not reach its rest pose within 3 s");
+}
+
 }  // namespace
 
 std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
                                              const VergenceEvalOptions& o, RunSummary* summary) {
-  SimHeadOptions so;
-  so.scene = scene;
-  so.width = o.width;
-  so.height = o.height;
-  SimHead head(so);
-  MujocoHead& world = head.mujoco();
+  // The head: the simulator, or the firmware over a serial link with the scene rendered at the
+  // angles it reports. world is the simulator's state behind the images, for the ground truth.
+  std::unique_ptr<HeadBackend> head;
+  const MujocoHead* world_state = nullptr;
+  StereoRenderer* probe_renderer = nullptr;
+  if (o.serial_port.empty()) {
+    SimHeadOptions so;
+    so.scene = scene;
+    so.width = o.width;
+    so.height = o.height;
+    auto sim = std::make_unique<SimHead>(so);
+    world_state = &sim->mujoco();
+    probe_renderer = &sim->renderer();
+    head = std::move(sim);
+  } else {
+    SerialHeadOptions so;
+    so.link.port = o.serial_port;
+    so.link.baud = o.baud;
+    auto cameras = std::make_unique<SimStereoSource>(scene, o.width, o.height, so.baseline);
+    world_state = cameras->world();
+    probe_renderer = &cameras->renderer();
+    head = std::make_unique<SerialHead>(so, std::move(cameras));
+    moveToRest(*head);
+  }
+  const MujocoHead& world = *world_state;
   SaliencyParams saliency;
   saliency.model = parseSaliencyModel(o.model);
-  VergenceController controller(head, HeadKinematics(world.geometry()), o.params, saliency);
+  VergenceController controller(*head, HeadKinematics(world.geometry()), o.params, saliency);
   RunLog log(
       {}, [&world] { return std::optional<FixationTruth>(fixationTruth(world)); },
       [&world] {
@@ -60,25 +95,28 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   // Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
   std::vector<bool> monocular;
   struct VisibilityProbe : VergenceObserver {
-    SimHead* head;
+    const MujocoHead* world;
+    StereoRenderer* renderer;
     std::vector<bool>* out;
     EyeImage scratch;
     void onFixation(const FixationEvent&) override {
-      const AxisHit hit = castOpticalAxis(head->mujoco(), Eye::Left);
+      const AxisHit hit = castOpticalAxis(*world, Eye::Left);
       bool seen = true;
       if (hit.object) {
-        head->renderer().renderEye(Eye::Right, scratch, kRenderSegmentation);
+        renderer->renderEye(Eye::Right, scratch, kRenderSegmentation);
         seen = cv::countNonZero(scratch.segmentation == hit.object->id) > 0;
       }
       out->push_back(!seen);
     }
   } probe;
-  probe.head = &head;
+  probe.world = world_state;
+  probe.renderer = probe_renderer;
   probe.out = &monocular;
   ObserverList observers;
   observers.add(&log);
   observers.add(&probe);
   const RunSummary s = controller.run(o.fixations_per_scene, o.max_frames_per_scene, &observers);
+  head->stop();
   if (summary) *summary = s;
   std::vector<ScoredFixation> out;
   for (size_t i = 0; i < log.fixations().size(); ++i) {

@@ -27,6 +27,10 @@ struct VergenceEvalOptions {
   std::filesystem::path out_dir;  // empty: nothing written
   bool plots = true;
   VergenceParams params;
+  // Non-empty: drive the firmware over this serial port (the bench's pseudo-terminal or the real
+  // head) and render each scene at the angles it reports, instead of simulating the head.
+  std::string serial_port;
+  int baud = 57600;
 };
 
 struct ScoredFixation {

@@ -26,8 +26,9 @@ TEST(VergenceRegression, CardsInTheNearFarSceneAreVergedAndRangedWithinTheBars) 
     if (f.kind != "card" || !f.same_object) continue;
     ++cards;
     EXPECT_LE(t.vergence_error_deg, 0.25) << t.object;
-    if (t.depth_m >= 0.4 && t.depth_m <= 2.5)
+    if (t.depth_m >= 0.4 && t.depth_m <= 2.5) {
       EXPECT_LE(std::abs(f.record.event.depth_m - t.depth_m) / t.depth_m, 0.02) << t.object;
+    }
     EXPECT_LE(f.record.event.convergence_s, 0.4) << t.object;
   }
   EXPECT_GE(cards, 1) << "the near_far scene has five cards: at least one must be fixated";

@@ -37,3 +37,11 @@ set_tests_properties(hw_protocol_doc PROPERTIES LABELS unit)
 smart_add_test(hw_serial_head_test hil serial_head_test.cc bench_process.cc LIBS smart_hw)
 add_dependencies(hw_serial_head_test smart_hw_bench smart_firmware)
 target_compile_definitions(hw_serial_head_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
+
+# The closed loop through the firmware (renders with EGL, runs in real time: about 30 s). Label
+# hil_nosan (ctest -L hil selects it, -LE nosan leaves it out): not in the sanitizer tree, where
+# rendering and saliency are several times slower against the firmware's real-time clock and
+# the loop would no longer be the one measured.
+smart_add_test(hw_hil_vergence_test hil_nosan hil_vergence_test.cc bench_process.cc LIBS smart_eval)
+add_dependencies(hw_hil_vergence_test smart_hw_bench smart_firmware)
+target_compile_definitions(hw_hil_vergence_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")

@@ -167,7 +167,9 @@ TEST(Hil, BitFlipsAtOnePerThousandNeverExecuteAWrongTarget) {
   do {
     s = link.readState();
     check(s);
-    if (s.fault_flags & SMART_FAULT_STOPPED) ASSERT_EQ(link.setTargets(last).status, SMART_STATUS_OK);
+    if (s.fault_flags & SMART_FAULT_STOPPED) {
+      ASSERT_EQ(link.setTargets(last).status, SMART_STATUS_OK);
+    }
     ASSERT_LT(s.uptime_ms - start, 3000u);
   } while (!reached(s, last, 2));
   RecordProperty("watchdog_stops", std::to_string(watchdog_stops));

@@ -6,5 +6,6 @@ add_library(smart_stereo
   landmark_tracker.cc
   zero_disparity.cc
   object_centre.cc
+  fixed_pair.cc
 )
 target_link_libraries(smart_stereo PUBLIC smart_core smart_head smart_saliency opencv_imgproc)

@@ -55,10 +55,12 @@ bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
     const AttendedRegion& s = regions[si].regions[j];
     if (std::abs(s.y - m.y) >= y_threshold) continue;
     any_in_band = true;
-    // Compare the IOR regions: the master's central patch anywhere inside the slave's region.
+    // Compare the IOR regions: the master's central patch anywhere inside the slave's region,
+    // at rows within the y threshold of the master's (the threshold holds for the match, not
+    // only for the regions' centres).
     const int reach = std::max(2, static_cast<int>(std::lround(s.radius - half)));
     const TemplateMatch match =
-        matchTemplateNear(images[si], templ, {s.x, s.y}, reach, y_reach, scratch_);
+        matchTemplateNear(images[si], templ, {s.x, m.y}, reach, y_reach, scratch_);
     if (match.found && match.score > best.score) best = match;
   }
   rejected.best_ncc = best.score;

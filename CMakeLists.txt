@@ -31,10 +31,12 @@ find_package(nlohmann_json 3 REQUIRED)
 find_package(spdlog REQUIRED)
 find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
+find_package(glfw3 3.3 REQUIRED)
 
 set(SMART_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
 add_subdirectory(controllers)
+add_subdirectory(src/viewer)  # the picture of the loop (window and recordings)
 add_subdirectory(src/eval)
 add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend
 add_subdirectory(src/cli)  # last: the smart binary links every stage

@@ -358,6 +358,26 @@ RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserv
   const int target = s.summary.fixations + fixations;
   for (int k = 0; k < max_frames && s.summary.fixations < target; ++k) s.stepFrame(observer);
   s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+  return summary();
+}
+
+void VergenceController::step(VergenceObserver* observer) {
+  const auto wall0 = Clock::now();
+  impl_->stepFrame(observer);
+  impl_->summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+}
+
+void VergenceController::reset() {
+  Impl& s = *impl_;
+  s.ior.clear();
+  s.tracking = false;
+  s.depth_estimate = NAN;
+  s.position[0] = s.position[1] = cv::Point2d();
+  s.frames = 0;
+}
+
+RunSummary VergenceController::summary() const {
+  const Impl& s = *impl_;
   RunSummary out = s.summary;
   out.median = {median(s.t_grab),  median(s.t_saliency), median(s.t_select),
                 median(s.t_track), median(s.t_command),  median(s.t_total)};

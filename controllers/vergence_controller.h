@@ -106,6 +106,14 @@ class VergenceController {
 
   // Runs until `fixations` fixations are made or max_frames control frames have passed.
   RunSummary run(int fixations, int max_frames, VergenceObserver* observer = nullptr);
+  // One control frame, the unit run() repeats: for viewers that pace, pause and single-step the
+  // loop themselves.
+  void step(VergenceObserver* observer = nullptr);
+  // Counts and median stage times of every frame so far.
+  RunSummary summary() const;
+  // Back to searching with a fresh IOR: the landmark and every inhibited place are forgotten
+  // (counts and frame numbers go on). The head's pose is the caller's (SimHead::setPose).
+  void reset();
 
  private:
   struct Impl;

@@ -154,4 +154,12 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
   return memory;
 }
 
+PreferenceMemory loadOrCreatePreferenceMemory(const std::filesystem::path& path,
+                                              const FeatureLayout& layout,
+                                              const FuzzyArtParams& art) {
+  // An existing memory is read first: a bad file stops training before anything is written.
+  if (std::filesystem::exists(path)) return loadPreferenceMemory(path, layout);
+  return PreferenceMemory(layout, art);
+}
+
 }  // namespace smart

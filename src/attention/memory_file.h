@@ -23,4 +23,10 @@ void savePreferenceMemory(const std::filesystem::path& path, const PreferenceMem
 PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
                                       const FeatureLayout& expected_layout);
 
+// The memory in path when the file exists (as loadPreferenceMemory, errors included), else a new
+// empty one with the saliency stage's layout and art: what training goes on from.
+PreferenceMemory loadOrCreatePreferenceMemory(const std::filesystem::path& path,
+                                              const FeatureLayout& layout,
+                                              const FuzzyArtParams& art = kPreferenceArtDefaults);
+
 }  // namespace smart

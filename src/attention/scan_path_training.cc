@@ -49,4 +49,21 @@ std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const Sc
   return decisions;
 }
 
+Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
+                        Supervision decision, PreferenceMemory& memory) {
+  const ScanPath path(maps, params);
+  AttendedRegion region;
+  region.x = at.x;
+  region.y = at.y;
+  region.radius = path.iorRadius();
+  const cv::Point corner(static_cast<int>(std::floor(at.x - region.radius)),
+                         static_cast<int>(std::floor(at.y - region.radius)));
+  const int side = static_cast<int>(std::ceil(2 * region.radius)) + 2;
+  region.roi = cv::Rect(corner, cv::Size(side, side)) & cv::Rect(cv::Point(0, 0), maps.image_size);
+  FeaturePatch patch;
+  path.patch(region, patch);
+  return memory.train(Eigen::Map<const Eigen::VectorXf>(patch.features.data(), kFeaturePatchSize),
+                      decision);
+}
+
 }  // namespace smart

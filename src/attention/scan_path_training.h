@@ -44,4 +44,9 @@ std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const Sc
                                               int regions, const RegionSupervisor& supervise,
                                               PreferenceMemory& memory);
 
+// Training on one region a person points at (the viewer's attended region: Fig. 12 (a) while the
+// loop runs): the disc of the scan path's IOR radius around `at` (image pixels) in maps' image.
+Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
+                        Supervision decision, PreferenceMemory& memory);
+
 }  // namespace smart

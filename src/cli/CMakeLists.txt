@@ -8,6 +8,7 @@ add_executable(smart
   hw_command.cc
   run_command.cc
   eval_command.cc
+  view_command.cc
   backend_factory.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
@@ -15,4 +16,4 @@ target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
 target_link_libraries(smart PRIVATE smart_hw)
-target_link_libraries(smart PRIVATE smart_eval smart_controllers)
+target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_viewer)

@@ -13,5 +13,6 @@ void registerTrainCommand(CLI::App& app);
 void registerHwCommand(CLI::App& app);
 void registerRunCommand(CLI::App& app);
 void registerEvalCommand(CLI::App& app);
+void registerViewCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -21,6 +21,7 @@ int main(int argc, char** argv) {
   smart::cli::registerHwCommand(app);
   smart::cli::registerRunCommand(app);
   smart::cli::registerEvalCommand(app);
+  smart::cli::registerViewCommand(app);
   spdlog::set_pattern("[%l] %v");
   // SMART_LOG=debug (or info, warn, ...) sets how much the libraries say on stderr.
   if (const char* level = std::getenv("SMART_LOG")) spdlog::set_level(spdlog::level::from_str(level));

@@ -68,7 +68,9 @@ void runClosedLoop(const RunArgs& a) {
   RunLog log(a.log, backend.truth, backend.right_object, a.backend.scene);
   ProgressPrinter progress(a.fixations);
   std::optional<FrameRecorder> recorder;
-  if (!a.record.empty()) recorder.emplace(a.record, 1.0 / params.control_period_s);
+  if (!a.record.empty())
+    recorder.emplace(a.record, 1.0 / params.control_period_s,
+                     backend.sim ? &backend.sim->mujoco() : nullptr);
   ObserverList observers;
   observers.add(&log);
   observers.add(&progress);
@@ -113,7 +115,7 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("--filters", args->filters, "ICA filter file (default: models/ica_filters_default)");
   cmd->add_option("--seed", args->seed, "Seed of the start pose (0: all joints at zero)")->default_val(0);
   cmd->add_option("--log", args->log, "JSON Lines log of every event");
-  cmd->add_option("--record", args->record, "Folder for per-frame PNGs and vergence.avi");
+  cmd->add_option("--record", args->record, "Folder for per-frame PNGs and vergence.avi: what smart view shows");
   cmd->callback([args] { runClosedLoop(*args); });
 }
 

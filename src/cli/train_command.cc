@@ -53,11 +53,9 @@ Supervision askPerson(const fs::path& png, const AttendedRegion& r, const std::s
 }
 
 PreferenceMemory openMemory(const TrainArgs& a) {
-  // An existing memory is read first: a bad file stops training before anything is written.
-  if (fs::exists(a.memory)) return loadPreferenceMemory(a.memory, saliencyFeatureLayout());
   FuzzyArtParams art = kPreferenceArtDefaults;
   art.vigilance = a.vigilance;
-  return PreferenceMemory(saliencyFeatureLayout(), art);
+  return loadOrCreatePreferenceMemory(a.memory, saliencyFeatureLayout(), art);
 }
 
 void runTrain(const TrainArgs& a) {

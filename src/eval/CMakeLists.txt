@@ -6,5 +6,5 @@ add_library(smart_eval
   vergence_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
-target_link_libraries(smart_eval PUBLIC smart_controllers smart_sim smart_saliency opencv_imgproc
+target_link_libraries(smart_eval PUBLIC smart_controllers smart_head_view smart_sim smart_saliency opencv_imgproc
                       opencv_videoio nlohmann_json::nlohmann_json)

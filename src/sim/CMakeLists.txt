@@ -3,6 +3,7 @@ add_library(smart_sim
   mujoco_errors.cc
   mujoco_head.cc
   stereo_renderer.cc
+  gl_pixels.cc
   sim_head.cc
   ground_truth.cc
   scene_generator.cc

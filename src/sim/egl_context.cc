@@ -127,6 +127,11 @@ void EglContext::makeCurrent() {
           "EGL: cannot make the context current: " + eglErrorName(eglGetError()));
 }
 
+void EglContext::release() {
+  require(eglMakeCurrent(display_, EGL_NO_SURFACE, EGL_NO_SURFACE, EGL_NO_CONTEXT) == EGL_TRUE,
+          "EGL: cannot release the context: " + eglErrorName(eglGetError()));
+}
+
 EglContext& sharedEglContext() {
   static EglContext* context = new EglContext();
   context->makeCurrent();

@@ -16,6 +16,9 @@ class EglContext {
 
   // Makes the context current on the calling thread (it is current after construction).
   void makeCurrent();
+  // Leaves the calling thread with no EGL context, so that another window API (a GLX window's
+  // context) can be made current: libglvnd refuses a second API's context while one is current.
+  void release();
   // "surfaceless", "device" or "default": the platform that worked.
   const std::string& platform() const { return platform_; }
 

@@ -3,6 +3,7 @@
 #include <mujoco/mujoco.h>
 
 #include "core/error.h"
+#include "sim/gl_pixels.h"
 #include "sim/mujoco_errors.h"
 
 namespace smart {
@@ -75,6 +76,9 @@ void StereoRenderer::renderEye(Eye eye, EyeImage& out, unsigned channels) {
   p.camera.fixedcamid = head_.cameraId(eye);
   mjv_updateScene(m, d, &p.option, nullptr, &p.camera, mjCAT_ALL, &p.scene);
   const mjrRect viewport{0, 0, width_, height_};
+  // Another renderer in this GL context (the viewer's scene camera) may have bound its own
+  // offscreen framebuffer since: bind ours.
+  mjr_setBuffer(mjFB_OFFSCREEN, &p.context);
   out.camera = head_.cameraIntrinsics(eye, width_, height_);
   out.world_T_camera = head_.cameraPose(eye);
 
@@ -83,18 +87,7 @@ void StereoRenderer::renderEye(Eye eye, EyeImage& out, unsigned channels) {
     mjr_readPixels((channels & kRenderColor) ? p.rgb.data() : nullptr,
                    (channels & kRenderDepth) ? p.depth.data() : nullptr, viewport, &p.context);
     // GL rows are bottom-up, RGB: flip to top row first, BGR.
-    if (channels & kRenderColor) {
-      out.color.create(height_, width_, CV_8UC3);
-      for (int y = 0; y < height_; ++y) {
-        const unsigned char* src = p.rgb.data() + static_cast<size_t>(height_ - 1 - y) * width_ * 3;
-        unsigned char* dst = out.color.ptr<unsigned char>(y);
-        for (int x = 0; x < width_; ++x) {
-          dst[3 * x] = src[3 * x + 2];
-          dst[3 * x + 1] = src[3 * x + 1];
-          dst[3 * x + 2] = src[3 * x];
-        }
-      }
-    }
+    if (channels & kRenderColor) glRgbToBgr(p.rgb.data(), width_, height_, out.color);
     if (channels & kRenderDepth) {
       out.depth.create(height_, width_, CV_32FC1);
       const float n = static_cast<float>(p.znear), k = static_cast<float>(1.0 - p.znear / p.zfar);

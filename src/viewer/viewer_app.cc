@@ -1,0 +1,325 @@
+#include "viewer/viewer_app.h"
+
+#include <csignal>
+#include <cstdio>
+#include <cstdlib>
+#include <deque>
+#include <memory>
+#include <optional>
+
+#include "attention/memory_file.h"
+#include "attention/preference_modulator.h"
+#include "attention/scan_path_training.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "eval/run_log.h"
+#include "saliency/saliency_map_builder.h"
+#include "sim/egl_context.h"
+#include "viewer/head_view.h"
+#include "viewer/scene_camera.h"
+#include "viewer/spoken_prompt.h"
+#include "viewer/viewer_script.h"
+#include "viewer/viewer_window.h"
+
+namespace smart {
+namespace {
+
+volatile std::sig_atomic_t g_interrupted = 0;
+void onInterrupt(int) { g_interrupted = 1; }
+
+const char* kKeys =
+    "keys: space pause/run  n step  r reset  o overlays  s screenshot  p prefer  x refuse  "
+    "c camera  q quit;  mouse on the scene: drag orbit, right-drag pan, wheel zoom";
+
+// A fixation the head asked about and whose answer has not been typed yet.
+struct Question {
+  int fixation = 0;
+  Eye eye = Eye::Left;
+  cv::Point2d at;
+  cv::Mat image;
+};
+
+// Records the fixations of a step, for the spoken question.
+class FixationCatcher : public VergenceObserver {
+ public:
+  void onFixation(const FixationEvent& f) override { caught.push_back(f); }
+  std::vector<FixationEvent> caught;
+};
+
+class Viewer {
+ public:
+  Viewer(HeadBackend& head, const HeadKinematics& kinematics, SimHead* sim, const ViewerOptions& o)
+      : head_(head), sim_(sim), options_(o), view_(sim != nullptr), builder_(o.saliency) {
+    const std::vector<ScriptItem> items = parseViewerScript(o.script);
+    script_.assign(items.begin(), items.end());
+    paused_ = !o.script.empty();
+    if (!o.memory.empty()) {
+      memory_.emplace(loadOrCreatePreferenceMemory(o.memory, saliencyFeatureLayout()));
+      modulator_.emplace(*memory_);
+    }
+    controller_.emplace(head, kinematics, o.vergence, o.saliency,
+                        modulator_ ? &*modulator_ : nullptr);
+    observers_.add(&view_);
+    observers_.add(&catcher_);
+    if (o.speak && !speech_.available())
+      std::fprintf(stderr,
+                   "smart view: --speak: espeak-ng is not installed (apt-get install espeak-ng); "
+                   "the questions are only printed\n");
+  }
+
+  RunSummary run() {
+    // The first frame fixes the picture's layout, and the window opens at its size.
+    step();
+    sharedEglContext().release();  // the window's GLX context is made current next (libglvnd)
+    window_.emplace("SMART head", view_.layout().size);
+    window_->setSceneRect(view_.layout().scene);
+    const auto previous = std::signal(SIGINT, onInterrupt);
+    std::printf("%s\n", kKeys);
+    std::fflush(stdout);
+    bool dirty = true;
+    while (!quit_ && !g_interrupted) {
+      const bool idle = paused_ && script_.empty() && steps_pending_ == 0 && !dirty;
+      window_->poll(idle ? 0.05 : 0);
+      if (window_->closeRequested()) break;
+      for (ViewerAction a : window_->takeActions()) dirty |= perform(a, {});
+      if (steps_pending_ == 0 && !script_.empty()) {
+        const ScriptItem item = script_.front();
+        script_.pop_front();
+        if (item.action == ViewerAction::Step)
+          steps_pending_ += item.repeat;
+        else
+          dirty |= perform(item.action, item.screenshot);
+      }
+      const CameraMotion m = window_->takeCameraMotion();
+      if (m.any() && scene_camera_) {
+        scene_camera_->orbit(m.orbit_dx, m.orbit_dy);
+        scene_camera_->pan(m.pan_dx, m.pan_dy);
+        if (m.zoom != 0) scene_camera_->zoom(m.zoom);
+        dirty = true;
+      }
+      if (!paused_ || steps_pending_ > 0) {
+        step();
+        if (steps_pending_ > 0) --steps_pending_;
+        dirty = true;
+      }
+      dirty |= answerQuestions();
+      speech_.poll();
+      if (dirty || pending_screenshot_) draw();
+      dirty = false;
+    }
+    std::signal(SIGINT, previous);
+    window_.reset();
+    saveMemory();
+    return controller_->summary();
+  }
+
+ private:
+  void step() {
+    sharedEglContext();  // current for the eyes' and the scene's rendering
+    catcher_.caught.clear();
+    controller_->step(&observers_);
+    for (const FixationEvent& f : catcher_.caught) {
+      std::printf("fixation #%d: %s master, depth %.3f m after %d frames\n", f.index,
+                  std::string(kEyeNames[static_cast<int>(f.master)]).c_str(), f.depth_m, f.frames);
+      if (options_.speak) ask(f);
+    }
+    std::fflush(stdout);
+  }
+
+  // Does what a key or script item asks; true when the picture changes.
+  bool perform(ViewerAction a, const std::filesystem::path& screenshot) {
+    switch (a) {
+      case ViewerAction::TogglePause:
+        paused_ = !paused_;
+        steps_pending_ = 0;
+        return true;
+      case ViewerAction::Step:
+        paused_ = true;
+        ++steps_pending_;
+        return true;
+      case ViewerAction::Reset:
+        reset();
+        return true;
+      case ViewerAction::ToggleOverlays:
+        overlays_.scan_path = overlays_.landmark = overlays_.labels = !overlays_.landmark;
+        return true;
+      case ViewerAction::Screenshot:
+        pending_screenshot_ = screenshot.empty() ? nextScreenshotName() : screenshot;
+        return true;
+      case ViewerAction::Prefer:
+        trainAttended(Supervision::Prefer);
+        return true;
+      case ViewerAction::Refuse:
+        trainAttended(Supervision::Refuse);
+        return true;
+      case ViewerAction::ResetCamera:
+        if (scene_camera_) scene_camera_->resetView();
+        return true;
+      case ViewerAction::Quit:
+        quit_ = true;
+        return false;
+    }
+    return false;
+  }
+
+  void reset() {
+    // Back to the rest pose, searching with a fresh IOR.
+    if (sim_)
+      sim_->setPose(JointVector::Zero());
+    else
+      head_.write(JointVector::Zero());
+    controller_->reset();
+    view_.reset();
+    message_ = "reset: rest pose, IOR forgotten";
+  }
+
+  std::filesystem::path nextScreenshotName() {
+    for (;; ++screenshot_count_) {
+      const std::filesystem::path p =
+          options_.screenshot_dir / ("smart-view-" + std::to_string(screenshot_count_) + ".png");
+      if (!std::filesystem::exists(p)) return p;
+    }
+  }
+
+  void train(Supervision s, Eye eye, cv::Point2d at, const cv::Mat& image,
+             const std::string& what) {
+    if (!memory_) {
+      message_ = "no --memory FILE: nothing to train";
+      return;
+    }
+    builder_.compute(image, maps_);
+    const Resonance r = trainRegionAt(maps_, options_.saliency.scan_path, at, s, *memory_);
+    ++trained_[s == Supervision::Prefer ? 0 : 1];
+    char text[200];
+    std::snprintf(text, sizeof text, "%s %s: the %s eye's region at (%.0f, %.0f), category %d",
+                  s == Supervision::Prefer ? "preferred" : "refused", what.c_str(),
+                  std::string(kEyeNames[static_cast<int>(eye)]).c_str(), at.x, at.y, r.category);
+    message_ = text;
+    std::printf("%s\n", text);
+    std::fflush(stdout);
+  }
+
+  void trainAttended(Supervision s) {
+    const std::optional<AttendedPlace> place = view_.attended();
+    if (!place) {
+      message_ = "nothing attended yet";
+      return;
+    }
+    train(s, place->eye, place->at, view_.eyeImage(place->eye), "the attended region");
+  }
+
+  void ask(const FixationEvent& f) {
+    const int e = static_cast<int>(f.master);
+    question_ = Question{f.index, f.master, f.position[e], view_.eyeImage(f.master).clone()};
+    std::printf(
+        "head: fixation #%d, %.2f m away: do you prefer it? [y]es / [n]o, refuse it / "
+        "Enter: skip\n",
+        f.index, f.depth_m);
+    char spoken[120];
+    std::snprintf(spoken, sizeof spoken,
+                  "I am looking at something %.1f metres away. Do you prefer it?", f.depth_m);
+    speech_.say(spoken);
+  }
+
+  bool answerQuestions() {
+    bool changed = false;
+    while (const std::optional<std::string> line = answers_.next()) {
+      if (!question_) continue;
+      const std::string& a = *line;
+      const std::string what = "fixation #" + std::to_string(question_->fixation);
+      if (a == "y" || a == "yes")
+        train(Supervision::Prefer, question_->eye, question_->at, question_->image, what);
+      else if (a == "n" || a == "no")
+        train(Supervision::Refuse, question_->eye, question_->at, question_->image, what);
+      else if (!a.empty() && a != "s" && a != "skip") {
+        std::printf("please answer y, n or Enter (skip)\n");
+        continue;
+      }
+      question_.reset();
+      changed = true;
+    }
+    return changed;
+  }
+
+  void draw() {
+    if (view_.layout().scene.area() > 0 && !scene_camera_)
+      scene_camera_ = std::make_unique<SceneCamera>(sim_->mujoco(), view_.layout().scene.width,
+                                                    view_.layout().scene.height);
+    if (scene_camera_) {
+      sharedEglContext();
+      scene_camera_->render(view_.gaze(), scene_image_);
+    }
+    std::string note = paused_ ? "PAUSED  " : "running  ";
+    if (memory_)
+      note += "memory " + std::to_string(memory_->preferred().categoryCount()) + " preferred, " +
+              std::to_string(memory_->refused().categoryCount()) + " refused  ";
+    note += message_ + "\n" + kKeys;
+    view_.setNote(note);
+    view_.compose(overlays_, scene_camera_ ? &scene_image_ : nullptr, picture_);
+    // The window's GLX context can be current only when the EGL one is not (libglvnd).
+    sharedEglContext().release();
+    cv::Mat shot;
+    window_->show(picture_, pending_screenshot_ ? &shot : nullptr);
+    if (pending_screenshot_) {
+      writePngAtomically(*pending_screenshot_, shot);
+      std::printf("screenshot: %s\n", pending_screenshot_->string().c_str());
+      std::fflush(stdout);
+      message_ = "saved " + pending_screenshot_->string();
+      pending_screenshot_.reset();
+    }
+  }
+
+  void saveMemory() {
+    if (!memory_ || trained_[0] + trained_[1] == 0) return;
+    savePreferenceMemory(options_.memory, *memory_);
+    std::printf(
+        "memory %s: %d preferred and %d refused regions trained now; categories %d "
+        "preferred, %d refused\n",
+        options_.memory.string().c_str(), trained_[0], trained_[1],
+        memory_->preferred().categoryCount(), memory_->refused().categoryCount());
+  }
+
+  HeadBackend& head_;
+  SimHead* sim_;
+  ViewerOptions options_;
+  std::optional<PreferenceMemory> memory_;
+  std::optional<PreferenceModulator> modulator_;
+  std::optional<VergenceController> controller_;
+  HeadView view_;
+  FixationCatcher catcher_;
+  ObserverList observers_;
+  SaliencyMapBuilder builder_;
+  SaliencyMaps maps_;
+  std::deque<ScriptItem> script_;
+  std::optional<ViewerWindow> window_;
+  std::unique_ptr<SceneCamera> scene_camera_;
+  HeadViewOverlays overlays_;
+  SpeechOutput speech_;
+  TerminalAnswers answers_;
+  std::optional<Question> question_;
+  cv::Mat scene_image_, picture_;
+  std::optional<std::filesystem::path> pending_screenshot_;
+  std::string message_;
+  bool paused_ = false, quit_ = false;
+  int steps_pending_ = 0, screenshot_count_ = 1;
+  int trained_[2] = {0, 0};
+};
+
+}  // namespace
+
+void requireDisplay() {
+  const char* x = std::getenv("DISPLAY");
+  const char* wayland = std::getenv("WAYLAND_DISPLAY");
+  if ((x && *x) || (wayland && *wayland)) return;
+  throw SmartError(
+      "smart view needs a display (DISPLAY is not set); without one, record the same panels "
+      "headless with `smart run --record DIR`, or run the viewer under xvfb-run");
+}
+
+RunSummary runViewer(HeadBackend& head, const HeadKinematics& kinematics, SimHead* sim,
+                     const ViewerOptions& options) {
+  Viewer viewer(head, kinematics, sim, options);
+  return viewer.run();
+}
+
+}  // namespace smart

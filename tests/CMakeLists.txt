@@ -1,5 +1,5 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
-# vergence, hil. Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
+# vergence, hil, viewer (a window under Xvfb). Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
 include(GoogleTest)
 
 set(SMART_TEST_ENV
@@ -24,7 +24,7 @@ function(smart_add_test name label)
                        PROPERTIES LABELS ${label} ENVIRONMENT "${SMART_TEST_ENV}")
 endfunction()
 
-foreach(area core head sim saliency attention stereo controllers hw cli)
+foreach(area core head sim saliency attention stereo controllers hw cli viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -3,6 +3,7 @@ add_library(smart_core
   atomic_file.cc
   image_io.cc
   pinhole_camera.cc
+  find_program.cc
 )
 target_include_directories(smart_core PUBLIC ${SMART_SOURCE_DIR}/src)
 target_compile_definitions(smart_core PRIVATE SMART_DEFAULT_DATA_DIR="${SMART_SOURCE_DIR}")

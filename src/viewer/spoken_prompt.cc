@@ -7,32 +7,15 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <cstdlib>
-#include <filesystem>
-#include <sstream>
 #include <vector>
+
+#include "core/find_program.h"
 
 extern char** environ;
 
 namespace smart {
-namespace {
 
-std::string findOnPath(const std::string& name) {
-  const char* path = std::getenv("PATH");
-  if (!path) return "";
-  std::stringstream dirs(path);
-  std::string dir;
-  while (std::getline(dirs, dir, ':')) {
-    if (dir.empty()) continue;
-    const std::filesystem::path candidate = std::filesystem::path(dir) / name;
-    if (access(candidate.c_str(), X_OK) == 0) return candidate.string();
-  }
-  return "";
-}
-
-}  // namespace
-
-SpeechOutput::SpeechOutput() : program_(findOnPath("espeak-ng")) {}
+SpeechOutput::SpeechOutput() : program_(findProgram("espeak-ng").string()) {}
 
 SpeechOutput::~SpeechOutput() {
   if (child_ > 0) waitpid(child_, nullptr, 0);

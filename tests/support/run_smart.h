@@ -13,7 +13,8 @@ struct CommandResult {
   std::string err;
 };
 
-// Runs `smart args...` with extra environment entries ("NAME=value") added.
+// Runs `smart args...` with extra environment entries: "NAME=value" sets NAME (replacing the
+// inherited value), "NAME" without '=' removes it.
 CommandResult runSmart(const std::vector<std::string>& args,
                        const std::vector<std::string>& extra_env = {});
 

@@ -1,0 +1,141 @@
+// `smart view` end to end: under a private Xvfb the viewer opens on a scene, steps the loop and
+// saves a screenshot of its window that shows both eyes' views; the p/x keys (scripted) train
+// the memory, which is saved on exit with the earlier training kept. Without a display it
+// refuses and points to `smart run --record`.
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "attention/memory_file.h"
+#include "attention/preference_modulator.h"
+#include "core/image_io.h"
+#include "support/run_smart.h"
+#include "viewer/head_view.h"
+#include "viewer/xvfb_server.h"
+
+namespace smart {
+namespace {
+
+namespace fs = std::filesystem;
+using ::testing::HasSubstr;
+
+const std::string kScene = (projectDataDir() / "scenes" / "near_far.xml").string();
+
+double meanAbsDifference(const cv::Mat& a, const cv::Mat& b) {
+  cv::Mat d;
+  cv::absdiff(a, b, d);
+  return cv::mean(d.reshape(1))[0];
+}
+
+double greyStdDev(const cv::Mat& bgr) {
+  cv::Mat grey;
+  cv::cvtColor(bgr, grey, cv::COLOR_BGR2GRAY);
+  cv::Scalar mean, stddev;
+  cv::meanStdDev(grey, mean, stddev);
+  return stddev[0];
+}
+
+class ViewerUnderXvfb : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    if (!xvfb_.ok()) GTEST_SKIP() << "no X server for the viewer test: " << xvfb_.reason();
+    dir_ = test::makeTempDir("viewer");
+  }
+  void TearDown() override {
+    if (!dir_.empty()) fs::remove_all(dir_);
+  }
+  test::CommandResult view(std::vector<std::string> args, std::vector<std::string> env = {}) {
+    args.insert(args.begin(), {"view", "--scene", kScene});
+    env.push_back("DISPLAY=" + xvfb_.display());
+    return test::runSmart(args, env);
+  }
+
+  test::XvfbServer xvfb_;
+  std::string dir_;
+};
+
+TEST_F(ViewerUnderXvfb, ScreenshotShowsBothEyeViews) {
+  // Twelve frames of the loop, then back to the rest pose and one frame there, overlays off:
+  // the eye panels must then show exactly the eyes' images at the rest pose, which `smart
+  // render` produces independently.
+  const std::string shot = dir_ + "/viewer.png";
+  const auto r =
+      view({"--script", "step 12; reset; overlays; step; screenshot " + shot + "; quit"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("screenshot: " + shot));
+  EXPECT_THAT(r.out, HasSubstr("in 14 control frames")) << "first frame + 12 + 1";
+  const auto rest = test::runSmart({"render", "--scene", kScene, "--out", dir_ + "/rest",
+                                    "--joints", "0,0,0,0", "--width", "320", "--height", "240"});
+  ASSERT_EQ(rest.exit_code, 0) << rest.err;
+  const cv::Mat eyes[2] = {cv::imread(dir_ + "/rest/left.png"),
+                           cv::imread(dir_ + "/rest/right.png")};
+
+  const cv::Mat window = cv::imread(shot);
+  ASSERT_FALSE(window.empty()) << shot;
+  const HeadViewLayout layout = HeadViewLayout::forEyes(eyes[0].size(), true);
+  ASSERT_EQ(window.size(), layout.size) << "the window shows the picture one to one";
+  EXPECT_GT(greyStdDev(window), 20) << "not blank";
+  EXPECT_GT(greyStdDev(window(layout.scene)), 10) << "the scene panel shows the scene";
+  for (int e = 0; e < 2; ++e) {
+    const cv::Mat panel = window(layout.eye[e]);
+    EXPECT_GT(greyStdDev(panel), 10) << kEyeNames[e] << " eye panel is not blank";
+    const double same = meanAbsDifference(panel, eyes[e]),
+                 other = meanAbsDifference(panel, eyes[1 - e]);
+    EXPECT_LT(same, 2.0) << kEyeNames[e] << " eye panel differs from the " << kEyeNames[e]
+                         << " eye's image";
+    EXPECT_LT(same * 3, other) << kEyeNames[e] << " eye panel looks like the other eye's image";
+  }
+}
+
+TEST_F(ViewerUnderXvfb, TrainingKeysTrainTheMemoryAndKeepEarlierTraining) {
+  const std::string memory = dir_ + "/memory.smem";
+  auto r = view({"--memory", memory, "--script", "step 2; prefer; quit"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("preferred the attended region"));
+  PreferenceMemory first = loadPreferenceMemory(memory, saliencyFeatureLayout());
+  EXPECT_EQ(first.preferred().categoryCount(), 1);
+  EXPECT_EQ(first.refused().categoryCount(), 0);
+
+  r = view({"--memory", memory, "--script", "step 2; reset; step; refuse; quit"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const PreferenceMemory second = loadPreferenceMemory(memory, saliencyFeatureLayout());
+  EXPECT_EQ(second.preferred().categoryCount(), 1) << "earlier training kept";
+  EXPECT_EQ(second.refused().categoryCount(), 1);
+
+  // A file that is no memory stops the viewer before anything is trained or written.
+  const std::string bad = dir_ + "/bad.smem";
+  std::ofstream(bad) << "not a memory";
+  r = view({"--memory", bad, "--script", "step; prefer; quit"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("bad.smem"));
+  std::ifstream in(bad);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "not a memory");
+}
+
+TEST_F(ViewerUnderXvfb, SpeakWithoutEspeakSaysSoAndGoesOn) {
+  // A PATH without espeak-ng: the viewer says so once and runs on.
+  const auto r = view({"--speak", "--script", "step 3; quit"}, {"PATH=/nonexistent"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.err, HasSubstr("espeak-ng is not installed"));
+  EXPECT_THAT(r.out, HasSubstr("in 4 control frames"));
+}
+
+TEST_F(ViewerUnderXvfb, BadScriptIsRefusedNamingTheItem) {
+  const auto r = view({"--script", "step 2; jump"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("--script: item ' jump': unknown item"));
+}
+
+TEST(ViewerCommand, WithoutADisplayPointsToRunRecord) {
+  const auto r = test::runSmart({"view", "--scene", kScene}, {"DISPLAY", "WAYLAND_DISPLAY"});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("smart view needs a display"));
+  EXPECT_THAT(r.err, HasSubstr("smart run --record"));
+}
+
+}  // namespace
+}  // namespace smart

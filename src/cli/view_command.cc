@@ -45,8 +45,8 @@ void registerViewCommand(CLI::App& app) {
   cmd->add_flag("--speak", args->speak,
                 "Ask about each fixation through espeak-ng; answer y, n or Enter at the terminal");
   cmd->add_option("--script", args->script,
-                  "Actions instead of keys, ';'-separated: step [N], reset, overlays, prefer, "
-                  "refuse, camera, screenshot FILE, quit (starts paused)");
+                  "Actions instead of keys, ;-separated: step [N], reset, overlays, prefer, "
+                  "refuse, camera, screenshot FILE, answer TEXT, quit (starts paused)");
   cmd->add_option("--screenshot-dir", args->screenshot_dir, "Folder for the s key's screenshots")
       ->default_val(".");
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")

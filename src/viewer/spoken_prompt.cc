@@ -18,7 +18,9 @@ namespace smart {
 SpeechOutput::SpeechOutput() : program_(findProgram("espeak-ng").string()) {}
 
 SpeechOutput::~SpeechOutput() {
-  if (child_ > 0) waitpid(child_, nullptr, 0);
+  if (child_ <= 0) return;
+  kill(child_, SIGTERM);  // the person has quit: no need to finish the sentence
+  waitpid(child_, nullptr, 0);
 }
 
 void SpeechOutput::poll() {

@@ -14,7 +14,7 @@ class SpeechOutput {
  public:
   // Looks for espeak-ng on PATH; available() says whether it was found.
   SpeechOutput();
-  ~SpeechOutput();  // waits for a question still being spoken
+  ~SpeechOutput();  // stops a question still being spoken
   SpeechOutput(const SpeechOutput&) = delete;
   SpeechOutput& operator=(const SpeechOutput&) = delete;
 

@@ -87,6 +87,8 @@ class Viewer {
         script_.pop_front();
         if (item.action == ViewerAction::Step)
           steps_pending_ += item.repeat;
+        else if (item.action == ViewerAction::Answer)
+          dirty |= answer(item.answer);
         else
           dirty |= perform(item.action, item.screenshot);
       }
@@ -223,30 +225,34 @@ class Viewer {
 
   bool answerQuestions() {
     bool changed = false;
-    while (const std::optional<std::string> line = answers_.next()) {
-      if (!question_) continue;
-      const std::string& a = *line;
-      const std::string what = "fixation #" + std::to_string(question_->fixation);
-      if (a == "y" || a == "yes")
-        train(Supervision::Prefer, question_->eye, question_->at, question_->image, what);
-      else if (a == "n" || a == "no")
-        train(Supervision::Refuse, question_->eye, question_->at, question_->image, what);
-      else if (!a.empty() && a != "s" && a != "skip") {
-        std::printf("please answer y, n or Enter (skip)\n");
-        continue;
-      }
-      question_.reset();
-      changed = true;
-    }
+    while (const std::optional<std::string> line = answers_.next()) changed |= answer(*line);
     return changed;
   }
 
+  // y / yes: prefer, n / no: refuse, Enter / s / skip: neither. Without a question pending (typed
+  // ahead, or no --speak) the line is ignored.
+  bool answer(const std::string& a) {
+    if (!question_) return false;
+    const std::string what = "fixation #" + std::to_string(question_->fixation);
+    if (a == "y" || a == "yes")
+      train(Supervision::Prefer, question_->eye, question_->at, question_->image, what);
+    else if (a == "n" || a == "no")
+      train(Supervision::Refuse, question_->eye, question_->at, question_->image, what);
+    else if (!a.empty() && a != "s" && a != "skip") {
+      std::printf("please answer y, n or Enter (skip)\n");
+      std::fflush(stdout);
+      return false;
+    }
+    question_.reset();
+    return true;
+  }
+
   void draw() {
-    if (view_.layout().scene.area() > 0 && !scene_camera_)
-      scene_camera_ = std::make_unique<SceneCamera>(sim_->mujoco(), view_.layout().scene.width,
-                                                    view_.layout().scene.height);
-    if (scene_camera_) {
-      sharedEglContext();
+    if (view_.layout().scene.area() > 0) {
+      sharedEglContext();  // current for the scene's rendering (released while the window draws)
+      if (!scene_camera_)
+        scene_camera_ = std::make_unique<SceneCamera>(sim_->mujoco(), view_.layout().scene.width,
+                                                      view_.layout().scene.height);
       scene_camera_->render(view_.gaze(), scene_image_);
     }
     std::string note = paused_ ? "PAUSED  " : "running  ";

@@ -19,7 +19,7 @@ std::vector<ScriptItem> parseViewerScript(const std::string& text) {
     const auto bad = [&](const std::string& why) {
       return SmartError("--script: item '" + item + "': " + why +
                         " (items: step [N], reset, overlays, prefer, refuse, camera, "
-                        "screenshot FILE, quit)");
+                        "screenshot FILE, answer TEXT, quit)");
     };
     if (surplus) throw bad("too many words");
     ScriptItem s;
@@ -38,6 +38,10 @@ std::vector<ScriptItem> parseViewerScript(const std::string& text) {
       if (arg.empty()) throw bad("screenshot needs a FILE");
       s.action = ViewerAction::Screenshot;
       s.screenshot = arg;
+    } else if (verb == "answer") {
+      if (arg.empty()) throw bad("answer needs a TEXT");
+      s.action = ViewerAction::Answer;
+      s.answer = arg;
     } else {
       if (!arg.empty()) throw bad("'" + verb + "' takes no argument");
       if (verb == "reset")

@@ -21,6 +21,7 @@ enum class ViewerAction {
   Refuse,
   ResetCamera,
   Quit,
+  Answer,  // scripts only: an answer to the head's question, as if typed at the terminal
 };
 
 // Mouse motion over the scene panel since the last take, as fractions of the panel's height.

@@ -116,6 +116,24 @@ TEST_F(ViewerUnderXvfb, TrainingKeysTrainTheMemoryAndKeepEarlierTraining) {
   EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "not a memory");
 }
 
+TEST_F(ViewerUnderXvfb, SpokenQuestionAboutAFixationTrainsOnTheAnswer) {
+  // The head asks about its first fixation (through espeak-ng when installed; no sound card
+  // needed); the answer, typed or scripted, trains that region; an answer to no question is
+  // ignored.
+  const std::string memory = dir_ + "/asked.smem";
+  const std::string table_top = (projectDataDir() / "scenes" / "table_top.xml").string();
+  const auto r = test::runSmart({"view", "--scene", table_top, "--speak", "--memory", memory,
+                                 "--script", "answer y; step 60; answer maybe; answer n; quit"},
+                                {"DISPLAY=" + xvfb_.display()});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_THAT(r.out, HasSubstr("head: fixation #0"));
+  EXPECT_THAT(r.out, HasSubstr("please answer y, n or Enter"));
+  EXPECT_THAT(r.out, HasSubstr("refused fixation #"));
+  const PreferenceMemory m = loadPreferenceMemory(memory, saliencyFeatureLayout());
+  EXPECT_EQ(m.preferred().categoryCount(), 0) << "the early y answered no question";
+  EXPECT_EQ(m.refused().categoryCount(), 1);
+}
+
 TEST_F(ViewerUnderXvfb, SpeakWithoutEspeakSaysSoAndGoesOn) {
   // A PATH without espeak-ng: the viewer says so once and runs on.
   const auto r = view({"--speak", "--script", "step 3; quit"}, {"PATH=/nonexistent"});
@@ -128,6 +146,27 @@ TEST_F(ViewerUnderXvfb, BadScriptIsRefusedNamingTheItem) {
   const auto r = view({"--script", "step 2; jump"});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("--script: item ' jump': unknown item"));
+}
+
+TEST(RunRecord, WritesTheViewersPictureHeadless) {
+  // Without any display: the same panels as the window, frame by frame, and a video.
+  const std::string dir = test::makeTempDir("record");
+  const auto r = test::runSmart({"run", "--scene", kScene, "--fixations", "1", "--max-frames", "3",
+                                 "--record", dir, "--width", "160", "--height", "120"},
+                                {"DISPLAY", "WAYLAND_DISPLAY"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_TRUE(fs::exists(dir + "/vergence.avi"));
+  const cv::Mat frame = cv::imread(dir + "/frame_00000.png");
+  ASSERT_FALSE(frame.empty());
+  const HeadViewLayout layout = HeadViewLayout::forEyes({160, 120}, true);
+  ASSERT_EQ(frame.size(), layout.size);
+  EXPECT_GT(greyStdDev(frame(layout.scene)), 10) << "the scene panel is rendered";
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_GT(greyStdDev(frame(layout.eye[e])), 10) << kEyeNames[e];
+    EXPECT_GT(greyStdDev(frame(layout.saliency[e])), 10) << kEyeNames[e] << " SM";
+  }
+  EXPECT_TRUE(fs::exists(dir + "/frame_00002.png"));
+  fs::remove_all(dir);
 }
 
 TEST(ViewerCommand, WithoutADisplayPointsToRunRecord) {

@@ -155,7 +155,8 @@ void HeadView::compose(const HeadViewOverlays& o, const cv::Mat* scene, cv::Mat&
   if (!l.scene.empty()) {
     cv::Mat tile = out(l.scene);
     if (scene && scene->size() == tile.size()) scene->copyTo(tile);
-    if (o.labels) label(tile, "scene (free camera): yellow = depth estimate, green = fixated");
+    if (o.labels)
+      label(tile, "scene (free camera): lines of sight to the depth estimate; green pins: fixated");
   }
 
   char line[kStatusLines][256];

@@ -103,10 +103,15 @@ void SceneCamera::render(const GazeMarks& marks, cv::Mat& out) {
   const mjModel* m = head_.model();
   mjData* d = const_cast<mjData*>(head_.data());  // mjv_updateScene takes non-const data only
   mjv_updateScene(m, d, &p.option, nullptr, &p.camera, mjCAT_ALL, &p.scene);
-  static constexpr float kFixated[4] = {0.1f, 0.9f, 0.2f, 0.9f};
+  static constexpr float kFixated[4] = {0.2f, 1.0f, 0.3f, 1.0f};
   static constexpr float kEstimate[4] = {1.0f, 0.85f, 0.0f, 1.0f};
   static constexpr float kSight[2][4] = {{1.0f, 0.85f, 0.0f, 0.8f}, {0.0f, 0.9f, 1.0f, 0.8f}};
-  for (const Eigen::Vector3d& f : marks.fixated) addSphere(p.scene, f, 0.012, kFixated);
+  // A fixated place is usually inside its object: a pin stands up from it so it shows.
+  for (const Eigen::Vector3d& f : marks.fixated) {
+    const Eigen::Vector3d head = f + Eigen::Vector3d(0, 0, 0.12);
+    addLine(p.scene, f, head, kFixated);
+    addSphere(p.scene, head, 0.012, kFixated);
+  }
   if (marks.have_estimate) {
     addSphere(p.scene, marks.estimate, 0.015, kEstimate);
     for (int e = 0; e < 2; ++e) addLine(p.scene, marks.eyes[e], marks.estimate, kSight[e]);

@@ -111,6 +111,7 @@ class Viewer {
     }
     std::signal(SIGINT, previous);
     window_.reset();
+    sharedEglContext();  // current again for the renderers' clean-up
     saveMemory();
     return controller_->summary();
   }

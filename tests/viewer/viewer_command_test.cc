@@ -12,6 +12,7 @@
 
 #include "attention/memory_file.h"
 #include "attention/preference_modulator.h"
+#include "core/find_program.h"
 #include "core/image_io.h"
 #include "support/run_smart.h"
 #include "viewer/head_view.h"
@@ -89,6 +90,52 @@ TEST_F(ViewerUnderXvfb, ScreenshotShowsBothEyeViews) {
                          << " eye's image";
     EXPECT_LT(same * 3, other) << kEyeNames[e] << " eye panel looks like the other eye's image";
   }
+}
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path);
+  return std::string(std::istreambuf_iterator<char>(in), {});
+}
+
+TEST_F(ViewerUnderXvfb, KeysAndMouseFromTheXServer) {
+  // Real X input (XTEST through xdotool) into the running viewer: space pauses, s saves, a drag
+  // on the scene panel orbits the free camera, n steps one frame, q quits.
+  if (findProgram("xdotool").empty()) GTEST_SKIP() << "xdotool is not installed (scripts/setup)";
+  const std::string shots = dir_ + "/shots";
+  fs::create_directories(shots);
+  const HeadViewLayout l = HeadViewLayout::forEyes({320, 240}, true);
+  const int sx = l.scene.x + l.scene.width / 2, sy = l.scene.y + l.scene.height / 2;
+  std::ofstream(dir_ + "/drive.sh")
+      << "timeout 120 " << SMART_BINARY_PATH << " view --scene " << kScene << " --screenshot-dir "
+      << shots << " &\n"
+      << "viewer=$!\n"
+      << "wid=$(timeout 60 xdotool search --sync --onlyvisible --name 'SMART head' | head -1)\n"
+      << "xdotool windowfocus --sync $wid\n"
+      << "sleep 0.7; xdotool key space; sleep 0.7; xdotool key s; sleep 0.7\n"
+      << "xdotool mousemove --window $wid " << sx << " " << sy
+      << " mousedown 1 mousemove --window $wid " << sx + 40 << " " << sy + 10
+      << " mousemove --window $wid " << sx + 80 << " " << sy + 20 << " mouseup 1\n"
+      << "sleep 0.7; xdotool key s; sleep 0.7; xdotool key n; sleep 0.7; xdotool key s; sleep 0.7\n"
+      << "xdotool key q\n"
+      << "wait $viewer\n";
+  const std::string command = "DISPLAY=" + xvfb_.display() + " sh " + dir_ + "/drive.sh >" + dir_ +
+                              "/out 2>" + dir_ + "/err";
+  const int status = std::system(command.c_str());
+  ASSERT_EQ(status, 0) << slurp(dir_ + "/err");
+  const std::string out = slurp(dir_ + "/out");
+  cv::Mat shot[3];
+  for (int k = 0; k < 3; ++k) {
+    shot[k] = cv::imread(shots + "/smart-view-" + std::to_string(k + 1) + ".png");
+    ASSERT_FALSE(shot[k].empty()) << "screenshot " << k + 1 << " of the s key; viewer said:\n"
+                                  << out;
+    ASSERT_EQ(shot[k].size(), l.size);
+  }
+  for (int e = 0; e < 2; ++e)
+    EXPECT_EQ(meanAbsDifference(shot[0](l.eye[e]), shot[1](l.eye[e])), 0) << "paused: no frame";
+  EXPECT_GT(meanAbsDifference(shot[0](l.scene), shot[1](l.scene)), 5) << "the drag orbited";
+  EXPECT_GT(meanAbsDifference(shot[1](l.status), shot[2](l.status)), 0) << "n stepped a frame";
+  EXPECT_LT(meanAbsDifference(shot[1](l.scene), shot[2](l.scene)), 5)
+      << "the camera stays where the drag left it";
 }
 
 TEST_F(ViewerUnderXvfb, TrainingKeysTrainTheMemoryAndKeepEarlierTraining) {

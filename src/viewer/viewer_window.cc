@@ -133,17 +133,18 @@ void ViewerWindow::onButton(GLFWwindow* w, int button, int action, int) {
     if (button == self.dragging_) self.dragging_ = -1;
     return;
   }
-  glfwGetCursorPos(w, &self.last_x_, &self.last_y_);
+  // The pointer where the events put it, not where it is now (glfwGetCursorPos asks the
+  // server): a press and the moves after it often arrive in one poll.
   if (self.scene_rect_.contains(cv::Point(self.toPicture(self.last_x_, self.last_y_))))
     self.dragging_ = button;
 }
 
 void ViewerWindow::onCursor(GLFWwindow* w, double x, double y) {
   ViewerWindow& self = owner(w);
-  if (self.dragging_ < 0) return;
   const cv::Point2d a = self.toPicture(self.last_x_, self.last_y_), b = self.toPicture(x, y);
   self.last_x_ = x;
   self.last_y_ = y;
+  if (self.dragging_ < 0) return;
   const double h = std::max(1, self.scene_rect_.height);
   const double dx = (b.x - a.x) / h, dy = (b.y - a.y) / h;
   if (self.dragging_ == GLFW_MOUSE_BUTTON_LEFT) {
@@ -157,9 +158,8 @@ void ViewerWindow::onCursor(GLFWwindow* w, double x, double y) {
 
 void ViewerWindow::onScroll(GLFWwindow* w, double, double dy) {
   ViewerWindow& self = owner(w);
-  double x = 0, y = 0;
-  glfwGetCursorPos(w, &x, &y);
-  if (self.scene_rect_.contains(cv::Point(self.toPicture(x, y)))) self.motion_.zoom -= 0.05 * dy;
+  if (self.scene_rect_.contains(cv::Point(self.toPicture(self.last_x_, self.last_y_))))
+    self.motion_.zoom -= 0.05 * dy;
 }
 
 void ViewerWindow::show(const cv::Mat& picture, cv::Mat* screenshot) {

@@ -66,7 +66,7 @@ class ViewerWindow {
   std::vector<ViewerAction> actions_;
   CameraMotion motion_;
   int dragging_ = -1;  // GLFW mouse button held since a press inside the scene panel
-  double last_x_ = 0, last_y_ = 0;
+  double last_x_ = 0, last_y_ = 0;  // the pointer as the last cursor event had it (window)
   std::vector<unsigned char> pixels_;
 };
 

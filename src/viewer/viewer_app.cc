@@ -1,5 +1,7 @@
 #include "viewer/viewer_app.h"
 
+#include <algorithm>
+#include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <cstdlib>
@@ -23,6 +25,11 @@
 
 namespace smart {
 namespace {
+
+using Clock = std::chrono::steady_clock;
+double msBetween(Clock::time_point a, Clock::time_point b) {
+  return std::chrono::duration<double, std::milli>(b - a).count();
+}
 
 volatile std::sig_atomic_t g_interrupted = 0;
 void onInterrupt(int) { g_interrupted = 1; }
@@ -82,7 +89,7 @@ class Viewer {
       window_->poll(idle ? 0.05 : 0);
       if (window_->closeRequested()) break;
       for (ViewerAction a : window_->takeActions()) dirty |= perform(a, {});
-      if (steps_pending_ == 0 && !script_.empty()) {
+      if (steps_pending_ == 0 && !script_.empty() && !pending_screenshot_) {
         const ScriptItem item = script_.front();
         script_.pop_front();
         if (item.action == ViewerAction::Step)
@@ -106,14 +113,25 @@ class Viewer {
       }
       dirty |= answerQuestions();
       speech_.poll();
-      if (dirty || pending_screenshot_) draw();
-      dirty = false;
+      // While running, the window is refreshed at most 30 times a second so that drawing does
+      // not slow the loop down (every frame is in `smart run --record`); paused, at every change.
+      const bool due = paused_ || Clock::now() - last_draw_ >= std::chrono::milliseconds(33);
+      if ((dirty && due) || pending_screenshot_) {
+        draw();
+        dirty = false;
+      }
     }
     std::signal(SIGINT, previous);
     window_.reset();
     sharedEglContext();  // current again for the renderers' clean-up
     saveMemory();
-    return controller_->summary();
+    const RunSummary summary = controller_->summary();
+    const double n = std::max(1, draws_);
+    std::printf(
+        "viewer: %d pictures drawn, mean ms each: scene view %.1f | composition %.1f | "
+        "window %.1f; control frame %.1f ms (median)\n",
+        draws_, draw_ms_[0] / n, draw_ms_[1] / n, draw_ms_[2] / n, summary.median.total_ms);
+    return summary;
   }
 
  private:
@@ -249,6 +267,8 @@ class Viewer {
   }
 
   void draw() {
+    last_draw_ = Clock::now();
+    ++draws_;
     if (view_.layout().scene.area() > 0) {
       sharedEglContext();  // current for the scene's rendering (released while the window draws)
       if (!scene_camera_)
@@ -262,11 +282,17 @@ class Viewer {
               std::to_string(memory_->refused().categoryCount()) + " refused  ";
     note += message_ + "\n" + kKeys;
     view_.setNote(note);
+    const auto t1 = Clock::now();
     view_.compose(overlays_, scene_camera_ ? &scene_image_ : nullptr, picture_);
     // The window's GLX context can be current only when the EGL one is not (libglvnd).
     sharedEglContext().release();
+    const auto t2 = Clock::now();
     cv::Mat shot;
     window_->show(picture_, pending_screenshot_ ? &shot : nullptr);
+    const auto t3 = Clock::now();
+    draw_ms_[0] += msBetween(last_draw_, t1);
+    draw_ms_[1] += msBetween(t1, t2);
+    draw_ms_[2] += msBetween(t2, t3);
     if (pending_screenshot_) {
       writePngAtomically(*pending_screenshot_, shot);
       std::printf("screenshot: %s\n", pending_screenshot_->string().c_str());
@@ -309,6 +335,9 @@ class Viewer {
   std::string message_;
   bool paused_ = false, quit_ = false;
   int steps_pending_ = 0, screenshot_count_ = 1;
+  int draws_ = 0;
+  double draw_ms_[3] = {0, 0, 0};  // scene view, composition, window
+  Clock::time_point last_draw_;
   int trained_[2] = {0, 0};
 };
 

@@ -1,6 +1,8 @@
 // `smart view`: the closed loop live in a window: the scene from a free camera, both eyes, their
 // saliency maps with the scan path and the landmark, the depth estimate; keys to pause, step,
 // reset, take screenshots and train the preference memory on the attended region.
+#include <cstdio>
+
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
 #include "core/error.h"

@@ -75,6 +75,16 @@ class Viewer {
   }
 
   RunSummary run() {
+    try {
+      return loop();
+    } catch (...) {
+      saveMemory();  // what was trained before the failure is kept
+      throw;
+    }
+  }
+
+ private:
+  RunSummary loop() {
     // The first frame fixes the picture's layout, and the window opens at its size.
     step();
     sharedEglContext().release();  // the window's GLX context is made current next (libglvnd)
@@ -134,7 +144,6 @@ class Viewer {
     return summary;
   }
 
- private:
   void step() {
     sharedEglContext();  // current for the eyes' and the scene's rendering
     catcher_.caught.clear();
@@ -294,16 +303,23 @@ class Viewer {
     draw_ms_[1] += msBetween(t1, t2);
     draw_ms_[2] += msBetween(t2, t3);
     if (pending_screenshot_) {
-      writePngAtomically(*pending_screenshot_, shot);
-      std::printf("screenshot: %s\n", pending_screenshot_->string().c_str());
-      std::fflush(stdout);
-      message_ = "saved " + pending_screenshot_->string();
+      try {
+        writePngAtomically(*pending_screenshot_, shot);
+        std::printf("screenshot: %s\n", pending_screenshot_->string().c_str());
+        std::fflush(stdout);
+        message_ = "saved " + pending_screenshot_->string();
+      } catch (const SmartError& e) {
+        // A screenshot that cannot be written is no reason to end the session.
+        std::fprintf(stderr, "smart view: screenshot: %s\n", e.what());
+        message_ = std::string("screenshot failed: ") + e.what();
+      }
       pending_screenshot_.reset();
     }
   }
 
   void saveMemory() {
-    if (!memory_ || trained_[0] + trained_[1] == 0) return;
+    if (!memory_ || trained_[0] + trained_[1] == 0 || memory_saved_) return;
+    memory_saved_ = true;  // once, also when writing fails
     savePreferenceMemory(options_.memory, *memory_);
     std::printf(
         "memory %s: %d preferred and %d refused regions trained now; categories %d "
@@ -333,7 +349,7 @@ class Viewer {
   cv::Mat scene_image_, picture_;
   std::optional<std::filesystem::path> pending_screenshot_;
   std::string message_;
-  bool paused_ = false, quit_ = false;
+  bool paused_ = false, quit_ = false, memory_saved_ = false;
   int steps_pending_ = 0, screenshot_count_ = 1;
   int draws_ = 0;
   double draw_ms_[3] = {0, 0, 0};  // scene view, composition, window

@@ -190,9 +190,11 @@ void HeadView::compose(const HeadViewOverlays& o, const cv::Mat* scene, cv::Mat&
   std::snprintf(line[3], sizeof line[3], "%s", note_.substr(0, split).c_str());
   std::snprintf(line[4], sizeof line[4], "%s",
                 split == std::string::npos ? "" : note_.substr(split + 1).c_str());
+  // Without the scene panel the picture is half as wide: a smaller font keeps the lines in it.
+  const double font = l.size.width >= 1200 ? 0.45 : 0.32;
   for (int k = 0; k < kStatusLines; ++k)
     cv::putText(out, line[k], {6, l.status.y + 15 + k * kStatusLine}, cv::FONT_HERSHEY_SIMPLEX,
-                0.45, kText, 1, cv::LINE_AA);
+                font, kText, 1, cv::LINE_AA);
 }
 
 }  // namespace smart

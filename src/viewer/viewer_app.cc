@@ -37,6 +37,8 @@ void onInterrupt(int) { g_interrupted = 1; }
 const char* kKeys =
     "keys: space pause/run  n step  r reset  o overlays  s screenshot  p prefer  x refuse  "
     "c camera  q quit;  mouse on the scene: drag orbit, right-drag pan, wheel zoom";
+const char* kKeysWithoutScene =
+    "keys: space pause/run  n step  r reset  o overlays  s screenshot  p prefer  x refuse  q quit";
 
 // A fixation the head asked about and whose answer has not been typed yet.
 struct Question {
@@ -289,7 +291,7 @@ class Viewer {
     if (memory_)
       note += "memory " + std::to_string(memory_->preferred().categoryCount()) + " preferred, " +
               std::to_string(memory_->refused().categoryCount()) + " refused  ";
-    note += message_ + "\n" + kKeys;
+    note += message_ + "\n" + (scene_camera_ ? kKeys : kKeysWithoutScene);
     view_.setNote(note);
     const auto t1 = Clock::now();
     view_.compose(overlays_, scene_camera_ ? &scene_image_ : nullptr, picture_);

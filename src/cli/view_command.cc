@@ -15,6 +15,7 @@ struct ViewArgs {
   BackendOptions backend;
   std::string memory, model = "icos-ica", filters, script, screenshot_dir = ".";
   bool speak = false;
+  double fps = 20;
 };
 
 void runView(const ViewArgs& a) {
@@ -27,6 +28,7 @@ void runView(const ViewArgs& a) {
   o.speak = a.speak;
   o.script = a.script;
   o.screenshot_dir = a.screenshot_dir;
+  o.display_fps = a.fps;
   Backend backend = makeBackend(a.backend);
   const RunSummary s = runViewer(*backend.head, backend.kinematics, backend.sim, o);
   backend.head->stop();
@@ -51,6 +53,10 @@ void registerViewCommand(CLI::App& app) {
                   "refuse, camera, screenshot FILE, answer TEXT, quit (starts paused)");
   cmd->add_option("--screenshot-dir", args->screenshot_dir, "Folder for the s key's screenshots")
       ->default_val(".");
+  cmd->add_option("--fps", args->fps,
+                  "Window refreshes per second at most while the loop runs (paused: every change)")
+      ->check(CLI::Range(1.0, 240.0))
+      ->default_val(20);
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))
       ->default_val("icos-ica");

@@ -62,6 +62,10 @@ class Viewer {
     const std::vector<ScriptItem> items = parseViewerScript(o.script);
     script_.assign(items.begin(), items.end());
     paused_ = !o.script.empty();
+    require(o.display_fps > 0 && o.display_fps <= 240,
+            "--fps must be in (0, 240], got " + std::to_string(o.display_fps));
+    draw_interval_ = std::chrono::duration_cast<Clock::duration>(
+        std::chrono::duration<double>(1.0 / o.display_fps));
     if (!o.memory.empty()) {
       memory_.emplace(loadOrCreatePreferenceMemory(o.memory, saliencyFeatureLayout()));
       modulator_.emplace(*memory_);
@@ -87,6 +91,7 @@ class Viewer {
 
  private:
   RunSummary loop() {
+    const Clock::time_point started = Clock::now();
     // The first frame fixes the picture's layout, and the window opens at its size.
     step();
     sharedEglContext().release();  // the window's GLX context is made current next (libglvnd)
@@ -125,9 +130,10 @@ class Viewer {
       }
       dirty |= answerQuestions();
       speech_.poll();
-      // While running, the window is refreshed at most 30 times a second so that drawing does
-      // not slow the loop down (every frame is in `smart run --record`); paused, at every change.
-      const bool due = paused_ || Clock::now() - last_draw_ >= std::chrono::milliseconds(33);
+      // While running, the window is refreshed at most display_fps times a second: a picture
+      // costs more than a control frame here, so drawing every frame would slow the loop down
+      // (every frame is in `smart run --record`). Paused: at every change.
+      const bool due = paused_ || Clock::now() - last_draw_ >= draw_interval_;
       if ((dirty && due) || pending_screenshot_) {
         draw();
         dirty = false;
@@ -139,10 +145,13 @@ class Viewer {
     saveMemory();
     const RunSummary summary = controller_->summary();
     const double n = std::max(1, draws_);
+    const double wall_s = std::max(1e-9, msBetween(started, Clock::now()) / 1000);
     std::printf(
-        "viewer: %d pictures drawn, mean ms each: scene view %.1f | composition %.1f | "
-        "window %.1f; control frame %.1f ms (median)\n",
-        draws_, draw_ms_[0] / n, draw_ms_[1] / n, draw_ms_[2] / n, summary.median.total_ms);
+        "viewer: %d control frames and %d pictures in %.1f s (%.1f frames, %.1f pictures "
+        "per second); mean ms per picture: scene view %.1f | composition %.1f | window "
+        "%.1f; control frame %.1f ms (median)\n",
+        summary.frames, draws_, wall_s, summary.frames / wall_s, draws_ / wall_s, draw_ms_[0] / n,
+        draw_ms_[1] / n, draw_ms_[2] / n, summary.median.total_ms);
     return summary;
   }
 
@@ -356,6 +365,7 @@ class Viewer {
   int draws_ = 0;
   double draw_ms_[3] = {0, 0, 0};  // scene view, composition, window
   Clock::time_point last_draw_;
+  Clock::duration draw_interval_{};
   int trained_[2] = {0, 0};
 };
 

@@ -24,6 +24,7 @@ struct ViewerOptions {
   bool speak = false;                          // ask about each fixation (espeak-ng), answers typed
   std::string script;                          // viewer_script.h; the loop starts paused when given
   std::filesystem::path screenshot_dir = ".";  // where the S key saves
+  double display_fps = 20;  // window refreshes per second at most while the loop runs
 };
 
 // A display is there to open a window on: DISPLAY or WAYLAND_DISPLAY set. Throws SmartError

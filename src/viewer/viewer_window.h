@@ -65,7 +65,7 @@ class ViewerWindow {
   cv::Rect scene_rect_;
   std::vector<ViewerAction> actions_;
   CameraMotion motion_;
-  int dragging_ = -1;  // GLFW mouse button held since a press inside the scene panel
+  int dragging_ = -1;               // GLFW mouse button held since a press inside the scene panel
   double last_x_ = 0, last_y_ = 0;  // the pointer as the last cursor event had it (window)
   std::vector<unsigned char> pixels_;
 };

@@ -128,7 +128,9 @@ class Viewer {
         if (steps_pending_ > 0) --steps_pending_;
         dirty = true;
       }
-      dirty |= answerQuestions();
+      // The terminal is read only when questions are asked (a viewer started in the background
+      // of a shell must not touch it).
+      if (options_.speak) dirty |= answerQuestions();
       speech_.poll();
       // While running, the window is refreshed at most display_fps times a second: a picture
       // costs more than a control frame here, so drawing every frame would slow the loop down

@@ -73,6 +73,7 @@ struct VergenceController::Impl {
 
   int fixation_index = 0;
   double first_frame_time = 0;
+  bool started = false;  // false until the first frame (and after a reset): the neck is taken as is
   RunSummary summary;
   std::vector<double> t_grab, t_saliency, t_select, t_track, t_command, t_total;
 
@@ -352,9 +353,10 @@ struct VergenceController::Impl {
     // head with --cameras sim) renders at the angles just read, so the geometry of this frame
     // uses the angles its images were taken at.
     const HeadState state = head.read();
-    if (summary.frames == 0) {
+    if (summary.frames == 0) first_frame_time = state.time;
+    if (!started) {
       neck_pan_target = state.angles[0];
-      first_frame_time = state.time;
+      started = true;
     }
     summary.head_s = state.time - first_frame_time;
     head.grab(frame);
@@ -414,6 +416,29 @@ RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserv
   const int target = s.summary.fixations + fixations;
   for (int k = 0; k < max_frames && s.summary.fixations < target; ++k) s.stepFrame(observer);
   s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+  return summary();
+}
+
+void VergenceController::step(VergenceObserver* observer) {
+  const auto wall0 = Clock::now();
+  impl_->stepFrame(observer);
+  impl_->summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+}
+
+void VergenceController::reset() {
+  Impl& s = *impl_;
+  s.ior.clear();
+  s.tracking = false;
+  s.depth_estimate = NAN;
+  s.position[0] = s.position[1] = cv::Point2d();
+  s.feature[0] = s.feature[1] = cv::Point2d();
+  s.aim_offset = cv::Point2d();
+  s.frames = 0;
+  s.started = false;
+}
+
+RunSummary VergenceController::summary() const {
+  const Impl& s = *impl_;
   RunSummary out = s.summary;
   out.median = {median(s.t_grab),  median(s.t_saliency), median(s.t_select),
                 median(s.t_track), median(s.t_command),  median(s.t_total)};

@@ -9,6 +9,7 @@ add_executable(smart
   run_command.cc
   eval_command.cc
   stereo_command.cc
+  view_command.cc
   backend_factory.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
@@ -16,4 +17,4 @@ target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
 target_link_libraries(smart PRIVATE smart_hw)
-target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo)
+target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo smart_viewer)

@@ -14,5 +14,6 @@ void registerHwCommand(CLI::App& app);
 void registerRunCommand(CLI::App& app);
 void registerEvalCommand(CLI::App& app);
 void registerStereoCommand(CLI::App& app);
+void registerViewCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -39,7 +39,9 @@ TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
   for (size_t i = 0; i < regions.size(); ++i) {
     EXPECT_EQ(regions[i].rank, static_cast<int>(i) + 1);
     EXPECT_DOUBLE_EQ(regions[i].radius, 240.0 / 6);
-    if (i > 0) EXPECT_LE(regions[i].saliency, regions[i - 1].saliency + 1e-9);
+    if (i > 0) {
+      EXPECT_LE(regions[i].saliency, regions[i - 1].saliency + 1e-9);
+    }
     // A later winner lies outside every earlier IOR disc (one map pixel of discretisation).
     for (size_t j = 0; j < i; ++j)
       EXPECT_GE(distance(regions[i], regions[j]), regions[j].radius - maps.scaleX()) << i << " vs " << j;
@@ -178,7 +180,9 @@ TEST(ScanPath, ResetReusesTheObjectAndItsBuffers) {
   const uchar* buffer = nullptr;
   for (int round = 0; round < 2; ++round) {
     path.reset(maps, ScanPathParams{});
-    if (round == 1) EXPECT_EQ(path.modifiedSaliency().data, buffer);
+    if (round == 1) {
+      EXPECT_EQ(path.modifiedSaliency().data, buffer);
+    }
     buffer = path.modifiedSaliency().data;
     const auto first = path.next();
     ASSERT_TRUE(first.has_value());

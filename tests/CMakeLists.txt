@@ -24,7 +24,7 @@ function(smart_add_test name label)
                        PROPERTIES LABELS ${label} ENVIRONMENT "${SMART_TEST_ENV}")
 endfunction()
 
-foreach(area core head sim saliency attention stereo controllers hw cli)
+foreach(area core head sim saliency attention stereo controllers eval hw cli)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

@@ -1,12 +1,92 @@
-// `smart eval vergence`: the closed loop on the hand-made and N generated scenes, scored against
-// the simulator's ground truth; summary.json, results.md and plots in --out, progress on stderr.
+// `smart eval vergence|table1|table2|popout`: evaluations against the simulator's ground truth.
+// vergence: the closed loop on hand-made and generated scenes; table1, table2, popout: the
+// paper's Tables 1 and 2 and Fig. 14 (section 4.2). JSON on stdout, files in --out, progress on
+// stderr.
 #include <cstdio>
 #include <iostream>
 
 #include "cli/commands.h"
+#include "eval/attention_eval.h"
+#include "eval/popout_eval.h"
+#include "eval/preference_eval.h"
 #include "eval/vergence_eval.h"
 
 namespace smart::cli {
+namespace {
+
+// One progress line per step for short runs, about every 5 % for long ones.
+bool reportStep(int i, int n) { return n <= 20 || i == n || i % ((n + 19) / 20) == 0; }
+
+void registerTable1(CLI::App* eval) {
+  auto* cmd = eval->add_subcommand("table1", "Table 1: object-preferable attention of ico, icos, icos-ica");
+  auto o = std::make_shared<Table1Options>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--images", o->images, "Rendered views of generated scenes")->default_val(300);
+  cmd->add_option("--seed", o->seed, "Seed of the first scene (image i: seed + i)")->default_val(1);
+  cmd->add_option("--objects", o->objects, "Objects per scene")->default_val(8);
+  cmd->add_flag("!--plain-background", o->busy_background,
+                "The generator's plain wall and floor instead of the busy background");
+  cmd->add_option("--model", o->models, "Models to compare (repeatable)")
+      ->default_str("ico icos icos-ica");
+  cmd->add_option("--filters", o->ica_filters, "ICA filter file of icos-ica (default: models/ica_filters_default.json)");
+  cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")->required();
+  cmd->callback([o, out] {
+    o->out_dir = *out;
+    const auto result = evaluateObjectPreference(*o, [](int i, int n) {
+      if (reportStep(i, n)) std::fprintf(stderr, "table1: image %d/%d\n", i, n);
+    });
+    std::fprintf(stderr, "table1: %d images in %.1f s\n", result.images, result.wall_s);
+    std::cout << result.json().dump() << "\n";
+  });
+}
+
+void registerTable2(CLI::App* eval) {
+  auto* cmd = eval->add_subcommand("table2", "Table 2: preferred target first, bottom-up vs top-down");
+  auto o = std::make_shared<Table2Options>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--train", o->train, "Training images")->default_val(96);
+  cmd->add_option("--test", o->test, "Test images")->default_val(90);
+  cmd->add_option("--seed", o->seed, "Seed of the first scene")->default_val(1);
+  cmd->add_option("--objects", o->objects, "Objects per scene (the target included)")->default_val(8);
+  cmd->add_option("--train-regions", o->train_regions, "Scan-path regions judged per training image")
+      ->default_val(8);
+  cmd->add_option("--retries", o->modulation_retries, "Top-down re-choices per attended region")
+      ->default_val(o->modulation_retries);
+  cmd->add_option("--recognition-vigilance", o->recognition_vigilance,
+                  "Vigilance of the memory when judging a region")->default_val(o->recognition_vigilance);
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
+  cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")->required();
+  cmd->callback([o, out] {
+    o->out_dir = *out;
+    const auto result = evaluatePreference(*o, [](const std::string& phase, int i, int n) {
+      if (reportStep(i, n)) std::fprintf(stderr, "table2: %s image %d/%d\n", phase.c_str(), i, n);
+    });
+    std::fprintf(stderr, "table2: %d + %d images in %.1f s\n", result.train, result.test, result.wall_s);
+    std::cout << result.json().dump() << "\n";
+  });
+}
+
+void registerPopout(CLI::App* eval) {
+  auto* cmd = eval->add_subcommand("popout", "Fig. 14: near objects pop out with the depth term");
+  auto o = std::make_shared<PopoutOptions>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--scenes", o->scenes, "Generated scenes")->default_val(20);
+  cmd->add_option("--seed", o->seed, "Seed of the first scene")->default_val(1);
+  cmd->add_option("--objects", o->objects, "Objects per scene")->default_val(8);
+  cmd->add_option("--fixations", o->fixations, "Fixations per scene and condition")->default_val(5);
+  cmd->add_option("--tau", o->tau_m, "Depth constant tau of S*exp(-z/tau), metres")->default_val(1.5);
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
+  cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")->required();
+  cmd->callback([o, out] {
+    o->out_dir = *out;
+    const auto result = evaluatePopout(*o, [](const std::string& condition, int i, int n) {
+      std::fprintf(stderr, "popout: %s scene %d/%d\n", condition.c_str(), i, n);
+    });
+    std::cout << result.json().dump() << "\n";
+  });
+}
+
+}  // namespace
 
 void registerEvalCommand(CLI::App& app) {
   auto* eval = app.add_subcommand("eval", "Evaluations against ground truth");
@@ -30,6 +110,9 @@ void registerEvalCommand(CLI::App& app) {
     std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "
               << "depth_estimated_vs_true.png, convergence_time.png\n";
   });
+  registerTable1(eval);
+  registerTable2(eval);
+  registerPopout(eval);
 }
 
 }  // namespace smart::cli

@@ -18,6 +18,10 @@ void registerSceneCommand(CLI::App& app) {
   cmd->add_option("--max-depth", options->max_depth_m, "Farthest object distance, m")->default_val(3.0);
   cmd->add_option("--cards", options->card_fraction, "Share of frontoparallel cards (0..1)")
       ->default_val(0.3)->check(CLI::Range(0.0, 1.0));
+  cmd->add_flag("--busy-background", options->busy_background,
+                "Lower checkered wall with sky above, checkered floor, pillars (Table 1 scenes)");
+  cmd->add_flag("--one-target", options->one_target,
+                "Object 1 is the Table 2 target (class \"lips\"), the others distractors");
   cmd->add_option("--out", *out, "Output MJCF file")->required();
   cmd->callback([options, out] {
     options->head_include = headIncludePathFor(*out, headModelFile());

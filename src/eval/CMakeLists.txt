@@ -4,7 +4,12 @@ add_library(smart_eval
   frame_recorder.cc
   gnuplot.cc
   vergence_eval.cc
+  paper_scenes.cc
+  paper_figures.cc
+  attention_eval.cc
+  preference_eval.cc
+  popout_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
-target_link_libraries(smart_eval PUBLIC smart_controllers smart_sim smart_saliency opencv_imgproc
+target_link_libraries(smart_eval PUBLIC smart_controllers smart_attention smart_sim smart_saliency opencv_imgproc
                       opencv_videoio nlohmann_json::nlohmann_json)

@@ -54,6 +54,27 @@ TEST(SceneGenerator, WritesLoadableScenesWithObjectsAtTheRequestedDepths) {
   std::filesystem::remove_all(dir);
 }
 
+TEST(SceneGenerator, OneTargetSceneHasExactlyOneTargetAmongDistractors) {
+  const std::filesystem::path dir = test::makeTempDir("scene-gen-target");
+  for (uint64_t seed = 1; seed <= 4; ++seed) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.one_target = true;
+    const std::filesystem::path file = dir / ("t" + std::to_string(seed) + ".xml");
+    o.head_include = headIncludePathFor(file, headModelFile());
+    std::ofstream(file) << generateScene(o);
+    MujocoHead head(file);
+    ASSERT_EQ(head.objects().size(), 8u);
+    int targets = 0;
+    for (const SceneObject& obj : head.objects()) targets += obj.object_class == kTargetClass;
+    EXPECT_EQ(targets, 1) << "seed " << seed;
+  }
+  // Without the option the default scenes are unchanged and never hold the target class.
+  SceneGeneratorOptions plain;
+  EXPECT_EQ(generateScene(plain).find(std::string("\"") + kTargetClass + "_"), std::string::npos);
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneGenerator, RejectsImpossibleRequests) {
   SceneGeneratorOptions o;
   o.objects = 0;

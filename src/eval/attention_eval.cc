@@ -1,0 +1,187 @@
+#include "eval/attention_eval.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "eval/paper_figures.h"
+#include "eval/paper_scenes.h"
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path_drawing.h"
+#include "sim/egl_context.h"
+
+namespace smart {
+namespace {
+
+// The paper's Table 1 (100 images: the totals are out of 500 areas).
+struct PaperRow {
+  const char* model;
+  std::array<int, kTable1Ranks> per_rank;
+  int total;
+  double percent;
+};
+constexpr PaperRow kPaperTable1[] = {{"ico", {143, 103, 64, 47, 28}, 385, 77.0},
+                                     {"icos", {150, 104, 77, 57, 32}, 420, 84.0},
+                                     {"icos-ica", {165, 106, 68, 66, 46}, 451, 90.2}};
+
+const PaperRow* paperRow(const std::string& model) {
+  for (const PaperRow& row : kPaperTable1)
+    if (model == row.model) return &row;
+  return nullptr;
+}
+
+}  // namespace
+
+void Table1Options::validate() const {
+  require(images >= 1, "table1: --images must be at least 1, got " + std::to_string(images));
+  require(objects >= 1 && objects <= 64,
+          "table1: --objects must be 1..64, got " + std::to_string(objects));
+  require(!models.empty(), "table1: no model given");
+  for (const std::string& m : models) parseSaliencyModel(m);  // throws naming the bad model
+}
+
+std::array<bool, kTable1Ranks> regionsOnObjects(const cv::Mat& segmentation,
+                                                const std::vector<AttendedRegion>& regions,
+                                                int tolerance_px) {
+  require(segmentation.type() == CV_16UC1, "table1: segmentation must be CV_16UC1");
+  require(tolerance_px >= 0, "table1: tolerance must be >= 0 pixels");
+  std::array<bool, kTable1Ranks> on{};
+  for (size_t k = 0; k < regions.size() && k < on.size(); ++k) {
+    const int col = static_cast<int>(std::lround(regions[k].x));
+    const int row = static_cast<int>(std::lround(regions[k].y));
+    for (int dy = -tolerance_px; dy <= tolerance_px && !on[k]; ++dy)
+      for (int dx = -tolerance_px; dx <= tolerance_px && !on[k]; ++dx) {
+        const int x = col + dx, y = row + dy;
+        on[k] = dx * dx + dy * dy <= tolerance_px * tolerance_px && x >= 0 && y >= 0 &&
+                x < segmentation.cols && y < segmentation.rows &&
+                segmentation.at<uint16_t>(y, x) != 0;
+      }
+  }
+  return on;
+}
+
+Table1Result evaluateObjectPreference(const Table1Options& o,
+                                      const std::function<void(int, int)>& progress) {
+  o.validate();
+  if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "table1");
+  const auto start = std::chrono::steady_clock::now();
+  sharedEglContext();
+  std::vector<SaliencyMapBuilder> builders;
+  std::vector<SaliencyParams> params;
+  Table1Result result;
+  result.images = o.images;
+  for (const std::string& m : o.models) {
+    SaliencyParams p;
+    p.model = parseSaliencyModel(m);
+    p.ica_filter_file = o.ica_filters;
+    params.push_back(p);
+    builders.emplace_back(p);
+    result.models.push_back({m});
+  }
+  ScratchDir scenes("smart-table1");
+  SaliencyMaps maps;
+  std::vector<FigurePanel> fig_paths, fig_maps;
+  for (int i = 0; i < o.images; ++i) {
+    SceneGeneratorOptions g;
+    g.seed = o.seed + i;
+    g.objects = o.objects;
+    g.busy_background = o.busy_background;
+    const auto scene = writeGeneratedScene(scenes.path(), "scene.xml", g);
+    const RenderedView view = renderRestView(scene, o.width, o.height);
+    for (size_t m = 0; m < builders.size(); ++m) {
+      builders[m].compute(view.frame.left.color, maps);
+      const auto regions = computeScanPath(maps, kTable1Ranks, params[m].scan_path);
+      const auto on = regionsOnObjects(view.frame.left.segmentation, regions);
+      const auto near = regionsOnObjects(view.frame.left.segmentation, regions, kTable1TolerancePx);
+      for (int k = 0; k < kTable1Ranks; ++k) {
+        result.models[m].per_rank[k] += on[k];
+        result.models[m].per_rank_tolerant[k] += near[k];
+      }
+      if (i == 0) {  // Fig. 11: the three models' scan paths on the first scene
+        fig_paths.push_back({drawScanPath(view.frame.left.color, regions),
+                             o.models[m] + " scan path (seed " + std::to_string(o.seed) + ")"});
+        fig_maps.push_back({mapPanelImage(maps.saliency, view.frame.left.color.size()),
+                            o.models[m] + " saliency map"});
+      }
+    }
+    if (progress) progress(i + 1, o.images);
+  }
+  for (ModelObjectCounts& m : result.models) {
+    m.total = 0;
+    for (int c : m.per_rank) m.total += c;
+    for (int c : m.per_rank_tolerant) m.total_tolerant += c;
+    m.percent = 100.0 * m.total / (kTable1Ranks * o.images);
+    m.percent_tolerant = 100.0 * m.total_tolerant / (kTable1Ranks * o.images);
+  }
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  if (!o.out_dir.empty()) {
+    writeTextAtomically(o.out_dir / "table1.json", result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / "table1.md", result.markdown());
+    writeFigure(o.out_dir / "fig11_scan_paths.png",
+                "Fig. 11: first five salient areas of the three bottom-up models",
+                {fig_paths, fig_maps}, {320, 240});
+  }
+  return result;
+}
+
+nlohmann::json Table1Result::json() const {
+  nlohmann::json models_json = nlohmann::json::object();
+  for (const ModelObjectCounts& m : models)
+    models_json[m.model] = {{"per_rank", m.per_rank},
+                            {"total", m.total},
+                            {"percent", std::round(m.percent * 10) / 10},
+                            {"within_4px",
+                             {{"per_rank", m.per_rank_tolerant},
+                              {"total", m.total_tolerant},
+                              {"percent", std::round(m.percent_tolerant * 10) / 10}}}};
+  return {{"images", images}, {"models", models_json}};
+}
+
+std::string Table1Result::markdown() const {
+  // One column per model with the paper's figure beside it ("-" for a model the paper lacks).
+  std::ostringstream md;
+  md << "| salient area |";
+  for (const ModelObjectCounts& m : models) md << " `" << m.model << "` | paper |";
+  md << "\n|---|";
+  for (size_t i = 0; i < models.size(); ++i) md << "---:|---:|";
+  md << "\n";
+  static const char* kOrdinal[] = {"1st", "2nd", "3rd", "4th", "5th"};
+  auto row = [&](const std::string& label,
+                 const std::function<std::string(const ModelObjectCounts&)>& ours,
+                 const std::function<std::string(const PaperRow&)>& paper) {
+    md << "| " << label << " |";
+    for (const ModelObjectCounts& m : models) {
+      const PaperRow* p = paperRow(m.model);
+      md << " " << ours(m) << " | " << (p ? paper(*p) : "-") << " |";
+    }
+    md << "\n";
+  };
+  for (int k = 0; k < kTable1Ranks; ++k)
+    row(
+        std::string(kOrdinal[k]) + " SA",
+        [k](const ModelObjectCounts& m) { return std::to_string(m.per_rank[k]); },
+        [k](const PaperRow& p) { return std::to_string(p.per_rank[k]); });
+  row(
+      "total (ours of " + std::to_string(kTable1Ranks * images) + ", paper of 500)",
+      [](const ModelObjectCounts& m) { return std::to_string(m.total); },
+      [](const PaperRow& p) { return std::to_string(p.total); });
+  auto percent = [](double v) {
+    char b[24];
+    std::snprintf(b, sizeof b, "%.1f %%", v);
+    return std::string(b);
+  };
+  row(
+      "share on objects",
+      [&](const ModelObjectCounts& m) { return "**" + percent(m.percent) + "**"; },
+      [&](const PaperRow& p) { return percent(p.percent); });
+  row(
+      "share with an object within 4 px of the centre",
+      [&](const ModelObjectCounts& m) { return percent(m.percent_tolerant); },
+      [](const PaperRow&) { return std::string("-"); });
+  return md.str();
+}
+
+}  // namespace smart

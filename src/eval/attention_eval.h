@@ -1,0 +1,66 @@
+// ObjectPreferenceEvaluation: `smart eval table1`, the paper's Table 1 (section 4.2.1). For N
+// rendered views of generated cluttered scenes and each bottom-up model (ico, icos, icos-ica), how
+// many images' k-th salient area (k = 1..5) lands on an object rather than floor, wall or sky, by
+// the segmentation ground truth; JSON, a Markdown table beside the paper's and Fig. 11.
+#pragma once
+
+#include <array>
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
+#include <vector>
+
+#include "saliency/scan_path.h"
+
+namespace smart {
+
+inline constexpr int kTable1Ranks = 5;
+inline constexpr int kTable1TolerancePx = 4;  // one saliency-map pixel
+
+struct Table1Options {
+  int images = 300;
+  uint64_t seed = 1;            // image i shows the scene generated with seed + i
+  int objects = 8;              // objects per generated scene
+  bool busy_background = true;  // SceneGeneratorOptions::busy_background
+  int width = 320, height = 240;
+  std::vector<std::string> models = {"ico", "icos", "icos-ica"};
+  std::filesystem::path ica_filters;  // icos-ica's filter file; empty: the default
+  std::filesystem::path out_dir;      // empty: nothing written
+  void validate() const;              // throws SmartError naming the bad option
+};
+
+struct ModelObjectCounts {
+  std::string model;
+  std::array<int, kTable1Ranks> per_rank{};  // images whose k-th area is on an object
+  int total = 0;
+  double percent = 0;  // total / (5 * images)
+  // The same with an object pixel within kTable1TolerancePx of the centre (a sensitivity check).
+  std::array<int, kTable1Ranks> per_rank_tolerant{};
+  int total_tolerant = 0;
+  double percent_tolerant = 0;
+};
+
+struct Table1Result {
+  int images = 0;
+  std::vector<ModelObjectCounts> models;
+  double wall_s = 0;
+  nlohmann::json json() const;   // {"images":N,"models":{"ico":{"per_rank":..,..},..}}
+  std::string markdown() const;  // the table beside the paper's
+};
+
+// The rule of "lands on an object": the segmentation id (CV_16UC1, 0 = floor, wall, sky, head) at
+// the region's centre pixel (its sub-pixel SM peak rounded) is an object's. With tolerance_px > 0:
+// an object pixel within that distance of the centre pixel is enough (the SM is at 1/4 scale, so
+// a peak is only known to about 4 px). One entry per rank 1..5; ranks the scan path did not reach
+// count as not on an object.
+std::array<bool, kTable1Ranks> regionsOnObjects(const cv::Mat& segmentation,
+                                                const std::vector<AttendedRegion>& regions,
+                                                int tolerance_px = 0);
+
+// progress(i, n) after each image.
+Table1Result evaluateObjectPreference(const Table1Options& options,
+                                      const std::function<void(int, int)>& progress = {});
+
+}  // namespace smart

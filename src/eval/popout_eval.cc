@@ -1,0 +1,258 @@
+#include "eval/popout_eval.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <map>
+#include <numeric>
+#include <opencv2/imgproc.hpp>
+#include <sstream>
+
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "eval/paper_figures.h"
+#include "eval/paper_scenes.h"
+#include "eval/vergence_eval.h"
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path_drawing.h"
+#include "sim/egl_context.h"
+
+namespace smart {
+namespace {
+
+std::vector<double> ranks(const std::vector<double>& v) {
+  std::vector<size_t> order(v.size());
+  std::iota(order.begin(), order.end(), 0);
+  std::stable_sort(order.begin(), order.end(), [&](size_t i, size_t j) { return v[i] < v[j]; });
+  std::vector<double> r(v.size());
+  for (size_t i = 0; i < order.size();) {
+    size_t j = i;
+    while (j + 1 < order.size() && v[order[j + 1]] == v[order[i]]) ++j;
+    for (size_t k = i; k <= j; ++k) r[order[k]] = 0.5 * (i + j) + 1;  // mean rank of the tie
+    i = j + 1;
+  }
+  return r;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return NAN;
+  std::sort(v.begin(), v.end());
+  const size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+// Fixated points drawn on the rest-pose left image: numbered circles joined in order.
+cv::Mat drawFixations(const RenderedView& view, const std::vector<ScoredFixation>& fixations) {
+  cv::Mat out = view.frame.left.color.clone();
+  const Eigen::Isometry3d camera_T_base =
+      view.head->cameraPose(Eye::Left).inverse() * view.head->worldTbase();
+  const PinholeCamera& cam = view.frame.left.camera;
+  cv::Point previous(-1, -1);
+  for (size_t k = 0; k < fixations.size(); ++k) {
+    const Eigen::Vector3d p = camera_T_base * fixations[k].record.event.base_point;
+    if (p.z() <= 0) continue;
+    const Eigen::Vector2d px = cam.project(p);
+    const cv::Point c(static_cast<int>(std::lround(px.x() - 0.5)),
+                      static_cast<int>(std::lround(px.y() - 0.5)));
+    if (previous.x >= 0) cv::line(out, previous, c, {255, 255, 255}, 1, cv::LINE_AA);
+    cv::circle(out, c, 9, {0, 255, 255}, 2, cv::LINE_AA);
+    char label[32];
+    std::snprintf(label, sizeof label, "%zu %.2fm", k + 1,
+                  fixations[k].record.truth ? fixations[k].record.truth->depth_m : NAN);
+    cv::putText(out, label, {c.x + 10, c.y + 4}, cv::FONT_HERSHEY_SIMPLEX, 0.4, {0, 255, 255}, 1,
+                cv::LINE_AA);
+    previous = c;
+  }
+  return out;
+}
+
+}  // namespace
+
+void PopoutOptions::validate() const {
+  require(scenes >= 1, "popout: --scenes must be at least 1, got " + std::to_string(scenes));
+  require(fixations >= 1,
+          "popout: --fixations must be at least 1, got " + std::to_string(fixations));
+  require(objects >= 1 && objects <= 64, "popout: --objects must be 1..64");
+  require(tau_m > 0, "popout: --tau must be positive (metres)");
+  parseSaliencyModel(model);
+}
+
+double spearmanRankCorrelation(const std::vector<double>& a, const std::vector<double>& b) {
+  require(a.size() == b.size() && a.size() >= 2,
+          "spearmanRankCorrelation: needs two series of the same length >= 2");
+  const std::vector<double> ra = ranks(a), rb = ranks(b);
+  const double n = static_cast<double>(a.size()), mean = (n + 1) / 2;
+  double sab = 0, saa = 0, sbb = 0;
+  for (size_t i = 0; i < ra.size(); ++i) {
+    sab += (ra[i] - mean) * (rb[i] - mean);
+    saa += (ra[i] - mean) * (ra[i] - mean);
+    sbb += (rb[i] - mean) * (rb[i] - mean);
+  }
+  return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
+}
+
+std::string nearestVisibleObject(const RenderedView& view, int min_pixels) {
+  std::string nearest;
+  double nearest_depth = INFINITY;
+  for (const SceneObject& o : view.head->objects()) {
+    const cv::Mat left = view.frame.left.segmentation == o.id;
+    if (cv::countNonZero(left) < min_pixels ||
+        cv::countNonZero(view.frame.right.segmentation == o.id) < min_pixels)
+      continue;
+    std::vector<double> depths;
+    for (int y = 0; y < left.rows; ++y)
+      for (int x = 0; x < left.cols; ++x)
+        if (left.at<uchar>(y, x)) depths.push_back(view.frame.left.depth.at<float>(y, x));
+    const double d = median(depths);
+    if (d < nearest_depth) {
+      nearest_depth = d;
+      nearest = o.name;
+    }
+  }
+  return nearest;
+}
+
+PopoutResult evaluatePopout(const PopoutOptions& o,
+                            const std::function<void(const std::string&, int, int)>& progress) {
+  o.validate();
+  if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "popout");
+  sharedEglContext();
+  ScratchDir dir("smart-popout");
+  PopoutResult result;
+  result.scenes = o.scenes;
+  result.with_depth = {"with_depth_term", o.tau_m};
+  result.without_depth = {"without_depth_term", INFINITY};
+  std::vector<std::filesystem::path> scenes;
+  std::vector<std::string> nearest;
+  for (int i = 0; i < o.scenes; ++i) {
+    SceneGeneratorOptions g;
+    g.seed = o.seed + i;
+    g.objects = o.objects;
+    scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
+    nearest.push_back(nearestVisibleObject(renderRestView(scenes.back(), o.width, o.height)));
+  }
+  std::map<std::string, std::vector<ScoredFixation>> first_scene;  // for Fig. 14
+  for (PopoutCondition* c : {&result.with_depth, &result.without_depth}) {
+    const auto start = std::chrono::steady_clock::now();
+    VergenceEvalOptions vo;
+    vo.fixations_per_scene = o.fixations;
+    vo.max_frames_per_scene = o.max_frames;
+    vo.model = o.model;
+    vo.width = o.width;
+    vo.height = o.height;
+    vo.params.landmark.tau_m = c->tau_m;
+    std::vector<double> correlations, first_depths;
+    for (int i = 0; i < o.scenes; ++i) {
+      const auto fixations = runVergenceScene(scenes[i], vo, nullptr);
+      if (i == 0) first_scene[c->name] = fixations;
+      c->fixations += static_cast<int>(fixations.size());
+      if (!fixations.empty()) {
+        ++c->scenes_with_fixation;
+        const auto& truth = fixations.front().record.truth;
+        c->first_on_nearest += truth && !nearest[i].empty() && truth->object == nearest[i];
+        if (truth && std::isfinite(truth->depth_m)) first_depths.push_back(truth->depth_m);
+      }
+      std::vector<double> order, depth;
+      for (const ScoredFixation& f : fixations)
+        if (f.record.truth && std::isfinite(f.record.truth->depth_m)) {
+          order.push_back(static_cast<double>(order.size() + 1));
+          depth.push_back(f.record.truth->depth_m);
+        }
+      if (order.size() >= 3) {
+        const double rho = spearmanRankCorrelation(order, depth);
+        if (std::isfinite(rho)) correlations.push_back(rho);
+      }
+      if (progress) progress(c->name, i + 1, o.scenes);
+    }
+    c->first_on_nearest_share = double(c->first_on_nearest) / o.scenes;
+    c->correlated_scenes = static_cast<int>(correlations.size());
+    if (!correlations.empty())
+      c->rank_correlation_mean =
+          std::accumulate(correlations.begin(), correlations.end(), 0.0) / correlations.size();
+    c->first_depth_median_m = median(first_depths);
+    c->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  }
+
+  if (!o.out_dir.empty()) {
+    writeTextAtomically(o.out_dir / "popout.json", result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / "popout.md", result.markdown());
+    // Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
+    // applied with the rendered depth everywhere, as a picture of what the term does), and the
+    // fixations of the closed loop with and without the depth term.
+    const RenderedView view = renderRestView(scenes[0], o.width, o.height);
+    SaliencyParams sp;
+    sp.model = parseSaliencyModel(o.model);
+    SaliencyMapBuilder builder(sp);
+    SaliencyMaps maps;
+    builder.compute(view.frame.left.color, maps);
+    cv::Mat depth_small, stereo_sm;
+    cv::resize(view.frame.left.depth, depth_small, maps.saliency.size(), 0, 0, cv::INTER_AREA);
+    cv::exp(depth_small * (-1.0 / o.tau_m), stereo_sm);
+    stereo_sm = stereo_sm.mul(maps.saliency);
+    const cv::Size size = view.frame.left.color.size();
+    char tau[48];
+    std::snprintf(tau, sizeof tau, "stereo SM  S*exp(-z/%.1f m)", o.tau_m);
+    writeFigure(
+        o.out_dir / "fig14_stereo_saliency.png",
+        "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
+            ", nearest: " + (nearest[0].empty() ? "none" : nearest[0]) + ")",
+        {{{view.frame.left.color, "left eye"},
+          {view.frame.right.color, "right eye"},
+          {mapPanelImage(maps.saliency, size), "static SM (left)"}},
+         {{mapPanelImage(stereo_sm, size), tau},
+          {drawFixations(view, first_scene["with_depth_term"]), "fixations, with depth term"},
+          {drawFixations(view, first_scene["without_depth_term"]), "fixations, without"}}},
+        size);
+  }
+  return result;
+}
+
+nlohmann::json PopoutResult::json() const {
+  auto num = [](double v) {
+    return std::isfinite(v) ? nlohmann::json(std::round(v * 1000) / 1000) : nlohmann::json();
+  };
+  auto cond = [&](const PopoutCondition& c) {
+    return nlohmann::json{{"tau_m", num(c.tau_m)},
+                          {"fixations", c.fixations},
+                          {"scenes_with_fixation", c.scenes_with_fixation},
+                          {"first_on_nearest", c.first_on_nearest},
+                          {"first_on_nearest_share", num(c.first_on_nearest_share)},
+                          {"rank_correlation_scenes", c.correlated_scenes},
+                          {"rank_correlation_order_depth", num(c.rank_correlation_mean)},
+                          {"first_fixation_depth_median_m", num(c.first_depth_median_m)},
+                          {"wall_s", num(c.wall_s)}};
+  };
+  return {{"scenes", scenes},
+          {"with_depth_term", cond(with_depth)},
+          {"without_depth_term", cond(without_depth)}};
+}
+
+std::string PopoutResult::markdown() const {
+  auto cell = [](double v, const char* fmt) {
+    if (!std::isfinite(v)) return std::string("n/a");
+    char b[32];
+    std::snprintf(b, sizeof b, fmt, v);
+    return std::string(b);
+  };
+  std::ostringstream md;
+  md << "| " << scenes << " scenes | with S*exp(-z/tau), tau " << cell(with_depth.tau_m, "%.1f m")
+     << " | without (S only) |\n|---|---:|---:|\n"
+     << "| first fixation on the nearest object | " << with_depth.first_on_nearest << " ("
+     << cell(100 * with_depth.first_on_nearest_share, "%.0f %%") << ") | "
+     << without_depth.first_on_nearest << " ("
+     << cell(100 * without_depth.first_on_nearest_share, "%.0f %%") << ") |\n"
+     << "| Spearman rank correlation, fixation order vs true depth (mean over scenes) | "
+     << cell(with_depth.rank_correlation_mean, "%+.2f") << " (" << with_depth.correlated_scenes
+     << " scenes) | " << cell(without_depth.rank_correlation_mean, "%+.2f") << " ("
+     << without_depth.correlated_scenes << " scenes) |\n"
+     << "| true depth of the first fixation, median | "
+     << cell(with_depth.first_depth_median_m, "%.2f m") << " | "
+     << cell(without_depth.first_depth_median_m, "%.2f m") << " |\n"
+     << "| fixations | " << with_depth.fixations << " | " << without_depth.fixations << " |\n"
+     << "| wall time | " << cell(with_depth.wall_s, "%.0f s") << " | "
+     << cell(without_depth.wall_s, "%.0f s") << " |\n";
+  return md.str();
+}
+
+}  // namespace smart

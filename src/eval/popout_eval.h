@@ -1,0 +1,63 @@
+// PopoutEvaluation: `smart eval popout`, the paper's Fig. 14 (section 4.2.3). The closed loop runs
+// on N generated scenes with and without the stereo SM's depth term S*exp(-z/tau); per condition:
+// the rank correlation between fixation order and true depth, and the share of scenes whose first
+// fixation is on the nearest object (ground truth). JSON, Markdown and Fig. 14.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "eval/paper_scenes.h"
+
+namespace smart {
+
+struct PopoutOptions {
+  int scenes = 20;
+  uint64_t seed = 1;  // scene i: generated with seed + i
+  int objects = 8;
+  int fixations = 5;  // per scene and condition
+  int max_frames = 500;
+  double tau_m = 1.5;  // the depth term's constant (LandmarkParams::tau_m) in "with"
+  std::string model = "icos-ica";
+  int width = 320, height = 240;
+  std::filesystem::path out_dir;  // empty: nothing written
+  void validate() const;
+};
+
+struct PopoutCondition {
+  std::string name;  // "with_depth_term" / "without_depth_term"
+  double tau_m = 0;  // infinity: exp(-z/tau) = 1
+  int fixations = 0;
+  int scenes_with_fixation = 0;
+  int first_on_nearest = 0;
+  double first_on_nearest_share = 0;   // of all scenes
+  int correlated_scenes = 0;           // scenes with >= 3 fixations of known depth
+  double rank_correlation_mean = NAN;  // mean over those scenes of Spearman(order, depth)
+  double first_depth_median_m = NAN;   // true depth of the first fixation
+  double wall_s = 0;
+};
+
+struct PopoutResult {
+  int scenes = 0;
+  PopoutCondition with_depth, without_depth;
+  nlohmann::json json() const;
+  std::string markdown() const;
+};
+
+// Spearman's rank correlation of a and b (same length, >= 2; tied values get their mean rank).
+// NaN when either has no spread.
+double spearmanRankCorrelation(const std::vector<double>& a, const std::vector<double>& b);
+
+// The nearest object both eyes see at the rest pose: per object the median of its left-eye depth
+// pixels, among objects with at least min_pixels pixels in each eye's segmentation. "" if none.
+
+std::string nearestVisibleObject(const RenderedView& view, int min_pixels = 30);
+
+// progress(condition, i, n) after each scene.
+PopoutResult evaluatePopout(const PopoutOptions& options,
+                            const std::function<void(const std::string&, int, int)>& progress = {});
+
+}  // namespace smart

@@ -1,0 +1,230 @@
+#include "eval/preference_eval.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <sstream>
+
+#include "attention/preference_modulator.h"
+#include "attention/scan_path_training.h"
+#include "core/atomic_file.h"
+#include "core/error.h"
+#include "eval/paper_figures.h"
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path_drawing.h"
+#include "sim/egl_context.h"
+
+namespace smart {
+namespace {
+
+constexpr int kFigureRegions = 5;
+
+// Paper, Table 2: 96 training images (all with the lips first), 90 test images.
+constexpr int kPaperTrain = 96, kPaperTest = 90, kPaperBottomUp = 35, kPaperTopDown = 88;
+
+HitCount hitCount(int hits, int images) { return {hits, 100.0 * hits / images}; }
+
+// The scan path with each region's supervision marked: P (preferred) green, R (refused) red.
+cv::Mat drawSupervisedPath(const cv::Mat& image, const std::vector<SupervisedRegion>& decisions) {
+  std::vector<AttendedRegion> regions;
+  for (const SupervisedRegion& d : decisions) regions.push_back(d.region);
+  cv::Mat out = drawScanPath(image, regions);
+  for (const SupervisedRegion& d : decisions) {
+    const bool prefer = d.decision == Supervision::Prefer;
+    cv::putText(out, prefer ? "P" : "R",
+                {static_cast<int>(d.region.x + 6), static_cast<int>(d.region.y + 14)},
+                cv::FONT_HERSHEY_SIMPLEX, 0.5,
+                prefer ? cv::Scalar(0, 200, 0) : cv::Scalar(0, 0, 230), 2, cv::LINE_AA);
+  }
+  return out;
+}
+
+struct TopDownPath {
+  std::vector<AttendedRegion> regions;
+  cv::Mat modified;  // the modified SM after the scan path (a copy)
+};
+
+TopDownPath topDownPath(const SaliencyMaps& maps, const ScanPathParams& params,
+                        RegionModulator& modulator, int count) {
+  ScanPath path(maps, params, &modulator);
+  TopDownPath out;
+  for (int k = 0; k < count; ++k) {
+    const auto r = path.next();
+    if (!r) break;
+    out.regions.push_back(*r);
+  }
+  out.modified = path.modifiedSaliency().clone();
+  return out;
+}
+
+}  // namespace
+
+void Table2Options::validate() const {
+  require(train >= 1, "table2: --train must be at least 1, got " + std::to_string(train));
+  require(test >= 1, "table2: --test must be at least 1, got " + std::to_string(test));
+  require(objects >= 2 && objects <= 64,
+          "table2: --objects must be 2..64 (the target and a distractor), got " +
+              std::to_string(objects));
+  require(train_regions >= 1, "table2: --train-regions must be at least 1");
+  require(modulation_retries >= 0, "table2: --retries must be >= 0");
+  require(recognition_vigilance > 0 && recognition_vigilance <= 1,
+          "table2: --recognition-vigilance must be in (0, 1]");
+  parseSaliencyModel(model);
+}
+
+Supervision superviseTarget(const std::string& region_class) {
+  return region_class == kTargetClass ? Supervision::Prefer : Supervision::Refuse;
+}
+
+bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions) {
+  return !regions.empty() &&
+         leftClassAt(view, regions.front().x, regions.front().y) == kTargetClass;
+}
+
+Table2Result evaluatePreference(const Table2Options& o,
+                                const std::function<void(const std::string&, int, int)>& progress) {
+  o.validate();
+  if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "table2");
+  const auto start = std::chrono::steady_clock::now();
+  sharedEglContext();
+  SaliencyParams params;
+  params.model = parseSaliencyModel(o.model);
+  params.scan_path.max_modulation_retries = o.modulation_retries;
+  SaliencyMapBuilder builder(params);
+  SaliencyMaps maps;
+  PreferenceGainParams gain;
+  gain.recognition_vigilance = o.recognition_vigilance;
+  PreferenceMemory memory(saliencyFeatureLayout(), kPreferenceArtDefaults, gain);
+  ScratchDir scenes("smart-table2");
+  auto render = [&](uint64_t seed) {
+    SceneGeneratorOptions g;
+    g.seed = seed;
+    g.objects = o.objects;
+    g.one_target = true;
+    return renderRestView(writeGeneratedScene(scenes.path(), "scene.xml", g), o.width, o.height);
+  };
+  Table2Result result;
+  result.train = o.train;
+  result.test = o.test;
+
+  // Training (Fig. 12 (a)): the supervisor judges the bottom-up scan path of each image.
+  std::optional<RenderedView> fig12_view;
+  std::vector<SupervisedRegion> fig12_decisions;
+  for (int i = 0; i < o.train; ++i) {
+    RenderedView view = render(o.seed + i);
+    builder.compute(view.frame.left.color, maps);
+    const auto decisions = trainOnScanPath(
+        maps, params.scan_path, o.train_regions,
+        [&](const AttendedRegion& r, const FeaturePatch&) {
+          return superviseTarget(leftClassAt(view, r.x, r.y));
+        },
+        memory);
+    bool in_path = false;
+    for (const SupervisedRegion& d : decisions) in_path |= d.decision == Supervision::Prefer;
+    result.train_target_in_path += in_path;
+    result.train_target_first +=
+        !decisions.empty() && decisions.front().decision == Supervision::Prefer;
+    if (i == 0) {
+      fig12_decisions = decisions;
+      fig12_view = std::move(view);
+    }
+    if (progress) progress("train", i + 1, o.train);
+  }
+  result.preferred_categories = memory.preferred().categoryCount();
+  result.refused_categories = memory.refused().categoryCount();
+
+  // Test: first salient area, bottom-up and with the memory's modulator.
+  PreferenceModulator modulator(memory);
+  std::optional<RenderedView> fig13_view;
+  bool fig13_turned = false;
+  int bottom_up = 0, top_down = 0;
+  for (int j = 0; j < o.test; ++j) {
+    RenderedView view = render(o.seed + o.train + j);
+    builder.compute(view.frame.left.color, maps);
+    const bool bu = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path));
+    const bool td = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path, &modulator));
+    bottom_up += bu;
+    top_down += td;
+    // Fig. 13 shows the first test image the memory turns to the target (else the first one).
+    if (!fig13_view || (td && !bu && !fig13_turned)) {
+      fig13_turned = td && !bu;
+      fig13_view = std::move(view);
+    }
+    if (progress) progress("test", j + 1, o.test);
+  }
+  result.bottom_up = hitCount(bottom_up, o.test);
+  result.top_down = hitCount(top_down, o.test);
+  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+
+  if (!o.out_dir.empty()) {
+    writeTextAtomically(o.out_dir / "table2.json", result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / "table2.md", result.markdown());
+    const cv::Size size = fig12_view->frame.left.color.size();
+    // Fig. 12: training scene 1 before training (its judged regions) and after all training.
+    builder.compute(fig12_view->frame.left.color, maps);
+    const TopDownPath after = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
+    writeFigure(o.out_dir / "fig12_training.png",
+                "Fig. 12: (a) training on the static SM's scan path (P prefer, R refuse), (b) "
+                "after training",
+                {{{drawSupervisedPath(fig12_view->frame.left.color, fig12_decisions),
+                   "(a) bottom-up scan path, supervised"},
+                  {drawScanPath(fig12_view->frame.left.color, after.regions),
+                   "(b) scan path with the trained memory"}},
+                 {{mapPanelImage(maps.saliency, size), "static SM"},
+                  {mapPanelImage(after.modified, size), "modified SM (preference and refusal)"}}},
+                size);
+    // Fig. 13: the preferred target on a test scene.
+    builder.compute(fig13_view->frame.left.color, maps);
+    const auto bu_path = computeScanPath(maps, kFigureRegions, params.scan_path);
+    const TopDownPath td_path = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
+    writeFigure(
+        o.out_dir / "fig13_preferred_target.png",
+        std::string("Fig. 13: \"") + kTargetClass + "\"-preferable attention on a test scene",
+        {{{drawScanPath(fig13_view->frame.left.color, bu_path), "(a) without top-down"},
+          {drawScanPath(fig13_view->frame.left.color, td_path.regions),
+           "(b) with the top-down memory"},
+          {mapPanelImage(td_path.modified, size), "(c) SM after the top-down process"}}},
+        size);
+  }
+  return result;
+}
+
+nlohmann::json Table2Result::json() const {
+  auto hits = [](const HitCount& h) {
+    return nlohmann::json{{"hits", h.hits}, {"percent", std::round(h.percent * 10) / 10}};
+  };
+  return {{"train", train},
+          {"test", test},
+          {"target_class", kTargetClass},
+          {"train_target_in_judged_regions", train_target_in_path},
+          {"train_target_first", train_target_first},
+          {"categories", {{"preferred", preferred_categories}, {"refused", refused_categories}}},
+          {"bottom_up", hits(bottom_up)},
+          {"top_down", hits(top_down)}};
+}
+
+std::string Table2Result::markdown() const {
+  auto percent = [](double v) {
+    char b[24];
+    std::snprintf(b, sizeof b, "%.1f %%", v);
+    return std::string(b);
+  };
+  std::ostringstream md;
+  md << "| | ours | paper |\n|---|---:|---:|\n"
+     << "| training images (target `" << kTargetClass << "` among "
+     << "distractors) | " << train << " | " << kPaperTrain << " |\n"
+     << "| training images whose target was among the judged regions | " << train_target_in_path
+     << " | " << kPaperTrain << " (lips first in all) |\n"
+     << "| test images | " << test << " | " << kPaperTest << " |\n"
+     << "| test images with the target in the 1st salient area, bottom-up SM | " << bottom_up.hits
+     << " (" << percent(bottom_up.percent) << ") | " << kPaperBottomUp << " ("
+     << percent(100.0 * kPaperBottomUp / kPaperTest) << ") |\n"
+     << "| ... with the low-level top-down SM | **" << top_down.hits << " ("
+     << percent(top_down.percent) << ")** | " << kPaperTopDown << " ("
+     << percent(100.0 * kPaperTopDown / kPaperTest) << ") |\n";
+  return md.str();
+}
+
+}  // namespace smart

@@ -1,0 +1,64 @@
+// PreferenceEvaluation: `smart eval table2`, the paper's Table 2 (section 4.2.2, Figs. 12-13).
+// Scenes each hold one target-class object ("lips") among distractors; the preference memory is
+// trained on the training scenes' scan paths (target preferred, everything else refused), then
+// the test images whose first salient area is the target are counted, bottom-up only and with
+// the top-down memory. JSON, a Markdown table beside the paper's, Figs. 12 and 13.
+#pragma once
+
+#include <filesystem>
+#include <functional>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "attention/preference_memory.h"
+#include "eval/paper_scenes.h"
+#include "saliency/scan_path.h"
+
+namespace smart {
+
+struct Table2Options {
+  int train = 96, test = 90;
+  uint64_t seed = 1;      // training image i: scene seed + i; test image j: seed + train + j
+  int objects = 8;        // per scene, the target included
+  int train_regions = 8;  // bottom-up scan-path regions the supervisor judges per training image
+  int width = 320, height = 240;
+  std::string model = "icos-ica";
+  // Top-down settings (the project's defaults unless changed): winner-take-all re-choices per
+  // attended region (ScanPathParams::max_modulation_retries) and the memory's recognition
+  // vigilance.
+  int modulation_retries = ScanPathParams{}.max_modulation_retries;
+  double recognition_vigilance = PreferenceGainParams{}.recognition_vigilance;
+  std::filesystem::path out_dir;  // empty: nothing written
+  void validate() const;          // throws SmartError naming the bad option
+};
+
+struct HitCount {
+  int hits = 0;
+  double percent = 0;
+};
+
+struct Table2Result {
+  int train = 0, test = 0;
+  int train_target_in_path = 0;  // training images whose target was among the judged regions
+  int train_target_first = 0;    // ... was the first salient area (bottom-up)
+  int preferred_categories = 0, refused_categories = 0;
+  HitCount bottom_up, top_down;
+  double wall_s = 0;
+  nlohmann::json json() const;   // {"train":..,"test":..,"bottom_up":{..},"top_down":{..}}
+  std::string markdown() const;  // the table beside the paper's
+};
+
+// The simulated trainer: a region on the target class is preferred, any other region (another
+// object, floor, wall, sky) refused.
+Supervision superviseTarget(const std::string& region_class);
+
+// Is the first salient area on the target? Its centre pixel's segmentation class decides.
+bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions);
+
+// progress(phase "train"/"test", i, n) after each image.
+Table2Result evaluatePreference(
+    const Table2Options& options,
+    const std::function<void(const std::string&, int, int)>& progress = {});
+
+}  // namespace smart

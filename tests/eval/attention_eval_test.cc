@@ -1,0 +1,129 @@
+// Table 1 (smart eval table1): the "lands on an object" rule, a rendered single-object scene,
+// the JSON schema, determinism of Fig. 11 and bad options.
+#include "eval/attention_eval.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+
+#include "core/error.h"
+#include "eval/paper_scenes.h"
+#include "saliency/saliency_map_builder.h"
+#include "sim/egl_context.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
+
+namespace smart {
+namespace {
+
+namespace fs = std::filesystem;
+
+AttendedRegion regionAt(double x, double y) {
+  AttendedRegion r;
+  r.x = x;
+  r.y = y;
+  return r;
+}
+
+std::string fileBytes(const fs::path& p) {
+  std::ifstream in(p, std::ios::binary);
+  return {std::istreambuf_iterator<char>(in), {}};
+}
+
+TEST(RegionsOnObjects, CentrePixelDecidesAndMissingRanksCountAsBackground) {
+  cv::Mat seg(40, 60, CV_16UC1, cv::Scalar(0));
+  seg(cv::Rect(10, 10, 10, 10)) = 7;  // an object at x, y in [10, 20)
+  const std::vector<AttendedRegion> regions = {regionAt(15, 15), regionAt(30, 30),
+                                               regionAt(19.4, 12), regionAt(-3, 5)};
+  const auto on = regionsOnObjects(seg, regions);
+  EXPECT_TRUE(on[0]);
+  EXPECT_FALSE(on[1]);  // background
+  EXPECT_TRUE(on[2]);   // 19.4 rounds to column 19, inside
+  EXPECT_FALSE(on[3]);  // outside the image
+  EXPECT_FALSE(on[4]);  // the scan path stopped before rank 5
+  // With a tolerance, a centre 3 px beside the object counts; 6 px beside it does not.
+  const auto near = regionsOnObjects(seg, {regionAt(22, 15), regionAt(26, 15)}, 4);
+  EXPECT_TRUE(near[0]);
+  EXPECT_FALSE(near[1]);
+  EXPECT_FALSE(regionsOnObjects(seg, {regionAt(22, 15)})[0]);
+  EXPECT_THROW(regionsOnObjects(cv::Mat(4, 4, CV_8UC1), regions), SmartError);
+}
+
+TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
+  sharedEglContext();
+  const fs::path dir = test::makeTempDir("table1-single");
+  const fs::path scene = test::writeSceneWithHead(
+      dir, "single.xml",
+      "<light pos=\"0 0 4\" dir=\"0 0 -1\" diffuse=\"0.8 0.8 0.8\" castshadow=\"false\"/>"
+      "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.2\" size=\"0.05 5 3\" rgba=\"0.6 0.6 0.6 1\"/>"
+      "<body name=\"box_1\" pos=\"1.2 0.1 1.25\"><geom type=\"box\" size=\"0.06 0.08 0.08\" "
+      "rgba=\"0.9 0.15 0.1 1\"/></body>");
+  const RenderedView view = renderRestView(scene, 320, 240);
+  for (const char* model : {"ico", "icos", "icos-ica"}) {
+    SaliencyParams p;
+    p.model = parseSaliencyModel(model);
+    SaliencyMapBuilder builder(p);
+    SaliencyMaps maps;
+    builder.compute(view.frame.left.color, maps);
+    const auto regions = computeScanPath(maps, kTable1Ranks, p.scan_path);
+    ASSERT_FALSE(regions.empty()) << model;
+    EXPECT_TRUE(regionsOnObjects(view.frame.left.segmentation, regions)[0]) << model;
+    EXPECT_EQ(leftClassAt(view, regions[0].x, regions[0].y), "box") << model;
+  }
+  fs::remove_all(dir);
+}
+
+TEST(Table1, SmallRunHasTheSchemaCountsWithinBoundsAndARepeatableFigure) {
+  const fs::path a = test::makeTempDir("table1-a"), b = test::makeTempDir("table1-b");
+  Table1Options o;
+  o.images = 3;
+  o.seed = 5;
+  o.out_dir = a;
+  const Table1Result r = evaluateObjectPreference(o);
+  const nlohmann::json j = r.json();
+  EXPECT_EQ(j["images"], 3);
+  ASSERT_EQ(j["models"].size(), 3u);
+  for (const char* model : {"ico", "icos", "icos-ica"}) {
+    const auto& m = j["models"][model];
+    ASSERT_EQ(m["per_rank"].size(), 5u) << model;
+    int total = 0;
+    for (int c : m["per_rank"]) {
+      EXPECT_GE(c, 0);
+      EXPECT_LE(c, 3);
+      total += c;
+    }
+    EXPECT_EQ(m["total"], total);
+    EXPECT_NEAR(m["percent"].get<double>(), 100.0 * total / 15, 0.051);
+  }
+  for (const char* f : {"table1.json", "table1.md", "fig11_scan_paths.png"})
+    EXPECT_TRUE(fs::exists(a / f)) << f;
+  o.out_dir = b;
+  const Table1Result again = evaluateObjectPreference(o);
+  EXPECT_EQ(again.json(), j);
+  EXPECT_EQ(fileBytes(a / "fig11_scan_paths.png"), fileBytes(b / "fig11_scan_paths.png"))
+      << "same seed, same figure bytes";
+  fs::remove_all(a);
+  fs::remove_all(b);
+}
+
+TEST(Table1, BadOptionsAreRefusedBeforeAnythingRuns) {
+  Table1Options o;
+  o.images = 0;
+  EXPECT_THROW(evaluateObjectPreference(o), SmartError);
+  o.images = 1;
+  o.models = {"ico", "itti"};
+  try {
+    evaluateObjectPreference(o);
+    ADD_FAILURE() << "an unknown model was accepted";
+  } catch (const SmartError& e) {
+    EXPECT_NE(std::string(e.what()).find("itti"), std::string::npos) << e.what();
+  }
+  o.models = {"ico"};
+  o.out_dir = "/proc/smart-cannot-write-here";
+  EXPECT_THROW(evaluateObjectPreference(o), SmartError);
+}
+
+}  // namespace
+}  // namespace smart

@@ -1,0 +1,46 @@
+// `smart eval table1|table2|popout` end to end: JSON on stdout, one-line errors for bad input.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <nlohmann/json.hpp>
+
+#include "support/run_smart.h"
+
+namespace smart {
+namespace {
+
+namespace fs = std::filesystem;
+
+TEST(EvalCommand, Table1PrintsOneJsonObject) {
+  const std::string out = test::makeTempDir("eval-cli-table1");
+  const auto r = test::runSmart({"eval", "table1", "--images", "2", "--seed", "3", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["images"], 2);
+  EXPECT_TRUE(j["models"].contains("icos-ica"));
+  EXPECT_NE(r.err.find("image 2/2"), std::string::npos) << "progress on stderr";
+  fs::remove_all(out);
+}
+
+TEST(EvalCommand, BadInputGivesOneLineAndNonZeroExit) {
+  const std::string out = test::makeTempDir("eval-cli-bad");
+  const auto zero = test::runSmart({"eval", "table1", "--images", "0", "--out", out});
+  EXPECT_NE(zero.exit_code, 0);
+  EXPECT_NE(zero.err.find("--images"), std::string::npos) << zero.err;
+  const auto model =
+      test::runSmart({"eval", "table1", "--images", "1", "--model", "itti", "--out", out});
+  EXPECT_NE(model.exit_code, 0);
+  EXPECT_NE(model.err.find("itti"), std::string::npos) << model.err;
+  const auto unwritable = test::runSmart(
+      {"eval", "table2", "--train", "1", "--test", "1", "--out", "/proc/smart-no-such-dir"});
+  EXPECT_NE(unwritable.exit_code, 0);
+  EXPECT_NE(unwritable.err.find("/proc/smart-no-such-dir"), std::string::npos) << unwritable.err;
+  const auto popout = test::runSmart({"eval", "popout", "--scenes", "0", "--out", out});
+  EXPECT_NE(popout.exit_code, 0);
+  EXPECT_NE(popout.err.find("--scenes"), std::string::npos) << popout.err;
+  EXPECT_TRUE(fs::is_empty(out)) << "nothing written on bad input";
+  fs::remove_all(out);
+}
+
+}  // namespace
+}  // namespace smart

@@ -18,7 +18,8 @@ namespace {
 bool reportStep(int i, int n) { return n <= 20 || i == n || i % ((n + 19) / 20) == 0; }
 
 void registerTable1(CLI::App* eval) {
-  auto* cmd = eval->add_subcommand("table1", "Table 1: object-preferable attention of ico, icos, icos-ica");
+  auto* cmd =
+      eval->add_subcommand("table1", "Table 1: object-preferable attention of ico, icos, icos-ica");
   auto o = std::make_shared<Table1Options>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("--images", o->images, "Rendered views of generated scenes")->default_val(300);
@@ -28,8 +29,10 @@ void registerTable1(CLI::App* eval) {
                 "The generator's plain wall and floor instead of the busy background");
   cmd->add_option("--model", o->models, "Models to compare (repeatable)")
       ->default_str("ico icos icos-ica");
-  cmd->add_option("--filters", o->ica_filters, "ICA filter file of icos-ica (default: models/ica_filters_default.json)");
-  cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")->required();
+  cmd->add_option("--filters", o->ica_filters,
+                  "ICA filter file of icos-ica (default: models/ica_filters_default.json)");
+  cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")
+      ->required();
   cmd->callback([o, out] {
     o->out_dir = *out;
     const auto result = evaluateObjectPreference(*o, [](int i, int n) {
@@ -41,27 +44,34 @@ void registerTable1(CLI::App* eval) {
 }
 
 void registerTable2(CLI::App* eval) {
-  auto* cmd = eval->add_subcommand("table2", "Table 2: preferred target first, bottom-up vs top-down");
+  auto* cmd =
+      eval->add_subcommand("table2", "Table 2: preferred target first, bottom-up vs top-down");
   auto o = std::make_shared<Table2Options>();
   auto out = std::make_shared<std::string>();
   cmd->add_option("--train", o->train, "Training images")->default_val(96);
   cmd->add_option("--test", o->test, "Test images")->default_val(90);
   cmd->add_option("--seed", o->seed, "Seed of the first scene")->default_val(1);
-  cmd->add_option("--objects", o->objects, "Objects per scene (the target included)")->default_val(8);
-  cmd->add_option("--train-regions", o->train_regions, "Scan-path regions judged per training image")
+  cmd->add_option("--objects", o->objects, "Objects per scene (the target included)")
+      ->default_val(8);
+  cmd->add_option("--train-regions", o->train_regions,
+                  "Scan-path regions judged per training image")
       ->default_val(8);
   cmd->add_option("--retries", o->modulation_retries, "Top-down re-choices per attended region")
       ->default_val(o->modulation_retries);
   cmd->add_option("--recognition-vigilance", o->recognition_vigilance,
-                  "Vigilance of the memory when judging a region")->default_val(o->recognition_vigilance);
-  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
-  cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")->required();
+                  "Vigilance of the memory when judging a region")
+      ->default_val(o->recognition_vigilance);
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
+      ->default_val("icos-ica");
+  cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")
+      ->required();
   cmd->callback([o, out] {
     o->out_dir = *out;
     const auto result = evaluatePreference(*o, [](const std::string& phase, int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table2: %s image %d/%d\n", phase.c_str(), i, n);
     });
-    std::fprintf(stderr, "table2: %d + %d images in %.1f s\n", result.train, result.test, result.wall_s);
+    std::fprintf(stderr, "table2: %d + %d images in %.1f s\n", result.train, result.test,
+                 result.wall_s);
     std::cout << result.json().dump() << "\n";
   });
 }
@@ -74,9 +84,15 @@ void registerPopout(CLI::App* eval) {
   cmd->add_option("--seed", o->seed, "Seed of the first scene")->default_val(1);
   cmd->add_option("--objects", o->objects, "Objects per scene")->default_val(8);
   cmd->add_option("--fixations", o->fixations, "Fixations per scene and condition")->default_val(5);
-  cmd->add_option("--tau", o->tau_m, "Depth constant tau of S*exp(-z/tau), metres")->default_val(1.5);
-  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
-  cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")->required();
+  cmd->add_option("--tau", o->tau_m, "Depth constant tau of S*exp(-z/tau), metres")
+      ->default_val(1.5);
+  cmd->add_option("--master-regions", o->master_regions,
+                  "Master-eye regions the depth term chooses among")
+      ->default_val(o->master_regions);
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
+      ->default_val("icos-ica");
+  cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")
+      ->required();
   cmd->callback([o, out] {
     o->out_dir = *out;
     const auto result = evaluatePopout(*o, [](const std::string& condition, int i, int n) {
@@ -91,20 +107,26 @@ void registerPopout(CLI::App* eval) {
 void registerEvalCommand(CLI::App& app) {
   auto* eval = app.add_subcommand("eval", "Evaluations against ground truth");
   eval->require_subcommand(1);
-  auto* cmd = eval->add_subcommand("vergence", "Vergence, depth and pointing accuracy of the closed loop");
+  auto* cmd =
+      eval->add_subcommand("vergence", "Vergence, depth and pointing accuracy of the closed loop");
   auto o = std::make_shared<VergenceEvalOptions>();
   auto out = std::make_shared<std::string>();
-  cmd->add_option("--scenes", o->generated_scenes, "Generated scenes (besides the hand-made ones)")->default_val(20);
+  cmd->add_option("--scenes", o->generated_scenes, "Generated scenes (besides the hand-made ones)")
+      ->default_val(20);
   cmd->add_option("--seed", o->seed, "Seed of the first generated scene")->default_val(1);
   cmd->add_option("--fixations", o->fixations_per_scene, "Fixations per scene")->default_val(5);
-  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
+      ->default_val("icos-ica");
   cmd->add_option("--out", *out, "Output folder")->required();
   cmd->callback([o, out] {
     o->out_dir = *out;
-    const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene, const VergenceMetrics& m) {
-      std::fprintf(stderr, "[%d/%d] %-16s %3d fixations so far, cards %.3f deg, depth %.2f %%, pointing %.3f deg\n",
-                   i, n, scene.c_str(), m.fixations, m.card_vergence_median_deg,
-                   100 * m.card_depth_error_median, m.round_pointing_median_deg);
+    const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,
+                                                const VergenceMetrics& m) {
+      std::fprintf(
+          stderr,
+          "[%d/%d] %-16s %3d fixations so far, cards %.3f deg, depth %.2f %%, pointing %.3f deg\n",
+          i, n, scene.c_str(), m.fixations, m.card_vergence_median_deg,
+          100 * m.card_depth_error_median, m.round_pointing_median_deg);
     });
     std::cout << result.markdown();
     std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "

@@ -75,6 +75,7 @@ void PopoutOptions::validate() const {
           "popout: --fixations must be at least 1, got " + std::to_string(fixations));
   require(objects >= 1 && objects <= 64, "popout: --objects must be 1..64");
   require(tau_m > 0, "popout: --tau must be positive (metres)");
+  require(master_regions >= 1, "popout: --master-regions must be at least 1");
   parseSaliencyModel(model);
 }
 
@@ -121,6 +122,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
   ScratchDir dir("smart-popout");
   PopoutResult result;
   result.scenes = o.scenes;
+  result.master_regions = o.master_regions;
+  result.per_scene.resize(o.scenes);
   result.with_depth = {"with_depth_term", o.tau_m};
   result.without_depth = {"without_depth_term", INFINITY};
   std::vector<std::filesystem::path> scenes;
@@ -131,6 +134,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     g.objects = o.objects;
     scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
     nearest.push_back(nearestVisibleObject(renderRestView(scenes.back(), o.width, o.height)));
+    result.per_scene[i].nearest = nearest.back();
   }
   std::map<std::string, std::vector<ScoredFixation>> first_scene;  // for Fig. 14
   for (PopoutCondition* c : {&result.with_depth, &result.without_depth}) {
@@ -142,10 +146,15 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     vo.width = o.width;
     vo.height = o.height;
     vo.params.landmark.tau_m = c->tau_m;
+    vo.params.landmark.master_regions = o.master_regions;
     std::vector<double> correlations, first_depths;
     for (int i = 0; i < o.scenes; ++i) {
       const auto fixations = runVergenceScene(scenes[i], vo, nullptr);
       if (i == 0) first_scene[c->name] = fixations;
+      auto& fixated = c == &result.with_depth ? result.per_scene[i].with_depth
+                                              : result.per_scene[i].without_depth;
+      for (const ScoredFixation& f : fixations)
+        fixated.push_back(f.record.truth ? f.record.truth->object : "");
       c->fixations += static_cast<int>(fixations.size());
       if (!fixations.empty()) {
         ++c->scenes_with_fixation;
@@ -223,9 +232,16 @@ nlohmann::json PopoutResult::json() const {
                           {"first_fixation_depth_median_m", num(c.first_depth_median_m)},
                           {"wall_s", num(c.wall_s)}};
   };
+  nlohmann::json list = nlohmann::json::array();
+  for (const PopoutScene& s : per_scene)
+    list.push_back({{"nearest", s.nearest},
+                    {"with_depth_term", s.with_depth},
+                    {"without_depth_term", s.without_depth}});
   return {{"scenes", scenes},
+          {"master_regions", master_regions},
           {"with_depth_term", cond(with_depth)},
-          {"without_depth_term", cond(without_depth)}};
+          {"without_depth_term", cond(without_depth)},
+          {"per_scene", list}};
 }
 
 std::string PopoutResult::markdown() const {

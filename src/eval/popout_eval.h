@@ -11,6 +11,7 @@
 #include <vector>
 
 #include "eval/paper_scenes.h"
+#include "stereo/landmark_selector.h"
 
 namespace smart {
 
@@ -21,6 +22,9 @@ struct PopoutOptions {
   int fixations = 5;  // per scene and condition
   int max_frames = 500;
   double tau_m = 1.5;  // the depth term's constant (LandmarkParams::tau_m) in "with"
+  // Master-eye regions the depth term chooses among (LandmarkParams::master_regions; the
+  // controller's default unless changed).
+  int master_regions = LandmarkParams{}.master_regions;
   std::string model = "icos-ica";
   int width = 320, height = 240;
   std::filesystem::path out_dir;  // empty: nothing written
@@ -40,8 +44,15 @@ struct PopoutCondition {
   double wall_s = 0;
 };
 
+struct PopoutScene {
+  std::string nearest;                                 // nearestVisibleObject at the rest pose
+  std::vector<std::string> with_depth, without_depth;  // fixated objects in order ("" = none)
+};
+
 struct PopoutResult {
   int scenes = 0;
+  int master_regions = 0;
+  std::vector<PopoutScene> per_scene;
   PopoutCondition with_depth, without_depth;
   nlohmann::json json() const;
   std::string markdown() const;

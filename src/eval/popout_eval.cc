@@ -93,9 +93,8 @@ double spearmanRankCorrelation(const std::vector<double>& a, const std::vector<d
   return saa > 0 && sbb > 0 ? sab / std::sqrt(saa * sbb) : NAN;
 }
 
-std::string nearestVisibleObject(const RenderedView& view, int min_pixels) {
-  std::string nearest;
-  double nearest_depth = INFINITY;
+std::vector<std::string> visibleObjectsByDepth(const RenderedView& view, int min_pixels) {
+  std::vector<std::pair<double, std::string>> seen;
   for (const SceneObject& o : view.head->objects()) {
     const cv::Mat left = view.frame.left.segmentation == o.id;
     if (cv::countNonZero(left) < min_pixels ||
@@ -105,13 +104,17 @@ std::string nearestVisibleObject(const RenderedView& view, int min_pixels) {
     for (int y = 0; y < left.rows; ++y)
       for (int x = 0; x < left.cols; ++x)
         if (left.at<uchar>(y, x)) depths.push_back(view.frame.left.depth.at<float>(y, x));
-    const double d = median(depths);
-    if (d < nearest_depth) {
-      nearest_depth = d;
-      nearest = o.name;
-    }
+    seen.push_back({median(depths), o.name});
   }
-  return nearest;
+  std::sort(seen.begin(), seen.end());
+  std::vector<std::string> names;
+  for (const auto& [depth, name] : seen) names.push_back(name);
+  return names;
+}
+
+std::string nearestVisibleObject(const RenderedView& view, int min_pixels) {
+  const auto names = visibleObjectsByDepth(view, min_pixels);
+  return names.empty() ? "" : names.front();
 }
 
 PopoutResult evaluatePopout(const PopoutOptions& o,
@@ -133,7 +136,10 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     g.seed = o.seed + i;
     g.objects = o.objects;
     scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
-    nearest.push_back(nearestVisibleObject(renderRestView(scenes.back(), o.width, o.height)));
+    result.per_scene[i].by_depth =
+        visibleObjectsByDepth(renderRestView(scenes.back(), o.width, o.height));
+    const auto& by_depth = result.per_scene[i].by_depth;
+    nearest.push_back(by_depth.empty() ? "" : by_depth.front());
     result.per_scene[i].nearest = nearest.back();
   }
   std::map<std::string, std::vector<ScoredFixation>> first_scene;  // for Fig. 14
@@ -160,6 +166,9 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
         ++c->scenes_with_fixation;
         const auto& truth = fixations.front().record.truth;
         c->first_on_nearest += truth && !nearest[i].empty() && truth->object == nearest[i];
+        const auto& by_depth = result.per_scene[i].by_depth;
+        for (size_t k = 0; k < by_depth.size() && k < 2; ++k)
+          c->first_on_two_nearest += truth && truth->object == by_depth[k];
         if (truth && std::isfinite(truth->depth_m)) first_depths.push_back(truth->depth_m);
       }
       std::vector<double> order, depth;
@@ -227,6 +236,7 @@ nlohmann::json PopoutResult::json() const {
                           {"scenes_with_fixation", c.scenes_with_fixation},
                           {"first_on_nearest", c.first_on_nearest},
                           {"first_on_nearest_share", num(c.first_on_nearest_share)},
+                          {"first_on_two_nearest", c.first_on_two_nearest},
                           {"rank_correlation_scenes", c.correlated_scenes},
                           {"rank_correlation_order_depth", num(c.rank_correlation_mean)},
                           {"first_fixation_depth_median_m", num(c.first_depth_median_m)},
@@ -235,6 +245,7 @@ nlohmann::json PopoutResult::json() const {
   nlohmann::json list = nlohmann::json::array();
   for (const PopoutScene& s : per_scene)
     list.push_back({{"nearest", s.nearest},
+                    {"visible_by_depth", s.by_depth},
                     {"with_depth_term", s.with_depth},
                     {"without_depth_term", s.without_depth}});
   return {{"scenes", scenes},
@@ -258,6 +269,8 @@ std::string PopoutResult::markdown() const {
      << cell(100 * with_depth.first_on_nearest_share, "%.0f %%") << ") | "
      << without_depth.first_on_nearest << " ("
      << cell(100 * without_depth.first_on_nearest_share, "%.0f %%") << ") |\n"
+     << "| first fixation on the nearest or second-nearest object | "
+     << with_depth.first_on_two_nearest << " | " << without_depth.first_on_two_nearest << " |\n"
      << "| Spearman rank correlation, fixation order vs true depth (mean over scenes) | "
      << cell(with_depth.rank_correlation_mean, "%+.2f") << " (" << with_depth.correlated_scenes
      << " scenes) | " << cell(without_depth.rank_correlation_mean, "%+.2f") << " ("

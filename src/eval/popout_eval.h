@@ -38,6 +38,7 @@ struct PopoutCondition {
   int scenes_with_fixation = 0;
   int first_on_nearest = 0;
   double first_on_nearest_share = 0;   // of all scenes
+  int first_on_two_nearest = 0;        // first fixation on the nearest or second-nearest object
   int correlated_scenes = 0;           // scenes with >= 3 fixations of known depth
   double rank_correlation_mean = NAN;  // mean over those scenes of Spearman(order, depth)
   double first_depth_median_m = NAN;   // true depth of the first fixation
@@ -46,6 +47,7 @@ struct PopoutCondition {
 
 struct PopoutScene {
   std::string nearest;                                 // nearestVisibleObject at the rest pose
+  std::vector<std::string> by_depth;                   // visibleObjectsByDepth
   std::vector<std::string> with_depth, without_depth;  // fixated objects in order ("" = none)
 };
 
@@ -62,9 +64,10 @@ struct PopoutResult {
 // NaN when either has no spread.
 double spearmanRankCorrelation(const std::vector<double>& a, const std::vector<double>& b);
 
-// The nearest object both eyes see at the rest pose: per object the median of its left-eye depth
-// pixels, among objects with at least min_pixels pixels in each eye's segmentation. "" if none.
-
+// The objects both eyes see at the rest pose, nearest first: per object the median of its
+// left-eye depth pixels, among objects with at least min_pixels pixels in each eye's segmentation.
+std::vector<std::string> visibleObjectsByDepth(const RenderedView& view, int min_pixels = 30);
+// The first of them, or "" if none.
 std::string nearestVisibleObject(const RenderedView& view, int min_pixels = 30);
 
 // progress(condition, i, n) after each scene.

@@ -41,6 +41,7 @@ TEST(NearestVisibleObject, PicksTheNearerOfTwoObjectsBothEyesSee) {
       "rgba=\"0.9 0.4 0.2 1\"/></body>");
   const RenderedView view = renderRestView(scene, 320, 240);
   EXPECT_EQ(nearestVisibleObject(view), "ball_near");
+  EXPECT_EQ(visibleObjectsByDepth(view), (std::vector<std::string>{"ball_near", "ball_far"}));
   // An object too small to be seen (fewer pixels than asked for) is not a candidate.
   EXPECT_EQ(nearestVisibleObject(view, 100000), "");
   fs::remove_all(dir);

@@ -5,8 +5,6 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 
 #include "core/error.h"
 #include "eval/paper_scenes.h"
@@ -25,11 +23,6 @@ AttendedRegion regionAt(double x, double y) {
   r.x = x;
   r.y = y;
   return r;
-}
-
-std::string fileBytes(const fs::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
 }
 
 TEST(RegionsOnObjects, CentrePixelDecidesAndMissingRanksCountAsBackground) {
@@ -102,7 +95,8 @@ TEST(Table1, SmallRunHasTheSchemaCountsWithinBoundsAndARepeatableFigure) {
   o.out_dir = b;
   const Table1Result again = evaluateObjectPreference(o);
   EXPECT_EQ(again.json(), j);
-  EXPECT_EQ(fileBytes(a / "fig11_scan_paths.png"), fileBytes(b / "fig11_scan_paths.png"))
+  EXPECT_EQ(test::readFileBytes(a / "fig11_scan_paths.png"),
+            test::readFileBytes(b / "fig11_scan_paths.png"))
       << "same seed, same figure bytes";
   fs::remove_all(a);
   fs::remove_all(b);

@@ -74,7 +74,14 @@ TEST(Table2, SmallRunHasTheSchemaAndCountsWithinBounds) {
   for (const char* f :
        {"table2.json", "table2.md", "fig12_training.png", "fig13_preferred_target.png"})
     EXPECT_TRUE(fs::exists(out / f)) << f;
+  const fs::path again = test::makeTempDir("table2-again");
+  o.out_dir = again;
+  EXPECT_EQ(evaluatePreference(o).json(), j);
+  for (const char* f : {"fig12_training.png", "fig13_preferred_target.png"})
+    EXPECT_EQ(test::readFileBytes(out / f), test::readFileBytes(again / f))
+        << f << ": same seed, same bytes";
   fs::remove_all(out);
+  fs::remove_all(again);
 }
 
 TEST(Table2, BadOptionsAreRefused) {

@@ -17,6 +17,9 @@ struct CommandResult {
 CommandResult runSmart(const std::vector<std::string>& args,
                        const std::vector<std::string>& extra_env = {});
 
+// The whole content of a file ("" when it cannot be read): for byte-for-byte comparisons.
+std::string readFileBytes(const std::string& path);
+
 // A fresh empty folder under the test temp dir, removed by the caller if wanted.
 std::string makeTempDir(const std::string& prefix);
 

@@ -23,6 +23,16 @@ cv::Mat asColor(const cv::Mat& image, cv::Size size) {
   return scaled;
 }
 
+// Text at (x, baseline y), its scale reduced until it fits in max_width pixels.
+void putFittedText(cv::Mat& image, const std::string& text, cv::Point origin, double scale,
+                   int max_width) {
+  int baseline = 0;
+  while (scale > 0.2 &&
+         cv::getTextSize(text, cv::FONT_HERSHEY_SIMPLEX, scale, 1, &baseline).width > max_width)
+    scale *= 0.9;
+  cv::putText(image, text, origin, cv::FONT_HERSHEY_SIMPLEX, scale, kBlack, 1, cv::LINE_AA);
+}
+
 }  // namespace
 
 cv::Mat mapPanelImage(const cv::Mat& map, cv::Size size) {
@@ -40,7 +50,7 @@ cv::Mat composeFigure(const std::string& title, const std::vector<std::vector<Fi
   const int width = kGap + static_cast<int>(columns) * (panel_size.width + kGap);
   const int height = kTitleHeight + static_cast<int>(rows.size()) * (cell_h + kGap) + kGap;
   cv::Mat figure(height, width, CV_8UC3, kWhite);
-  cv::putText(figure, title, {kGap, 17}, cv::FONT_HERSHEY_SIMPLEX, 0.5, kBlack, 1, cv::LINE_AA);
+  putFittedText(figure, title, {kGap, 17}, 0.5, width - 2 * kGap);
   for (size_t r = 0; r < rows.size(); ++r)
     for (size_t c = 0; c < rows[r].size(); ++c) {
       const FigurePanel& panel = rows[r][c];
@@ -48,8 +58,7 @@ cv::Mat composeFigure(const std::string& title, const std::vector<std::vector<Fi
               "figure \"" + title + "\": panel \"" + panel.caption + "\" is empty");
       const int x = kGap + static_cast<int>(c) * (panel_size.width + kGap);
       const int y = kTitleHeight + static_cast<int>(r) * (cell_h + kGap);
-      cv::putText(figure, panel.caption, {x, y + 13}, cv::FONT_HERSHEY_SIMPLEX, 0.4, kBlack, 1,
-                  cv::LINE_AA);
+      putFittedText(figure, panel.caption, {x, y + 13}, 0.4, panel_size.width);
       asColor(panel.image, panel_size)
           .copyTo(figure(cv::Rect(x, y + kCaptionHeight, panel_size.width, panel_size.height)));
     }

@@ -3,7 +3,6 @@
 #include <unistd.h>
 
 #include <atomic>
-#include <chrono>
 
 #include "attention/scan_path_training.h"
 #include "core/atomic_file.h"

@@ -166,8 +166,7 @@ Table2Result evaluatePreference(const Table2Options& o,
     builder.compute(fig12_view->frame.left.color, maps);
     const TopDownPath after = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
     writeFigure(o.out_dir / "fig12_training.png",
-                "Fig. 12: (a) training on the static SM's scan path (P prefer, R refuse), (b) "
-                "after training",
+                "Fig. 12: (a) training (P prefer, R refuse), (b) after training",
                 {{{drawSupervisedPath(fig12_view->frame.left.color, fig12_decisions),
                    "(a) bottom-up scan path, supervised"},
                   {drawScanPath(fig12_view->frame.left.color, after.regions),

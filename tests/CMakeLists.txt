@@ -1,5 +1,6 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
-# vergence, hil. Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
+# vergence, hil, paper (the paper's experiments on small inputs). Benchmarks live in one Google
+# Benchmark binary, smart_bench (tests/bench).
 include(GoogleTest)
 
 set(SMART_TEST_ENV

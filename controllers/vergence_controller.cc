@@ -96,9 +96,12 @@ struct VergenceController::Impl {
   // Masks a place for the rest of the run; the disc is at least the scan path's IOR radius and
   // covers `extent_px` (the fixated object) when that is larger.
   void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY) {
-    const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
     ior.push_back(
-        {base_point, std::atan(std::max(ior_px, 1.2 * extent_px) / camera().fx), expires});
+        {base_point, std::atan(std::max(iorRadiusPx(), 1.2 * extent_px) / camera().fx), expires});
+  }
+  // The scan path's IOR radius in image pixels (before the first search: a sixth of the height).
+  double iorRadiusPx() const {
+    return scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
   }
   void addTemporaryIor(const Eigen::Vector3d& base_point, double now) {
     addIor(base_point, 0, now + params.rejected_ior_s);
@@ -153,13 +156,13 @@ struct VergenceController::Impl {
     const JointVector& q = state.angles;
     const double version = 0.5 * (q[2] + q[3]);
     if (std::abs(version) <= params.neck_recenter_deg * M_PI / 180.0) return;
-    neck_pan_target = q[0] + version;
     JointVector target = q;
-    target[0] = neck_pan_target;
+    target[0] += version;
     target[2] -= version;
     target[3] -= version;
-    head.write(limits.clamp(target));
-    neck_pan_target = limits.clamp(target)[0];
+    target = limits.clamp(target);
+    head.write(target);
+    neck_pan_target = target[0];
   }
 
   void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye,
@@ -208,10 +211,9 @@ struct VergenceController::Impl {
     // A plain face's blob centroid is its middle already.
     if (!params.aim_at_object_centre || tracker.mode() == LandmarkTracker::Mode::Blob) return {0, 0};
     const int mi = eyeIndex(l.master), si = 1 - mi;
-    const double ior_px = scans[0].iorRadius() > 0 ? scans[0].iorRadius() : camera().height / 6.0;
-    const ObjectCentre c =
-        object_centre.find(color[mi], color[si], l.position[mi], l.position[si],
-                           static_cast<int>(std::lround(params.object_window_ior_radii * ior_px)));
+    const ObjectCentre c = object_centre.find(
+        color[mi], color[si], l.position[mi], l.position[si],
+        static_cast<int>(std::lround(params.object_window_ior_radii * iorRadiusPx())));
     if (!c.valid) return {0, 0};
     spdlog::debug("aiming at the object's centre, ({:.1f}, {:.1f}) px from the landmark ({} px)",
                   c.master.x - l.position[mi].x, c.master.y - l.position[mi].y, c.pixels);

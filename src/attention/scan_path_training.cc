@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "attention/preference_modulator.h"
 #include "core/error.h"
 
 namespace smart {
@@ -30,20 +31,23 @@ std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x,
   return "";
 }
 
-std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
-                                              int regions, const RegionSupervisor& supervise,
+std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps,
+                                              const ScanPathParams& params, int regions,
+                                              const RegionSupervisor& supervise,
                                               PreferenceMemory& memory) {
   require(regions >= 1, "training: regions per image must be >= 1, got " + std::to_string(regions));
   // Bottom-up only: the supervisor judges what the static SM attends, as in Fig. 12 (a).
   ScanPath path(maps, params);
   FeaturePatch patch;
+  PreferenceInput input;
   std::vector<SupervisedRegion> decisions;
   for (int k = 0; k < regions; ++k) {
     const std::optional<AttendedRegion> region = path.next();
     if (!region) break;
     path.patch(*region, patch);
     const Supervision s = supervise(*region, patch);
-    memory.train(Eigen::Map<const Eigen::VectorXf>(patch.features.data(), kFeaturePatchSize), s);
+    preferenceInput(*region, patch, input);
+    memory.train(asVector(input), s);
     decisions.push_back({*region, s});
   }
   return decisions;
@@ -62,8 +66,9 @@ Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, 
   region.roi = cv::Rect(corner, cv::Size(side, side)) & cv::Rect(cv::Point(0, 0), maps.image_size);
   FeaturePatch patch;
   path.patch(region, patch);
-  return memory.train(Eigen::Map<const Eigen::VectorXf>(patch.features.data(), kFeaturePatchSize),
-                      decision);
+  PreferenceInput input;
+  preferenceInput(region, patch, input);
+  return memory.train(asVector(input), decision);
 }
 
 }  // namespace smart

@@ -15,7 +15,7 @@ namespace smart {
 // the peak (about the attended object's extent, not the mostly-background disc): the I, O, S, C
 // conspicuity maps (from the FeaturePatch, upsampled 2x) and the r, g, b chromaticity of the
 // image pixels (R / (R + G + B) ...; 1/3 each for black and grey images), all in [0, 1].
-inline constexpr double kPreferenceCentreFraction = 0.5;
+inline constexpr double kPreferenceCentreFraction = 0.4;
 inline constexpr int kPreferenceInputMaps = 7;
 inline constexpr int kPreferenceInputSize =
     kPreferenceInputMaps * kFeaturePatchSide * kFeaturePatchSide;

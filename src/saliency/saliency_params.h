@@ -32,6 +32,11 @@ struct ScanPathParams {
   double min_saliency = 1e-4;
   // Top-down modulation: how many times one next() may rescale a candidate and choose again.
   int max_modulation_retries = 8;
+  // Top-down modulation: before each winner-take-all, the gains of this many of the strongest
+  // candidates (successive maxima of the inhibited SM, each masked by its disc) are asked and
+  // applied, so that a preferred region can overtake a more salient neutral one (paper section
+  // 3). 0: only the current winner is asked.
+  int modulation_candidates = 8;
 };
 
 struct SaliencyParams {

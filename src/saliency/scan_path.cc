@@ -55,6 +55,7 @@ void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, Reg
   require(params.ior_radius_fraction > 0 && params.ior_radius_fraction <= 1,
           "ScanPath: ior_radius_fraction must be in (0, 1]");
   require(params.max_modulation_retries >= 0, "ScanPath: max_modulation_retries must be >= 0");
+  require(params.modulation_candidates >= 0, "ScanPath: modulation_candidates must be >= 0");
   maps_ = &maps;
   params_ = params;
   modulator_ = modulator;
@@ -111,9 +112,38 @@ void ScanPath::scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map
   }
 }
 
+double ScanPath::modulate(const AttendedRegion& region, double radius_map) {
+  const cv::Point2d center_map = maps_->imageToMap({region.x, region.y});
+  patch(region, scratch_patch_);
+  const double gain = modulator_->gain(region, scratch_patch_);
+  require(std::isfinite(gain) && gain >= 0, "ScanPath: modulator gain must be finite and >= 0");
+  scaleDisc(modulated_mask_, center_map, radius_map, 1.0f);
+  if (gain != 1.0) {
+    // The "modified SM" of Fig. 12: refused regions sink, preferred ones rise.
+    scaleDisc(modified_, center_map, radius_map, static_cast<float>(gain));
+    scaleDisc(inhibited_, center_map, radius_map, static_cast<float>(gain));
+  }
+  return gain;
+}
+
+void ScanPath::modulateCandidates(double radius_map) {
+  if (modulator_ == nullptr || params_.modulation_candidates == 0) return;
+  inhibited_.copyTo(candidates_);
+  for (int k = 0; k < params_.modulation_candidates; ++k) {
+    double best = 0;
+    cv::Point peak;
+    cv::minMaxLoc(candidates_, nullptr, &best, nullptr, &peak);
+    if (best <= params_.min_saliency) return;
+    const AttendedRegion region = candidateAt(peak);
+    scaleDisc(candidates_, maps_->imageToMap({region.x, region.y}), radius_map, 0.0f);
+    if (modulated_mask_.ptr<uint8_t>(peak.y)[peak.x] == 0) modulate(region, radius_map);
+  }
+}
+
 std::optional<AttendedRegion> ScanPath::next() {
   require(maps_ != nullptr, "ScanPath::next: no maps (construct or reset first)");
   const double radius_map = ior_radius_px_ / maps_->scaleX();
+  modulateCandidates(radius_map);
   for (int attempt = 0;; ++attempt) {
     double best = 0;
     cv::Point peak;
@@ -123,18 +153,7 @@ std::optional<AttendedRegion> ScanPath::next() {
     const cv::Point2d center_map = maps_->imageToMap({region.x, region.y});
     const bool ask = modulator_ != nullptr && attempt < params_.max_modulation_retries &&
                      modulated_mask_.ptr<uint8_t>(peak.y)[peak.x] == 0;
-    if (ask) {
-      patch(region, scratch_patch_);
-      const double gain = modulator_->gain(region, scratch_patch_);
-      require(std::isfinite(gain) && gain >= 0, "ScanPath: modulator gain must be finite and >= 0");
-      scaleDisc(modulated_mask_, center_map, radius_map, 1.0f);
-      if (gain != 1.0) {
-        // The "modified SM" of Fig. 12: refused regions sink, preferred ones rise; choose again.
-        scaleDisc(modified_, center_map, radius_map, static_cast<float>(gain));
-        scaleDisc(inhibited_, center_map, radius_map, static_cast<float>(gain));
-        continue;
-      }
-    }
+    if (ask && modulate(region, radius_map) != 1.0) continue;  // rescaled: choose again
     region.rank = ++rank_;
     scaleDisc(inhibited_, center_map, radius_map, 0.0f);  // inhibition of return
     return region;

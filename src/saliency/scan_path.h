@@ -59,9 +59,11 @@ class ScanPath {
              RegionModulator* modulator = nullptr);
 
   // The next attended region (winner-take-all, then IOR of its disc), or nullopt when nothing
-  // above params.min_saliency is left. With a modulator: the candidate's gain is asked; a gain
-  // != 1 rescales the modified SM inside the candidate's disc and the winner is chosen again
-  // (at most max_modulation_retries times; a disc already rescaled is not asked again).
+  // above params.min_saliency is left. With a modulator: the gains of the
+  // params.modulation_candidates strongest candidates are asked first and rescale the modified
+  // SM inside their discs; then the winner's gain is asked; a gain != 1 rescales its disc and
+  // the winner is chosen again (at most max_modulation_retries times; a disc already asked is
+  // not asked again).
   std::optional<AttendedRegion> next();
   // Masks a disc given from outside (e.g. the converged region projected into this image).
   void inhibit(cv::Point2d center_image_px, double radius_image_px);
@@ -77,6 +79,11 @@ class ScanPath {
 
  private:
   AttendedRegion candidateAt(cv::Point peak) const;
+  // Asks the modulator's gain of region and applies it to the modified and inhibited SM inside
+  // its disc; returns the gain.
+  double modulate(const AttendedRegion& region, double radius_map);
+  // Asks and applies the gains of the params_.modulation_candidates strongest candidates.
+  void modulateCandidates(double radius_map);
   // Multiplies the map inside the IOR-sized disc by factor (CV_8UC1 maps: sets it to factor).
   void scaleDisc(cv::Mat& map, cv::Point2d center_map, double radius_map_x, float factor) const;
 
@@ -85,6 +92,7 @@ class ScanPath {
   RegionModulator* modulator_ = nullptr;
   cv::Mat modified_, inhibited_;
   cv::Mat modulated_mask_;  // CV_8UC1: discs whose gain was already applied
+  cv::Mat candidates_;      // scratch: inhibited SM with the candidates asked so far masked
   double ior_radius_px_ = 0;
   int rank_ = 0;
   FeaturePatch scratch_patch_;

@@ -36,15 +36,16 @@ TEST(PreferenceInputTest, TakesTheCentreOfTheFeatureMaps) {
   FeaturePatch patch;
   for (int i = 0; i < kFeaturePatchSize; ++i) patch.features[i] = float(i) / kFeaturePatchSize;
   PreferenceInput in;
+  static_assert(kPreferenceCentreFraction == 0.4, "the indices below are for 0.4");
   preferenceInput(regionAt(100, 100), patch, in);
   const auto src = [&](int map, int v, int u) { return patch.features[(map * n + v) * n + u]; };
   for (int map = 0; map < kFeaturePatchMaps; ++map) {
-    // The centre half of the disc's square (rows and columns 8..23), each sample twice.
-    EXPECT_EQ(at(in, map, 0, 0), src(map, 8, 8));
-    EXPECT_EQ(at(in, map, 1, 1), src(map, 8, 8));
-    EXPECT_EQ(at(in, map, 2, 0), src(map, 9, 8));
-    EXPECT_EQ(at(in, map, 31, 31), src(map, 23, 23));
-    EXPECT_EQ(at(in, map, 16, 5), src(map, 16, 10));
+    // The centre 0.4 of the disc's square (rows and columns 9..22), each sample about 2.5 times.
+    EXPECT_EQ(at(in, map, 0, 0), src(map, 9, 9));
+    EXPECT_EQ(at(in, map, 1, 1), src(map, 10, 10));
+    EXPECT_EQ(at(in, map, 2, 0), src(map, 10, 9));
+    EXPECT_EQ(at(in, map, 31, 31), src(map, 22, 22));
+    EXPECT_EQ(at(in, map, 16, 5), src(map, 16, 11));
   }
 }
 
@@ -59,9 +60,9 @@ TEST(PreferenceInputTest, ColourMapsAreTheChromaticityOfTheCentre) {
   preferenceInput(region, patch, in);
   constexpr int r = 4, g = 5, b = 6;
   for (int v : {0, 15, 31}) {
-    EXPECT_FLOAT_EQ(at(in, r, v, 0), 1.0f);  // x = 140: red, whatever its brightness
+    EXPECT_FLOAT_EQ(at(in, r, v, 0), 1.0f);  // x = 144: red, whatever its brightness
     EXPECT_FLOAT_EQ(at(in, g, v, 0), 0.0f);
-    EXPECT_FLOAT_EQ(at(in, r, v, 31), 0.0f);  // x = 180: green
+    EXPECT_FLOAT_EQ(at(in, r, v, 31), 0.0f);  // x = 176: green
     EXPECT_FLOAT_EQ(at(in, g, v, 31), 1.0f);
     EXPECT_FLOAT_EQ(at(in, b, v, 31), 0.0f);
   }

@@ -114,12 +114,14 @@ TEST(ScanPath, ModulatorRefusalSinksAndPreferenceRises) {
   // Refuse the bottom-up first and second regions, prefer the third.
   const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y), preferred(bottom_up[2].x, bottom_up[2].y);
   PointModulator modulator(refused, preferred);
-  ScanPath path(maps, ScanPathParams{}, &modulator);
+  ScanPathParams winner_only;
+  winner_only.modulation_candidates = 0;  // only the current winner is asked
+  ScanPath path(maps, winner_only, &modulator);
   std::vector<AttendedRegion> modulated;
   while (auto r = path.next()) modulated.push_back(*r);
   ASSERT_GE(modulated.size(), 5u);
-  // The refused region never comes; the second bottom-up region now leads, and the preferred
-  // one follows with three times its bottom-up saliency.
+  // The refused region never comes; the second bottom-up region (neutral, never reduced) now
+  // leads, and the preferred one follows with three times its bottom-up saliency.
   for (const AttendedRegion& r : modulated)
     EXPECT_GT(std::hypot(r.x - refused.x, r.y - refused.y), 20) << "rank " << r.rank;
   EXPECT_LT(distance(modulated[0], bottom_up[1]), 5);
@@ -135,6 +137,30 @@ TEST(ScanPath, ModulatorRefusalSinksAndPreferenceRises) {
   EXPECT_NEAR(path.modifiedSaliency().at<float>(pp), 3 * maps.saliency.at<float>(pp), 1e-5);
 }
 
+TEST(ScanPath, AskingSeveralCandidatesLetsAPreferredRegionOvertakeAMoreSalientNeutralOne) {
+  const SaliencyMaps maps = mapsOf(sixDiscs());
+  const auto bottom_up = computeScanPath(maps, 6, ScanPathParams{});
+  ASSERT_EQ(bottom_up.size(), 6u);
+  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y), preferred(bottom_up[2].x, bottom_up[2].y);
+  // The scene must let the tripled third region beat the neutral second one.
+  ASSERT_GT(3 * bottom_up[2].saliency, bottom_up[1].saliency);
+  PointModulator modulator(refused, preferred);
+  ScanPathParams params;
+  params.modulation_candidates = 3;  // the three strongest: refused, neutral, preferred
+  ScanPath path(maps, params, &modulator);
+  const auto first = path.next();
+  ASSERT_TRUE(first.has_value());
+  EXPECT_LT(std::hypot(first->x - preferred.x, first->y - preferred.y), 5) << "the preferred one leads";
+  EXPECT_EQ(modulator.calls, 3);  // each candidate asked once, the winner not again
+  // With two candidates the preferred region is not asked before the first choice: the neutral
+  // second region leads, as with the winner alone.
+  PointModulator two(refused, preferred);
+  params.modulation_candidates = 2;
+  const auto first_of_two = computeScanPath(maps, 1, params, &two);
+  ASSERT_EQ(first_of_two.size(), 1u);
+  EXPECT_LT(distance(first_of_two[0], bottom_up[1]), 5);
+}
+
 // Always answers gain 0.5: every candidate sinks, the retries are bounded, the path goes on.
 class HalvingModulator : public RegionModulator {
  public:
@@ -147,9 +173,17 @@ TEST(ScanPath, RetriesAreBounded) {
   HalvingModulator modulator;
   ScanPathParams params;
   params.max_modulation_retries = 3;
+  params.modulation_candidates = 0;
   ScanPath path(maps, params, &modulator);
   ASSERT_TRUE(path.next().has_value());
   EXPECT_LE(modulator.calls, 3);
+  // The candidates asked first add at most their number; none is asked twice.
+  HalvingModulator with_candidates;
+  params.modulation_candidates = 4;
+  ScanPath path2(maps, params, &with_candidates);
+  ASSERT_TRUE(path2.next().has_value());
+  EXPECT_GE(with_candidates.calls, 4);
+  EXPECT_LE(with_candidates.calls, 4 + 3);
 }
 
 TEST(ScanPath, FeaturePatchHasFourMapsInRangeAndTheColourCrop) {

@@ -10,12 +10,8 @@ namespace {
 
 // The simulator's ground truth of each fixation: world is posed at the frame's joint angles.
 void addGroundTruth(Backend& b, const MujocoHead& world) {
-  const MujocoHead* w = &world;
-  b.truth = [w] { return std::optional<FixationTruth>(fixationTruth(*w)); };
-  b.right_object = [w] {
-    const AxisHit hit = castOpticalAxis(*w, Eye::Right);
-    return hit.object ? hit.object->name : std::string();
-  };
+  b.truth = simulatorTruth(world);
+  b.right_object = simulatorRightObject(world);
 }
 
 }  // namespace

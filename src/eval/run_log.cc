@@ -118,4 +118,15 @@ void RunLog::finish(const RunSummary& summary, const nlohmann::json& extra) {
           "cannot rename " + partial_.string() + " to " + path_.string() + ": " + ec.message());
 }
 
+TruthProvider simulatorTruth(const MujocoHead& world) {
+  return [w = &world] { return std::optional<FixationTruth>(fixationTruth(*w)); };
+}
+
+RightObjectProvider simulatorRightObject(const MujocoHead& world) {
+  return [w = &world] {
+    const AxisHit hit = castOpticalAxis(*w, Eye::Right);
+    return hit.object ? hit.object->name : std::string();
+  };
+}
+
 }  // namespace smart

@@ -25,6 +25,11 @@ struct FixationRecord {
 using TruthProvider = std::function<std::optional<FixationTruth>()>;
 using RightObjectProvider = std::function<std::string()>;
 
+// The simulator's ground truth at each fixation, from `world` posed at the frame's joint angles
+// (it must outlive the providers): fixationTruth(), and the object under the right eye's axis.
+TruthProvider simulatorTruth(const MujocoHead& world);
+RightObjectProvider simulatorRightObject(const MujocoHead& world);
+
 class RunLog : public VergenceObserver {
  public:
   // path empty: keep records only. truth may be empty (no ground truth: the real head).

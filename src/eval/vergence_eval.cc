@@ -86,12 +86,7 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   SaliencyParams saliency;
   saliency.model = parseSaliencyModel(o.model);
   VergenceController controller(*head, HeadKinematics(world.geometry()), o.params, saliency);
-  RunLog log(
-      {}, [&world] { return std::optional<FixationTruth>(fixationTruth(world)); },
-      [&world] {
-        const AxisHit hit = castOpticalAxis(world, Eye::Right);
-        return hit.object ? hit.object->name : std::string();
-      });
+  RunLog log({}, simulatorTruth(world), simulatorRightObject(world));
   // Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
   std::vector<bool> monocular;
   struct VisibilityProbe : VergenceObserver {

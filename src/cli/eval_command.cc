@@ -115,6 +115,13 @@ void registerEvalCommand(CLI::App& app) {
       ->default_val(20);
   cmd->add_option("--seed", o->seed, "Seed of the first generated scene")->default_val(1);
   cmd->add_option("--fixations", o->fixations_per_scene, "Fixations per scene")->default_val(5);
+  cmd->add_option("--max-frames", o->max_frames_per_scene, "Control frames per scene at most")
+      ->default_val(o->max_frames_per_scene)
+      ->check(CLI::PositiveNumber);
+  cmd->add_option("--scene", o->extra_scenes,
+                  "Evaluate only this MJCF scene (repeatable; instead of the hand-made and "
+                  "generated ones)")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--port", o->serial_port,
@@ -124,6 +131,10 @@ void registerEvalCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "Output folder")->required();
   cmd->callback([o, out] {
     o->out_dir = *out;
+    if (!o->extra_scenes.empty()) {
+      o->include_hand_made = false;
+      o->generated_scenes = 0;
+    }
     const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,
                                                 const VergenceMetrics& m) {
       std::fprintf(

@@ -18,8 +18,11 @@ TEST(HilVergence, ClosedLoopThroughTheFirmwareMeetsTwiceTheSimulationBars) {
   o.generated_scenes = 0;
   o.include_hand_made = false;
   o.extra_scenes = {projectDataDir() / "scenes" / "near_far.xml"};
-  o.fixations_per_scene = 5;
-  o.max_frames_per_scene = 600;
+  // Eight fixations of near_far's ten objects take in a card or more. The loop runs against the
+  // wall clock (the bench paces the firmware at real time), so how many frames they take varies
+  // with the machine's load: the budget is generous and the run stops at the eighth.
+  o.fixations_per_scene = 8;
+  o.max_frames_per_scene = 1500;
   o.plots = false;
   o.serial_port = bench.pty();
   const VergenceEvalResult r = evaluateVergence(o);

@@ -67,6 +67,7 @@ struct VergenceController::Impl {
   double saliency = 0, stereo_saliency = 0;
   cv::Point2d feature[2];   // the tracked landmark in each eye
   cv::Point2d aim_offset;   // from the landmark to where the eyes verge (the object's middle)
+  bool reaimed = false;     // the aim was checked once the eyes came close (see track)
   cv::Point2d position[2];  // where the eyes verge: feature + aim_offset
   double depth_estimate = NAN;
   double neck_pan_target = 0;  // held while verging on one landmark
@@ -240,6 +241,7 @@ struct VergenceController::Impl {
     estimate = l.point.base_point;
     depth_estimate = l.point.depth_m;
     aim_offset = objectCentreOffset(l);
+    reaimed = false;
     updatePositions();
     saliency = l.saliency;
     stereo_saliency = l.stereo_saliency;
@@ -295,6 +297,29 @@ struct VergenceController::Impl {
         "{:.3f}, depth {:.3f}",
         state.time, frames, e_l, e_r, e_v, ncc[0], ncc[1], state.velocities.cwiseAbs().maxCoeff(),
         depth_estimate);
+    // Close to the landmark the object is near both eyes' centres, seen alike: its middle is
+    // found again there (and for a plain face too, whose blob may have taken in a shadow), and
+    // the aim moves onto it. The salient spot often sits on a silhouette, where the axes would
+    // pass beside the object onto the background.
+    if (params.reaim_near_convergence && !reaimed && std::abs(e_l) < params.reaim_within_deg &&
+        std::abs(e_r) < params.reaim_within_deg) {
+      reaimed = true;
+      const int mi = eyeIndex(master), si = 1 - mi;
+      const ObjectCentre c = object_centre.find(
+          color[mi], color[si], position[mi], position[si],
+          static_cast<int>(std::lround(params.reaim_window_ior_radii * iorRadiusPx())));
+      const cv::Point2d d = c.valid ? c.master - position[mi] : cv::Point2d();
+      const double moved = std::hypot(d.x, d.y);
+      if (moved > 1.0 && moved < iorRadiusPx()) {
+        spdlog::debug("re-aimed by ({:.1f}, {:.1f}) px onto the object's middle", d.x, d.y);
+        aim_offset += d;
+        updatePositions();
+        t0 = Clock::now();
+        commandTowards(state);
+        times.command_ms += msSince(t0);
+        return;
+      }
+    }
     if (std::abs(e_l) < params.converged_deg && std::abs(e_r) < params.converged_deg &&
         std::abs(e_v) < params.converged_vertical_deg && settled && p.valid) {
       if (std::min(ncc[0], ncc[1]) < params.fixate_min_ncc) {

@@ -41,6 +41,11 @@ struct VergenceParams {
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
   bool aim_at_object_centre = true;
   double object_window_ior_radii = 0.6;  // half side of the window searched, in IOR radii
+  // Once both eyes are within reaim_within_deg of the aimed point, its object's middle is found
+  // again (window reaim_window_ior_radii) and the aim moves there.
+  bool reaim_near_convergence = true;
+  double reaim_within_deg = 1.0;
+  double reaim_window_ior_radii = 0.8;
   LandmarkParams landmark;
   TrackerParams tracker;
 };

@@ -345,13 +345,24 @@ struct VergenceController::Impl {
       f.position[0] = position[0];
       f.position[1] = position[1];
       ++summary.fixations;
-      // IOR covers the converged region: what the tracker followed, or the surface around it
-      // that has zero disparity, whichever is larger (up to 1.5 IOR radii).
+      // IOR covers the converged region: what the tracker followed, the surface around it that
+      // has zero disparity, or the object's disparity-specific pixels around it (ObjectCentre),
+      // whichever is larger (the last two up to 1.5 IOR radii). A disc smaller than the object lets another
+      // spot of the same object be the next landmark.
       const ZeroDisparityRegion zdr =
           zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();
+      const int mi = eyeIndex(master), si = 1 - mi;
+      const ObjectCentre object = object_centre.find(
+          color[mi], color[si], position[mi], position[si],
+          static_cast<int>(std::lround(1.5 * ior_px)));
+      const double object_px =
+          object.valid ? object.radius_px + std::hypot(object.master.x - position[mi].x,
+                                                        object.master.y - position[mi].y)
+                       : 0.0;
       const double extent =
-          std::max(tracker.extentPx(), zdr.valid ? std::min(zdr.radius_px, 1.5 * ior_px) : 0.0);
+          std::max(tracker.extentPx(),
+                   std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));
       addIor(p.base_point, extent);
       spdlog::debug(
           "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}), mode {}",

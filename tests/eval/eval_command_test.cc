@@ -1,9 +1,11 @@
-// `smart eval table1|table2|popout` end to end: JSON on stdout, one-line errors for bad input.
+// `smart eval vergence|table1|table2|popout` end to end: JSON on stdout, one-line errors for bad input.
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/image_io.h"
 #include "support/run_smart.h"
 
 namespace smart {
@@ -19,6 +21,25 @@ TEST(EvalCommand, Table1PrintsOneJsonObject) {
   EXPECT_EQ(j["images"], 2);
   EXPECT_TRUE(j["models"].contains("icos-ica"));
   EXPECT_NE(r.err.find("image 2/2"), std::string::npos) << "progress on stderr";
+  fs::remove_all(out);
+}
+
+TEST(EvalCommand, VergenceOnOneSceneOnly) {
+  const std::string out = test::makeTempDir("eval-cli-vergence");
+  const std::string scene = (projectDataDir() / "scenes" / "table_top.xml").string();
+  const auto r = test::runSmart({"eval", "vergence", "--scene", scene, "--fixations", "1",
+                                 "--max-frames", "60", "--out", out});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const auto j = nlohmann::json::parse(std::ifstream(fs::path(out) / "summary.json"));
+  EXPECT_EQ(j["scenes"], 1) << "only the scene asked for";
+  EXPECT_LE(j["frames"].get<int>(), 60);
+  for (const auto& f : j["fixation_list"]) EXPECT_EQ(f["scene"], "table_top");
+  EXPECT_NE(r.err.find("[1/1] table_top"), std::string::npos) << r.err;
+  const auto missing = test::runSmart(
+      {"eval", "vergence", "--scene", "/nonexistent/scene.xml", "--out", out + "/missing"});
+  EXPECT_NE(missing.exit_code, 0);
+  EXPECT_NE(missing.err.find("/nonexistent/scene.xml"), std::string::npos) << missing.err;
+  EXPECT_FALSE(fs::exists(out + "/missing"));
   fs::remove_all(out);
 }
 

@@ -20,14 +20,17 @@ static volatile uint8_t rx_head, rx_tail, tx_head, tx_tail;
 static volatile uint16_t rx_overruns;
 
 void uart_init(void) {
-  UBRR0H = UBRRH_VALUE;
-  UBRR0L = UBRRL_VALUE;
+  /* U2X and the frame format before the baud divisor: simavr 1.6 computes a byte's time when
+   * UBRR0L is written and not again, so with U2X set afterwards it ran the link at half the
+   * baud rate (the hardware does not care about the order). */
 #if USE_2X
   UCSR0A = _BV(U2X0);
 #else
   UCSR0A = 0;
 #endif
   UCSR0C = _BV(UCSZ01) | _BV(UCSZ00);
+  UBRR0H = UBRRH_VALUE;
+  UBRR0L = UBRRL_VALUE;
   UCSR0B = _BV(RXEN0) | _BV(TXEN0) | _BV(RXCIE0);
 }
 

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdio>
 #include <chrono>
 #include <random>
 #include <sstream>
@@ -60,6 +61,29 @@ TEST(Hil, Ping) {
   const uint32_t t0 = link.readState().uptime_ms;
   std::this_thread::sleep_for(milliseconds(100));
   EXPECT_GT(link.readState().uptime_ms, t0 + 50);  // the firmware's clock runs
+}
+
+// The link runs at the firmware's baud rate: a READ_STATE round trip takes, on the firmware's
+// own clock, about the time its bytes take on the wire (10 bits each, 8N1). simavr 1.6 once ran
+// it at half the rate (U2X set after the divisor), which made every control frame 20 ms longer.
+TEST(Hil, StateRoundTripTakesTheTimeOfItsBytesAtTheBaudRate) {
+  BenchProcess bench({"--speed", "1"});
+  SerialLink link(linkTo(bench));
+  link.ping();
+  std::vector<uint32_t> uptimes;
+  for (int i = 0; i < 21; ++i) uptimes.push_back(link.readState().uptime_ms);
+  std::vector<double> trips;
+  for (size_t i = 1; i < uptimes.size(); ++i) trips.push_back(uptimes[i] - uptimes[i - 1]);
+  std::nth_element(trips.begin(), trips.begin() + trips.size() / 2, trips.end());
+  const double median_ms = trips[trips.size() / 2];
+  const double wire_ms = 1000.0 * 10 *
+                         (SMART_HEADER_SIZE + SMART_CRC_SIZE +                      // request
+                          SMART_HEADER_SIZE + SMART_STATE_SIZE + SMART_CRC_SIZE) /  // reply
+                         57600;
+  std::printf("READ_STATE round trip: median %.1f ms on the firmware's clock, %.1f ms on the wire\n",
+              median_ms, wire_ms);
+  EXPECT_GE(median_ms, wire_ms - 1);
+  EXPECT_LE(median_ms, 1.5 * wire_ms) << "the link is slower than its baud rate";
 }
 
 TEST(Hil, AllFourJointsReachTargetsWithinTwoCountsInUnderOneSecond) {

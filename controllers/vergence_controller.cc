@@ -347,8 +347,8 @@ struct VergenceController::Impl {
       ++summary.fixations;
       // IOR covers the converged region: what the tracker followed, the surface around it that
       // has zero disparity, or the object's disparity-specific pixels around it (ObjectCentre),
-      // whichever is larger (the last two up to 1.5 IOR radii). A disc smaller than the object lets another
-      // spot of the same object be the next landmark.
+      // whichever is larger (the last two up to 1.5 IOR radii). A disc smaller than the object
+      // lets another spot of the same object be the next landmark.
       const ZeroDisparityRegion zdr =
           zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();

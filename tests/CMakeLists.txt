@@ -17,7 +17,7 @@ target_compile_definitions(smart_test_support PRIVATE SMART_BINARY_PATH="$<TARGE
 # smart_add_test(NAME LABEL source... LIBS lib...)
 function(smart_add_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS})
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${SMART_SOURCE_DIR}/tests/support/lsan_options.cc)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${SMART_SOURCE_DIR}/tests)
   add_dependencies(${name} smart)

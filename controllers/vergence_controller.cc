@@ -211,14 +211,20 @@ struct VergenceController::Impl {
   cv::Point2d objectCentreOffset(const StereoLandmark& l) {
     // A plain face's blob centroid is its middle already.
     if (!params.aim_at_object_centre || tracker.mode() == LandmarkTracker::Mode::Blob) return {0, 0};
-    const int mi = eyeIndex(l.master), si = 1 - mi;
-    const ObjectCentre c = object_centre.find(
-        color[mi], color[si], l.position[mi], l.position[si],
-        static_cast<int>(std::lround(params.object_window_ior_radii * iorRadiusPx())));
+    const int mi = eyeIndex(l.master);
+    const ObjectCentre c = objectAround(l.master, l.position, params.object_window_ior_radii);
     if (!c.valid) return {0, 0};
     spdlog::debug("aiming at the object's centre, ({:.1f}, {:.1f}) px from the landmark ({} px)",
                   c.master.x - l.position[mi].x, c.master.y - l.position[mi].y, c.pixels);
     return c.master - l.position[mi];
+  }
+
+  // The object under a point seen in both eyes (`at` per eye, `m` the master), looked for in a
+  // window of `window_ior_radii` IOR radii around it (ObjectCentreFinder).
+  ObjectCentre objectAround(Eye m, const cv::Point2d (&at)[2], double window_ior_radii) {
+    const int mi = eyeIndex(m), si = 1 - mi;
+    return object_centre.find(color[mi], color[si], at[mi], at[si],
+                              static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())));
   }
 
   // The tracked landmark (feature[]) and the aimed point (position[] = feature + aim_offset).
@@ -304,10 +310,8 @@ struct VergenceController::Impl {
     if (params.reaim_near_convergence && !reaimed && std::abs(e_l) < params.reaim_within_deg &&
         std::abs(e_r) < params.reaim_within_deg) {
       reaimed = true;
-      const int mi = eyeIndex(master), si = 1 - mi;
-      const ObjectCentre c = object_centre.find(
-          color[mi], color[si], position[mi], position[si],
-          static_cast<int>(std::lround(params.reaim_window_ior_radii * iorRadiusPx())));
+      const int mi = eyeIndex(master);
+      const ObjectCentre c = objectAround(master, position, params.reaim_window_ior_radii);
       const cv::Point2d d = c.valid ? c.master - position[mi] : cv::Point2d();
       const double moved = std::hypot(d.x, d.y);
       if (moved > 1.0 && moved < iorRadiusPx()) {
@@ -352,10 +356,8 @@ struct VergenceController::Impl {
       const ZeroDisparityRegion zdr =
           zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();
-      const int mi = eyeIndex(master), si = 1 - mi;
-      const ObjectCentre object = object_centre.find(
-          color[mi], color[si], position[mi], position[si],
-          static_cast<int>(std::lround(1.5 * ior_px)));
+      const int mi = eyeIndex(master);
+      const ObjectCentre object = objectAround(master, position, 1.5);
       const double object_px =
           object.valid ? object.radius_px + std::hypot(object.master.x - position[mi].x,
                                                         object.master.y - position[mi].y)

@@ -3,10 +3,11 @@
 # Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
 include(GoogleTest)
 
-set(SMART_TEST_ENV
-    "SMART_HOME=${SMART_SOURCE_DIR}"
-    "LSAN_OPTIONS=suppressions=${SMART_SOURCE_DIR}/tests/lsan.supp:print_suppressions=0"
-    "UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1")
+# One variable only: gtest_discover_tests splits a list given as ENVIRONMENT into separate
+# arguments, so a second variable never reached the tests. The sanitizers' options are compiled
+# into every test binary instead (support/sanitizer_options.cc), and UBSan findings abort through
+# -fno-sanitize-recover (top-level CMakeLists.txt), in the tests and in the smart they spawn.
+set(SMART_TEST_ENV "SMART_HOME=${SMART_SOURCE_DIR}")
 
 # Shared test support: running the smart binary, temp scenes that include the head, one GL context.
 add_library(smart_test_support STATIC support/run_smart.cc support/scene_files.cc)
@@ -17,7 +18,7 @@ target_compile_definitions(smart_test_support PRIVATE SMART_BINARY_PATH="$<TARGE
 # smart_add_test(NAME LABEL source... LIBS lib...)
 function(smart_add_test name label)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
-  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${SMART_SOURCE_DIR}/tests/support/lsan_options.cc)
+  add_executable(${name} ${ARG_UNPARSED_ARGUMENTS} ${SMART_SOURCE_DIR}/tests/support/sanitizer_options.cc)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${SMART_SOURCE_DIR}/tests)
   add_dependencies(${name} smart)

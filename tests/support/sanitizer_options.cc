@@ -1,10 +1,14 @@
-// LeakSanitizer options compiled into every test binary (a sanitizer build reads them at start;
-// other builds never call them). use_tls=0: LeakSanitizer 12's tracer crashed ("Tracer caught
+// Sanitizer options compiled into every test binary (a sanitizer build reads them at start;
+// other builds never call them); ctest's environment cannot carry them (tests/CMakeLists.txt).
+// UBSan: a stack trace with each finding (findings abort: -fno-sanitize-recover=undefined).
+// LeakSanitizer: use_tls=0: LeakSanitizer 12's tracer crashed ("Tracer caught
 // signal 11") scanning the dynamic TLS of the libraries OpenCV's videoio loads, depending on the
 // binary's layout. Without the TLS scan, blocks that third-party libraries hold only through
 // thread-local pointers are reported; they are suppressed here by library, never project code.
 // tests/lsan.supp has the same list, for a sanitizer build of smart run by hand
 // (LSAN_OPTIONS=suppressions=tests/lsan.supp:use_tls=0).
+extern "C" const char* __ubsan_default_options() { return "print_stacktrace=1"; }
+
 extern "C" const char* __lsan_default_options() { return "use_tls=0:print_suppressions=0"; }
 
 extern "C" const char* __lsan_default_suppressions() {

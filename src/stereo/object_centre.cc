@@ -56,12 +56,62 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
       if (sp[x]) sx += x, sy += y, ++count;
   }
   if (count < params_.min_pixels) return out;
-  const double mx = sx / count, my = sy / count;
+  double mx = sx / count, my = sy / count;
   double r2 = 0;
   for (int y = 0; y < side; ++y) {
     const uint8_t* sp = specific_.ptr<uint8_t>(y);
     for (int x = 0; x < side; ++x)
       if (sp[x]) r2 = std::max(r2, (x - mx) * (x - mx) + (y - my) * (y - my));
+  }
+  // That centroid lies inside the object but is pulled by how unevenly the specific pixels
+  // cover it (shading, texture density), by other objects in the window and by the window's
+  // edge when the object is larger. The object's silhouette is the smoothly coloured region
+  // around it that ends at the colour edge against the background: grown from the centroid over
+  // the blurred image (which averages out texels finer than a pixel) in a window twice as large.
+  // When it ends inside that window, its centroid is the middle.
+  const cv::Point seed(cm.x - h + static_cast<int>(std::lround(mx)),
+                       cm.y - h + static_cast<int>(std::lround(my)));
+  const int fh = std::min(
+      {2 * half_window, seed.x, seed.y, master.cols - 1 - seed.x, master.rows - 1 - seed.y});
+  if (fh >= 4) {
+    const int fside = 2 * fh + 1;
+    cv::GaussianBlur(master(cv::Rect(seed.x - fh, seed.y - fh, fside, fside)), smooth_, {0, 0},
+                     params_.smooth_sigma_px);
+    // The colour step allowed between neighbours: the largest that keeps the region inside the
+    // window. A soft or low-contrast stretch of the silhouette lets a generous step leak into
+    // the background; a small one breaks a textured object into pieces.
+    cv::Rect box;
+    int area = 0;
+    bool bounded = false;
+    for (const int fill_step :
+         {params_.fill_step, params_.fill_step * 2 / 3, params_.fill_step / 2}) {
+      fill_.create(fside + 2, fside + 2, CV_8UC1);
+      fill_.setTo(0);
+      const cv::Scalar step = cv::Scalar::all(fill_step);
+      area = cv::floodFill(smooth_, fill_, {fh, fh}, cv::Scalar(), &box, step, step,
+                           4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+      bounded = box.x > 0 && box.y > 0 && box.x + box.width < fside && box.y + box.height < fside;
+      if (bounded) break;
+    }
+    if (bounded && area >= params_.min_pixels) {
+      const cv::Moments m = cv::moments(fill_(cv::Rect(1, 1, fside, fside)), true);
+      const double fx = m.m10 / m.m00, fy = m.m01 / m.m00;
+      double fill_r2 = 0;
+      for (int y = box.y; y < box.y + box.height; ++y) {
+        const uint8_t* fp = fill_.ptr<uint8_t>(y + 1) + 1;
+        for (int x = box.x; x < box.x + box.width; ++x)
+          if (fp[x]) fill_r2 = std::max(fill_r2, (x - fx) * (x - fx) + (y - fy) * (y - fy));
+      }
+      // Back to the coordinates of the specific pixels' window; a silhouette whose middle lies
+      // outside it is not the one around the landmark (a patch of background, another object).
+      const double sx_w = seed.x - fh + fx - (cm.x - h), sy_w = seed.y - fh + fy - (cm.y - h);
+      if (sx_w >= 0 && sy_w >= 0 && sx_w < side && sy_w < side) {
+        mx = sx_w;
+        my = sy_w;
+        r2 = fill_r2;
+        out.filled = true;
+      }
+    }
   }
   const cv::Point2d offset(cm.x - h + mx - at_master.x, cm.y - h + my - at_master.y);
   out.master = at_master + offset;

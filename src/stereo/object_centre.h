@@ -9,18 +9,21 @@
 namespace smart {
 
 struct ObjectCentreParams {
-  int max_difference = 18;    // agreement: max over channels of the 3x3 mean colour difference
-  int min_contrast = 30;      // ...and a difference this large at disparity + or - shift_px
-  int shift_px = 3;           // the other disparities compared with
-  int min_pixels = 12;        // fewer specific pixels: no estimate
+  int max_difference = 18;       // agreement: max over channels of the 3x3 mean colour difference
+  int min_contrast = 30;         // ...and a difference this large at disparity + or - shift_px
+  int shift_px = 3;              // the other disparities compared with
+  int min_pixels = 12;           // fewer specific pixels: no estimate
+  double smooth_sigma_px = 1.5;  // the image is blurred this much before the silhouette is grown
+  int fill_step = 10;  // colour step between neighbours within one silhouette, per channel
 };
 
 struct ObjectCentre {
-  cv::Point2d master;   // centroid in the master image (pixel centres at integers)
-  cv::Point2d slave;    // the same point in the slave image, at the landmark's disparity
-  double radius_px = 0; // farthest specific pixel from the centroid
+  cv::Point2d master;    // centroid in the master image (pixel centres at integers)
+  cv::Point2d slave;     // the same point in the slave image, at the landmark's disparity
+  double radius_px = 0;  // farthest specific pixel from the centroid
   int pixels = 0;
   bool valid = false;
+  bool filled = false;  // the middle is the grown silhouette's (else the specific pixels')
 };
 
 class ObjectCentreFinder {
@@ -33,7 +36,8 @@ class ObjectCentreFinder {
 
  private:
   ObjectCentreParams params_;
-  cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_;
+  cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_, smooth_, fill_,
+      grown_;
 };
 
 }  // namespace smart

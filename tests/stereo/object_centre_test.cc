@@ -46,13 +46,19 @@ class ObjectCentreTest : public ::testing::Test {
         "<body name='ball_red' pos='1.0 0.12 1.22'><geom type='sphere' size='0.05' "
         "rgba='0.9 0.15 0.1 1'/></body>\n"
         "<body name='card_noise' pos='1.4 -0.15 1.15' euler='0 0 -0.1'><geom type='box' "
-        "size='0.003 0.07 0.05' material='card_mat'/></body>",
+        "size='0.003 0.07 0.05' material='card_mat'/></body>\n"
+        "<body name='ball_speckled' pos='1.8 0.36 1.04'><geom type='sphere' size='0.1' "
+        "material='speckle_mat'/></body>",
         "<texture name='wall_tex' type='2d' builtin='flat' rgb1='0.7 0.72 0.75' width='64' "
         "height='64' mark='random' random='0.04' markrgb='0.6 0.62 0.65'/>\n"
         "<material name='wall_mat' texture='wall_tex' texrepeat='6 6'/>\n"
         "<texture name='card_tex' type='cube' builtin='flat' rgb1='0.2 0.5 0.9' width='128' "
         "height='128' mark='random' random='0.3' markrgb='0.95 0.95 0.95'/>\n"
-        "<material name='card_mat' texture='card_tex'/>");
+        "<material name='card_mat' texture='card_tex'/>\n"
+        "<texture name='speckle_tex' type='cube' builtin='flat' rgb1='0.33 0.28 0.53' "
+        "rgb2='0.05 0.88 0.13' width='64' height='64' mark='random' random='0.23' "
+        "markrgb='0.05 0.88 0.13'/>\n"
+        "<material name='speckle_mat' texture='speckle_tex' specular='0.2'/>");
     sharedEglContext();
     head_ = new MujocoHead(scene_);
     // Eyes turned so that both objects are well inside both views.
@@ -94,6 +100,12 @@ class ObjectCentreTest : public ::testing::Test {
 TEST_F(ObjectCentreTest, PlainShadedBallIsCentredFromItsRim) { expectCentreFoundFromTheRim("ball_red"); }
 
 TEST_F(ObjectCentreTest, TexturedCardIsCentredFromItsEdge) { expectCentreFoundFromTheRim("card_noise"); }
+
+// Speckles finer than a pixel alias differently in each eye: the disparity-specific pixels
+// cover the ball unevenly, yet the middle of their outline is the silhouette's.
+TEST_F(ObjectCentreTest, SpeckledBallIsCentredFromItsRim) {
+  expectCentreFoundFromTheRim("ball_speckled");
+}
 
 TEST_F(ObjectCentreTest, PlainWallHasNoDisparitySpecificPixels) {
   cv::Mat wall_l(240, 320, CV_8UC3, cv::Scalar(180, 184, 190)), wall_r = wall_l.clone();

@@ -1,5 +1,6 @@
 # The closed loop: per-frame vergence control over any HeadBackend.
 add_library(smart_controllers
+  convergence.cc
   vergence_controller.cc
 )
 target_include_directories(smart_controllers PUBLIC ${SMART_SOURCE_DIR})

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 
+#include "controllers/convergence.h"
 #include "core/error.h"
 #include "stereo/zero_disparity.h"
 
@@ -29,6 +30,8 @@ double median(std::vector<double> v) {
 
 int eyeIndex(Eye e) { return static_cast<int>(e); }
 
+std::string fmtDegrees(double deg) { return fmt::format("{:.2f} deg", deg); }
+
 // Rejected or lost candidates are masked only for a while (the scene or the view may change);
 // fixated ones for the rest of the run.
 struct IorPoint {
@@ -49,7 +52,9 @@ struct VergenceController::Impl {
   std::array<SaliencyMaps, 2> maps;
   std::array<ScanPath, 2> scans;
   std::array<EyeRegions, 2> regions;
-  std::array<cv::Mat, 2> color;  // headers over frame's images
+  std::array<cv::Mat, 2> color;        // headers over frame's images
+  std::array<cv::Mat, 2> grey, patch;  // the final verification's buffers (centreAgreement)
+  cv::Mat centre_score;
   StereoFrame frame;
   LandmarkSelector selector;
   std::vector<IorPoint> ior;
@@ -70,7 +75,12 @@ struct VergenceController::Impl {
   bool reaimed = false;     // the aim was checked once the eyes came close (see track)
   cv::Point2d position[2];  // where the eyes verge: feature + aim_offset
   double depth_estimate = NAN;
+  // Each eye's horizontal errors (degrees) on the frames since the landmark was chosen or the
+  // aim last moved, newest last (see VergenceParams::hunting_frames).
+  std::array<std::vector<double>, 2> error_history;
   double neck_pan_target = 0;  // held while verging on one landmark
+  int fruitless_searches = 0;  // search frames in a row without a landmark
+  bool turned_home = false;    // the stalled search turned the head home (once per landmark)
 
   int fixation_index = 0;
   double first_frame_time = 0;
@@ -199,7 +209,14 @@ struct VergenceController::Impl {
     }
     if (regions[0].regions.empty() && regions[1].regions.empty()) relieveIor();
     if (selection.landmark) {
+      fruitless_searches = 0;
+      turned_home = false;
       startTracking(*selection.landmark, state, obs);
+    } else if (++fruitless_searches >= params.stalled_search_frames && !turned_home) {
+      turned_home = true;
+      spdlog::debug("search stalled for {} frames: turning home", fruitless_searches);
+      neck_pan_target = 0;
+      head.write(limits.clamp(JointVector::Zero()));
     }
     times.select_ms = msSince(t0);
   }
@@ -210,7 +227,8 @@ struct VergenceController::Impl {
   // is kept in pixels, which hold while the eyes turn by a few degrees at a fixed depth.
   cv::Point2d objectCentreOffset(const StereoLandmark& l) {
     // A plain face's blob centroid is its middle already.
-    if (!params.aim_at_object_centre || tracker.mode() == LandmarkTracker::Mode::Blob) return {0, 0};
+    if (!params.aim_at_object_centre || tracker.mode() == LandmarkTracker::Mode::Blob)
+      return {0, 0};
     const int mi = eyeIndex(l.master);
     const ObjectCentre c = objectAround(l.master, l.position, params.object_window_ior_radii);
     if (!c.valid) return {0, 0};
@@ -225,6 +243,25 @@ struct VergenceController::Impl {
     const int mi = eyeIndex(m), si = 1 - mi;
     return object_centre.find(color[mi], color[si], at[mi], at[si],
                               static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())));
+  }
+
+  // NCC between the two eyes' patches around the aimed points (VergenceParams::centre_min_ncc),
+  // in a patch twice as large when the first is too plain; 1 when that one is too plain to tell.
+  double centreAgreement() {
+    for (int e = 0; e < 2; ++e) cv::cvtColor(color[e], grey[e], cv::COLOR_BGR2GRAY);
+    for (const int side : {params.centre_patch_px, 2 * params.centre_patch_px - 1}) {
+      bool plain = false;
+      for (int e = 0; e < 2; ++e) {
+        cv::getRectSubPix(grey[e], {side, side}, cv::Point2f(position[e]), patch[e], CV_32F);
+        cv::Scalar mean, stddev;
+        cv::meanStdDev(patch[e], mean, stddev);
+        plain |= stddev[0] < params.centre_min_std;
+      }
+      if (plain) continue;
+      cv::matchTemplate(patch[0], patch[1], centre_score, cv::TM_CCOEFF_NORMED);
+      return centre_score.at<float>(0, 0);
+    }
+    return 1.0;
   }
 
   // The tracked landmark (feature[]) and the aimed point (position[] = feature + aim_offset).
@@ -248,6 +285,7 @@ struct VergenceController::Impl {
     depth_estimate = l.point.depth_m;
     aim_offset = objectCentreOffset(l);
     reaimed = false;
+    for (auto& h : error_history) h.clear();
     updatePositions();
     saliency = l.saliency;
     stereo_saliency = l.stereo_saliency;
@@ -297,7 +335,25 @@ struct VergenceController::Impl {
     const double e_r = camera().horizontalAngle(toContinuousPixel(position[1]).x()) * deg;
     const double e_v =
         camera().verticalAngle(toContinuousPixel(position[eyeIndex(master)]).y()) * deg;
-    const bool settled = state.velocities.cwiseAbs().maxCoeff() < params.settled_velocity_rad_s;
+    // Hunting by whole pixels (VergenceParams::hunting_frames).
+    const double pixel_deg = std::atan(1.0 / camera().fx) * deg;
+    const double e_h[2] = {e_l, e_r};
+    bool on_target[2], hunting[2];
+    for (int e = 0; e < 2; ++e) {
+      error_history[e].push_back(e_h[e]);
+      hunting[e] = huntsAcrossZero(error_history[e], params.hunting_frames, pixel_deg);
+      on_target[e] = std::abs(e_h[e]) < params.converged_deg || hunting[e];
+    }
+    // Settled: the eyes and the neck pan have stopped (they move the horizontal errors, held to
+    // a fraction of a pixel); the neck tilt, whose servo approaches slowly, may still be moving
+    // if the vertical error stays within bounds over the next control period at its speed.
+    const JointVector& v = state.velocities;
+    const double tilt_next_deg = std::abs(e_v) + std::abs(v[1]) * params.control_period_s * deg;
+    // A hunting eye moves back and forth by a pixel: it is never still, and need not be.
+    const bool settled = std::abs(v[0]) < params.settled_velocity_rad_s &&
+                         (std::abs(v[2]) < params.settled_velocity_rad_s || hunting[0]) &&
+                         (std::abs(v[3]) < params.settled_velocity_rad_s || hunting[1]) &&
+                         tilt_next_deg < params.converged_vertical_deg;
     spdlog::debug(
         "track t={:.3f} frame {} err L {:.3f} R {:.3f} V {:.3f} deg, ncc {:.2f}/{:.2f}, |v| "
         "{:.3f}, depth {:.3f}",
@@ -317,6 +373,7 @@ struct VergenceController::Impl {
       if (moved > 1.0 && moved < iorRadiusPx()) {
         spdlog::debug("re-aimed by ({:.1f}, {:.1f}) px onto the object's middle", d.x, d.y);
         aim_offset += d;
+        for (auto& h : error_history) h.clear();
         updatePositions();
         t0 = Clock::now();
         commandTowards(state);
@@ -324,10 +381,15 @@ struct VergenceController::Impl {
         return;
       }
     }
-    if (std::abs(e_l) < params.converged_deg && std::abs(e_r) < params.converged_deg &&
-        std::abs(e_v) < params.converged_vertical_deg && settled && p.valid) {
+    if (on_target[0] && on_target[1] && std::abs(e_v) < params.converged_vertical_deg && settled &&
+        p.valid) {
       if (std::min(ncc[0], ncc[1]) < params.fixate_min_ncc) {
         abandon(state, obs, "the two eyes' views differ after vergence", std::min(ncc[0], ncc[1]));
+        return;
+      }
+      const double centre_ncc = centreAgreement();
+      if (centre_ncc < params.centre_min_ncc) {
+        abandon(state, obs, "the two eyes' views of the fixated point differ", centre_ncc);
         return;
       }
       FixationEvent f;
@@ -358,10 +420,10 @@ struct VergenceController::Impl {
       const double ior_px = scans[0].iorRadius();
       const int mi = eyeIndex(master);
       const ObjectCentre object = objectAround(master, position, 1.5);
-      const double object_px =
-          object.valid ? object.radius_px + std::hypot(object.master.x - position[mi].x,
-                                                        object.master.y - position[mi].y)
-                       : 0.0;
+      const double object_px = object.valid
+                                   ? object.radius_px + std::hypot(object.master.x - position[mi].x,
+                                                                   object.master.y - position[mi].y)
+                                   : 0.0;
       const double extent =
           std::max(tracker.extentPx(),
                    std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));
@@ -373,6 +435,14 @@ struct VergenceController::Impl {
       tracking = false;
       recentreNeck(state);
       if (obs) obs->onFixation(f);
+      return;
+    }
+    if (frames >= params.approach_frames &&
+        std::max(std::abs(e_l), std::abs(e_r)) > params.approach_deg) {
+      abandon(state, obs,
+              "not approaching: " + std::to_string(frames) + " frames and still " +
+                  fmtDegrees(std::max(std::abs(e_l), std::abs(e_r))) + " off",
+              std::min(ncc[0], ncc[1]));
       return;
     }
     if (frames >= params.max_frames_per_fixation) {
@@ -474,6 +544,8 @@ void VergenceController::reset() {
   s.feature[0] = s.feature[1] = cv::Point2d();
   s.aim_offset = cv::Point2d();
   s.frames = 0;
+  s.fruitless_searches = 0;
+  s.turned_home = false;
   s.started = false;
 }
 

@@ -28,15 +28,38 @@ struct VergenceParams {
   double converged_deg = 0.03;
   double converged_vertical_deg = 0.25;
   double settled_velocity_rad_s = 0.05;
+  // The renderer has no anti-aliasing, so the landmark's measured position moves in whole-pixel
+  // steps on some objects and an eye on it hunts: its error jumps across zero by a pixel every
+  // frame or two. An eye whose error stayed under one pixel on the last hunting_frames frames,
+  // on both sides of zero, is on its landmark as far as the image can tell: it counts as
+  // converged.
+  int hunting_frames = 4;
+  // A landmark whose eyes are still more than approach_deg off it after approach_frames frames
+  // (a tracker trapped by a repetitive texture circles in a limit cycle) is given up early.
+  int approach_frames = 15;
+  double approach_deg = 1.0;
   // After convergence both eyes' views must agree this well: the final verification.
   double fixate_min_ncc = 0.7;
+  // ...and the two eyes' patches around the fixated point must be alike (NCC, side
+  // centre_patch_px): converged eyes see the same surface point, so what surrounds their optical
+  // axes matches; axes that pass beside an object onto the background, or meet different
+  // points of one texture, do not. A patch with less contrast than centre_min_std (grey levels)
+  // cannot tell: then patches twice as large are compared, and when those are plain too it passes.
+  double centre_min_ncc = 0.8;
+  int centre_patch_px = 15;
+  double centre_min_std = 4.0;
   // The neck turns when the eyes' mean pan would exceed this, so the landmark stays near the
   // centre of the field (degrees).
   double neck_recenter_deg = 12.0;
   // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
-  int search_regions = 6;       // regions taken from each eye's scan path per search frame
+  // After this many search frames in a row without a verified landmark, the head turns back to
+  // its home pose (every joint at 0: straight ahead, eyes parallel), once until the next
+  // landmark: with the neck turned towards a fixated object, the objects left to see are often
+  // at one eye's border only, outside the other's view, and the search stalls on plain floor.
+  int stalled_search_frames = 30;
+  int search_regions = 6;  // regions taken from each eye's scan path per search frame
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
   bool aim_at_object_centre = true;

@@ -70,10 +70,11 @@ struct VergenceController::Impl {
   double start_time = 0;
   int frames = 0;
   double saliency = 0, stereo_saliency = 0;
-  cv::Point2d feature[2];   // the tracked landmark in each eye
-  cv::Point2d aim_offset;   // from the landmark to where the eyes verge (the object's middle)
-  bool reaimed = false;     // the aim was checked once the eyes came close (see track)
-  cv::Point2d position[2];  // where the eyes verge: feature + aim_offset
+  cv::Point2d feature[2];     // the tracked landmark in each eye
+  cv::Point2d aim_offset;     // from the landmark to where the eyes verge (the object's middle)
+  bool reaimed = false;       // the aim was checked once the eyes came close (see track)
+  bool aimed_beside = false;  // converged beside the object once; the aim moved (see track)
+  cv::Point2d position[2];    // where the eyes verge: feature + aim_offset
   double depth_estimate = NAN;
   // Each eye's horizontal errors (degrees) on the frames since the landmark was chosen or the
   // aim last moved, newest last (see VergenceParams::hunting_frames).
@@ -285,6 +286,7 @@ struct VergenceController::Impl {
     depth_estimate = l.point.depth_m;
     aim_offset = objectCentreOffset(l);
     reaimed = false;
+    aimed_beside = false;
     for (auto& h : error_history) h.clear();
     updatePositions();
     saliency = l.saliency;
@@ -387,6 +389,26 @@ struct VergenceController::Impl {
         abandon(state, obs, "the two eyes' views differ after vergence", std::min(ncc[0], ncc[1]));
         return;
       }
+      // The axes must meet on the object: when its silhouette is found around the aimed point
+      // and the point is not on it, the eyes verge beside the object (on the wall behind, at
+      // the object's depth); the aim moves onto the silhouette's middle once, else the landmark
+      // is given up.
+      const int mi = eyeIndex(master);
+      const ObjectCentre here = objectAround(master, position, params.reaim_window_ior_radii);
+      if (here.valid && here.filled && !here.landmark_on_silhouette) {
+        if (aimed_beside) {
+          abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
+          return;
+        }
+        aimed_beside = true;
+        spdlog::debug("axes beside the object: aim moved by ({:.1f}, {:.1f}) px",
+                      here.master.x - position[mi].x, here.master.y - position[mi].y);
+        aim_offset += here.master - position[mi];
+        for (auto& h : error_history) h.clear();
+        updatePositions();
+        commandTowards(state);
+        return;
+      }
       const double centre_ncc = centreAgreement();
       if (centre_ncc < params.centre_min_ncc) {
         abandon(state, obs, "the two eyes' views of the fixated point differ", centre_ncc);
@@ -418,7 +440,6 @@ struct VergenceController::Impl {
       const ZeroDisparityRegion zdr =
           zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();
-      const int mi = eyeIndex(master);
       const ObjectCentre object = objectAround(master, position, 1.5);
       const double object_px = object.valid
                                    ? object.radius_px + std::hypot(object.master.x - position[mi].x,

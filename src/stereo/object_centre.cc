@@ -110,6 +110,12 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
         my = sy_w;
         r2 = fill_r2;
         out.filled = true;
+        // Whether the landmark itself is on the silhouette (or within 2 px of it).
+        const cv::Point at(static_cast<int>(std::lround(at_master.x)) - (seed.x - fh) + 1,
+                           static_cast<int>(std::lround(at_master.y)) - (seed.y - fh) + 1);
+        const cv::Rect near =
+            cv::Rect(at.x - 2, at.y - 2, 5, 5) & cv::Rect(0, 0, fill_.cols, fill_.rows);
+        out.landmark_on_silhouette = near.area() > 0 && cv::countNonZero(fill_(near)) > 0;
       }
     }
   }

@@ -24,6 +24,7 @@ struct ObjectCentre {
   int pixels = 0;
   bool valid = false;
   bool filled = false;  // the middle is the grown silhouette's (else the specific pixels')
+  bool landmark_on_silhouette = false;  // when filled: the landmark lies on it (within 2 px)
 };
 
 class ObjectCentreFinder {

@@ -91,20 +91,44 @@ class ObjectCentreTest : public ::testing::Test {
     EXPECT_NEAR(c.master.x, l.centroid.x, 1.5) << name;
     EXPECT_NEAR(c.master.y, l.centroid.y, 1.5) << name;
     EXPECT_NEAR(c.slave.x, r.centroid.x, 2.0) << name;
+    EXPECT_TRUE(c.filled) << name;
+    EXPECT_TRUE(c.landmark_on_silhouette) << name;
   }
   static inline std::filesystem::path dir_, scene_;
   static inline MujocoHead* head_ = nullptr;
   static inline StereoFrame frame_;
 };
 
-TEST_F(ObjectCentreTest, PlainShadedBallIsCentredFromItsRim) { expectCentreFoundFromTheRim("ball_red"); }
+TEST_F(ObjectCentreTest, PlainShadedBallIsCentredFromItsRim) {
+  expectCentreFoundFromTheRim("ball_red");
+}
 
-TEST_F(ObjectCentreTest, TexturedCardIsCentredFromItsEdge) { expectCentreFoundFromTheRim("card_noise"); }
+TEST_F(ObjectCentreTest, TexturedCardIsCentredFromItsEdge) {
+  expectCentreFoundFromTheRim("card_noise");
+}
 
 // Speckles finer than a pixel alias differently in each eye: the disparity-specific pixels
 // cover the ball unevenly, yet the middle of their outline is the silhouette's.
 TEST_F(ObjectCentreTest, SpeckledBallIsCentredFromItsRim) {
   expectCentreFoundFromTheRim("ball_speckled");
+}
+
+// A point on the wall a few pixels beside the ball, at the ball's disparity (where the axes
+// meet when the eyes verge beside it): the ball is still found, the point is not on it.
+TEST_F(ObjectCentreTest, APointBesideTheBallIsNotOnItsSilhouette) {
+  const int id = idOf("ball_red");
+  ASSERT_GE(id, 0);
+  const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
+                   r = silhouetteOf(frame_.right.segmentation, id);
+  const cv::Point2d beside = l.rim + cv::Point2d(6, 0);
+  ASSERT_EQ(frame_.left.segmentation.at<uint16_t>(cv::Point(beside)), 0) << "on the wall";
+  ObjectCentreFinder finder;
+  const ObjectCentre c = finder.find(frame_.left.color, frame_.right.color, beside,
+                                     beside + (r.centroid - l.centroid), 40);
+  ASSERT_TRUE(c.valid);
+  ASSERT_TRUE(c.filled);
+  EXPECT_NEAR(c.master.x, l.centroid.x, 1.5);
+  EXPECT_FALSE(c.landmark_on_silhouette);
 }
 
 TEST_F(ObjectCentreTest, PlainWallHasNoDisparitySpecificPixels) {

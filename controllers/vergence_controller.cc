@@ -395,6 +395,10 @@ struct VergenceController::Impl {
       // is given up.
       const int mi = eyeIndex(master);
       const ObjectCentre here = objectAround(master, position, params.reaim_window_ior_radii);
+      if (params.require_silhouette && !(here.valid && here.filled)) {
+        abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
+        return;
+      }
       if (here.valid && here.filled && !here.landmark_on_silhouette) {
         if (aimed_beside) {
           abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
@@ -450,8 +454,11 @@ struct VergenceController::Impl {
                    std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));
       addIor(p.base_point, extent);
       spdlog::debug(
-          "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}), mode {}",
+          "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}, object {} "
+          "{:.1f} px, {}), mode {}",
           p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
+          object.valid ? (object.filled ? "silhouette" : "specific pixels") : "none",
+          object.radius_px, here.filled ? "on it" : "-",
           tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
       recentreNeck(state);

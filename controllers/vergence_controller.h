@@ -45,6 +45,10 @@ struct VergenceParams {
   // axes matches; axes that pass beside an object onto the background, or meet different
   // points of one texture, do not. A patch with less contrast than centre_min_std (grey levels)
   // cannot tell: then patches twice as large are compared, and when those are plain too it passes.
+  // Figure and ground: an object is a bounded region. A fixated point around which no bounded
+  // silhouette is found (ObjectCentre::filled) lies on the background (a wall, the floor) or on
+  // something larger than the window.
+  bool require_silhouette = true;
   double centre_min_ncc = 0.8;
   int centre_patch_px = 15;
   double centre_min_std = 4.0;

@@ -444,11 +444,15 @@ struct VergenceController::Impl {
       const ZeroDisparityRegion zdr =
           zero_disparity.region(color[0], color[1], position[0], position[1]);
       const double ior_px = scans[0].iorRadius();
+      // The silhouette found around the fixated point (here) reaches this far from it; the
+      // disparity-specific pixels in a wider window too, when they reach farther.
       const ObjectCentre object = objectAround(master, position, 1.5);
-      const double object_px = object.valid
-                                   ? object.radius_px + std::hypot(object.master.x - position[mi].x,
-                                                                   object.master.y - position[mi].y)
-                                   : 0.0;
+      auto reach = [&](const ObjectCentre& c) {
+        return c.valid ? c.radius_px +
+                             std::hypot(c.master.x - position[mi].x, c.master.y - position[mi].y)
+                       : 0.0;
+      };
+      const double object_px = std::max(reach(here), reach(object));
       const double extent =
           std::max(tracker.extentPx(),
                    std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));

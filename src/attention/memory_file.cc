@@ -56,6 +56,7 @@ void savePreferenceMemory(const std::filesystem::path& path, const PreferenceMem
                {"learning_rate", art.learning_rate}, {"levels", memory.preferred().levels()}}},
       {"gain", {{"reinforcement", memory.gainParams().reinforcement},
                 {"inhibition", memory.gainParams().inhibition},
+                {"preference_margin", memory.gainParams().preference_margin},
                 {"recognition_vigilance", memory.gainParams().recognition_vigilance}}},
       {"categories", {{"preferred", memory.preferred().categoryCount()},
                       {"refused", memory.refused().categoryCount()}}}};
@@ -113,6 +114,8 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
     levels = header.at("art").at("levels").get<int>();
     gain.reinforcement = header.at("gain").at("reinforcement").get<double>();
     gain.inhibition = header.at("gain").at("inhibition").get<double>();
+    // Files written before the margin existed have none: they get this build's default.
+    gain.preference_margin = header.at("gain").value("preference_margin", gain.preference_margin);
     gain.recognition_vigilance = header.at("gain").at("recognition_vigilance").get<double>();
     preferred_count = header.at("categories").at("preferred").get<int>();
     refused_count = header.at("categories").at("refused").get<int>();

@@ -14,6 +14,9 @@ void PreferenceGainParams::validate() const {
   require(reinforcement >= 0, "preference gain: reinforcement must be >= 0, got " + std::to_string(reinforcement));
   require(inhibition >= 0 && inhibition <= 1,
           "preference gain: inhibition must be in [0, 1], got " + std::to_string(inhibition));
+  require(preference_margin >= 0 && preference_margin < 1,
+          "preference gain: preference_margin must be in [0, 1), got " +
+              std::to_string(preference_margin));
   require(recognition_vigilance <= 1, "preference gain: recognition_vigilance must be <= 1, got " +
                                           std::to_string(recognition_vigilance));
 }
@@ -48,10 +51,14 @@ PreferenceVerdict PreferenceMemory::judge(const Eigen::Ref<const Eigen::VectorXf
 double PreferenceMemory::gain(const PreferenceVerdict& v) const {
   const double s_p = v.preferred.resonated() ? v.preferred.match : 0.0;
   const double s_r = v.refused.resonated() ? v.refused.match : 0.0;
-  // A region may resonate with both memories (their patterns share much background): the closer
-  // memory decides, as a nearest-prototype choice between the two.
-  if (s_r > s_p) return 1.0 - gain_.inhibition * s_r;
-  if (s_p > s_r) return 1.0 + gain_.reinforcement * s_p;
+  // A region may resonate with both memories (their patterns share much background). Preference
+  // needs the preferred memory clearly closer: its mismatch 1 - s_p at most (1 - margin) times the
+  // refused memory's (1 when that does not resonate). Otherwise a resonance with the refused
+  // memory refuses: a region as near one as the other is not taken for the preferred pattern.
+  // 1 - d_p / d_r with d = 1 - s the mismatch; s_p when s_r = 0; a perfect refused match wins.
+  const double contrast = s_r < 1.0 ? 1.0 - (1.0 - s_p) / (1.0 - s_r) : 0.0;
+  if (s_p > 0 && contrast > gain_.preference_margin) return 1.0 + gain_.reinforcement * contrast;
+  if (s_r > 0) return 1.0 - gain_.inhibition * s_r;
   return 1.0;
 }
 

@@ -24,11 +24,15 @@ struct FeatureLayout {
 enum class Supervision { Prefer, Refuse, Ignore };
 
 // How strongly a resonance changes saliency. With s_p, s_r the matches (Eq. 3, in [rho, 1]) of
-// the resonating preferred and refused categories (0 without resonance), the closer memory
-// decides: gain = 1 + reinforcement * s_p if s_p > s_r, 1 - inhibition * s_r if s_r > s_p, else 1.
+// the resonating preferred and refused categories (0 without resonance): gain = 1 + reinforcement
+// * s_p when the preferred memory is clearly the closer, 1 - s_p < (1 - preference_margin) *
+// (1 - s_r); else 1 - inhibition * s_r when the refused memory resonates; else 1.
 struct PreferenceGainParams {
   double reinforcement = 3.0;  // preferred, perfect match: gain 4
   double inhibition = 0.95;    // refused, perfect match: gain 0.05
+  // How much closer (relative mismatch) the preferred memory must be than the refused one for a
+  // region to count as preferred; 0: whichever is closer (a tie refuses). Measured in ATTENTION.md.
+  double preference_margin = 0.15;
   // Vigilance of recognition (Eq. 3 when judging a region), below the learning vigilance:
   // learning keeps categories specific (about one per trained region), recognition accepts a
   // region as like one of them. Negative: the learning vigilance.

@@ -58,9 +58,15 @@ void registerTable2(CLI::App* eval) {
       ->default_val(8);
   cmd->add_option("--retries", o->modulation_retries, "Top-down re-choices per attended region")
       ->default_val(o->modulation_retries);
+  cmd->add_option("--candidates", o->modulation_candidates,
+                  "Strongest candidates whose top-down gain is asked before each choice")
+      ->default_val(o->modulation_candidates);
   cmd->add_option("--recognition-vigilance", o->recognition_vigilance,
                   "Vigilance of the memory when judging a region")
       ->default_val(o->recognition_vigilance);
+  cmd->add_option("--preference-margin", o->preference_margin,
+                  "How much closer (relative mismatch) the preferred memory must be, [0, 1)")
+      ->default_val(o->preference_margin);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")

@@ -1,5 +1,7 @@
 #include "eval/preference_eval.h"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +61,32 @@ TopDownPath topDownPath(const SaliencyMaps& maps, const ScanPathParams& params,
   return out;
 }
 
+// The memory's modulator, logging every region it is asked about with its class (SMART_LOG=debug):
+// what the memory recognised and what it got wrong.
+class LoggedModulator : public RegionModulator {
+ public:
+  explicit LoggedModulator(PreferenceModulator& inner) : inner_(inner) {}
+  void setView(const RenderedView* view, int image) { view_ = view, image_ = image; }
+  double gain(const AttendedRegion& region, const FeaturePatch& patch) override {
+    const double g = inner_.gain(region, patch);
+    if (view_ != nullptr && spdlog::should_log(spdlog::level::debug)) {
+      const PreferenceVerdict& v = inner_.lastVerdict();
+      spdlog::debug(
+          "table2 test {}: ({:.0f}, {:.0f}) \"{}\" saliency {:.3f} s_p {:.3f} s_r {:.3f} gain "
+          "{:.2f}",
+          image_, region.x, region.y, leftClassAt(*view_, region.x, region.y), region.saliency,
+          v.preferred.resonated() ? v.preferred.match : 0.0,
+          v.refused.resonated() ? v.refused.match : 0.0, g);
+    }
+    return g;
+  }
+
+ private:
+  PreferenceModulator& inner_;
+  const RenderedView* view_ = nullptr;
+  int image_ = 0;
+};
+
 }  // namespace
 
 void Table2Options::validate() const {
@@ -69,8 +97,12 @@ void Table2Options::validate() const {
               std::to_string(objects));
   require(train_regions >= 1, "table2: --train-regions must be at least 1");
   require(modulation_retries >= 0, "table2: --retries must be >= 0");
+  require(modulation_candidates >= 0, "table2: --candidates must be >= 0");
   require(recognition_vigilance > 0 && recognition_vigilance <= 1,
           "table2: --recognition-vigilance must be in (0, 1]");
+  require(
+      preference_margin >= 0 && preference_margin < 1,
+      "table2: --preference-margin must be in [0, 1), got " + std::to_string(preference_margin));
   parseSaliencyModel(model);
 }
 
@@ -92,10 +124,12 @@ Table2Result evaluatePreference(const Table2Options& o,
   SaliencyParams params;
   params.model = parseSaliencyModel(o.model);
   params.scan_path.max_modulation_retries = o.modulation_retries;
+  params.scan_path.modulation_candidates = o.modulation_candidates;
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
   PreferenceGainParams gain;
   gain.recognition_vigilance = o.recognition_vigilance;
+  gain.preference_margin = o.preference_margin;
   PreferenceMemory memory(saliencyFeatureLayout(), kPreferenceArtDefaults, gain);
   ScratchDir scenes("smart-table2");
   auto render = [&](uint64_t seed) {
@@ -137,6 +171,7 @@ Table2Result evaluatePreference(const Table2Options& o,
 
   // Test: first salient area, bottom-up and with the memory's modulator.
   PreferenceModulator modulator(memory);
+  LoggedModulator logged(modulator);
   std::optional<RenderedView> fig13_view;
   bool fig13_turned = false;
   int bottom_up = 0, top_down = 0;
@@ -144,7 +179,14 @@ Table2Result evaluatePreference(const Table2Options& o,
     RenderedView view = render(o.seed + o.train + j);
     builder.compute(view.frame.left.color, maps);
     const bool bu = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path));
-    const bool td = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path, &modulator));
+    logged.setView(&view, j);
+    const auto td_path = computeScanPath(maps, 1, params.scan_path, &logged);
+    logged.setView(nullptr, j);
+    const bool td = firstAreaOnTarget(view, td_path);
+    if (!td_path.empty())
+      spdlog::debug("table2 test {}: first area ({:.0f}, {:.0f}) \"{}\"{}", j, td_path[0].x,
+                    td_path[0].y, leftClassAt(view, td_path[0].x, td_path[0].y),
+                    td ? "" : " (miss)");
     bottom_up += bu;
     top_down += td;
     // Fig. 13 shows the first test image the memory turns to the target (else the first one).

@@ -25,10 +25,12 @@ struct Table2Options {
   int width = 320, height = 240;
   std::string model = "icos-ica";
   // Top-down settings (the project's defaults unless changed): winner-take-all re-choices per
-  // attended region (ScanPathParams::max_modulation_retries) and the memory's recognition
-  // vigilance.
+  // attended region (ScanPathParams::max_modulation_retries), candidates asked before each
+  // choice (modulation_candidates), the memory's recognition vigilance and preference margin.
   int modulation_retries = ScanPathParams{}.max_modulation_retries;
+  int modulation_candidates = ScanPathParams{}.modulation_candidates;
   double recognition_vigilance = PreferenceGainParams{}.recognition_vigilance;
+  double preference_margin = PreferenceGainParams{}.preference_margin;
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
 };

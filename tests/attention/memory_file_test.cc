@@ -68,7 +68,7 @@ class MemoryFileTest : public ::testing::Test {
 
 TEST_F(MemoryFileTest, RoundTripKeepsWeightsParametersAndVerdicts) {
   PreferenceMemory memory({}, {.choice_alpha = 0.01, .vigilance = 0.82, .learning_rate = 0.7},
-                          {.reinforcement = 2.5, .inhibition = 0.8});
+                          {.reinforcement = 2.5, .inhibition = 0.8, .preference_margin = 0.3});
   train(memory, 3);
   const fs::path file = dir_ / "memory.art";
   savePreferenceMemory(file, memory);
@@ -78,6 +78,7 @@ TEST_F(MemoryFileTest, RoundTripKeepsWeightsParametersAndVerdicts) {
   EXPECT_EQ(loaded.artParams().choice_alpha, 0.01);
   EXPECT_EQ(loaded.gainParams().reinforcement, 2.5);
   EXPECT_EQ(loaded.gainParams().inhibition, 0.8);
+  EXPECT_EQ(loaded.gainParams().preference_margin, 0.3);
   ASSERT_EQ(loaded.preferred().categoryCount(), memory.preferred().categoryCount());
   ASSERT_EQ(loaded.refused().categoryCount(), memory.refused().categoryCount());
   EXPECT_EQ(loaded.preferred().finest().weights(), memory.preferred().finest().weights());

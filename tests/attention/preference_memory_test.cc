@@ -38,21 +38,43 @@ TEST(PreferenceMemory, RefusedPatternsSinkPreferredRiseOthersStay) {
   }
 }
 
-TEST(PreferenceMemory, GainFollowsTheMatchOfTheCloserMemory) {
-  PreferenceMemory memory({}, {.vigilance = 0.8}, {.reinforcement = 2.0, .inhibition = 0.5});
+TEST(PreferenceMemory, PreferenceNeedsThePreferredMemoryClearlyCloser) {
+  // Margin 0.2: preferred when its mismatch 1 - s_p is below 0.8 times the refused one's; the
+  // reinforcement then follows the contrast 1 - (1 - s_p) / (1 - s_r).
+  PreferenceMemory memory({}, {.vigilance = 0.8},
+                          {.reinforcement = 2.0, .inhibition = 0.5, .preference_margin = 0.2});
   PreferenceVerdict v;
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0);
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0) << "no resonance leaves the region";
   v.preferred = {.category = 0, .choice = 0.5, .match = 0.9};
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9);
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9) << "only the preferred memory resonates";
   v.refused = {.category = 3, .choice = 0.5, .match = 0.8};
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 + 2.0 * 0.9) << "preferred is the closer";
+  EXPECT_NEAR(memory.gain(v), 1.0 + 2.0 * (1.0 - 0.1 / 0.2), 1e-12) << "clearly closer";
+  v.refused.match = 0.87;
+  EXPECT_NEAR(memory.gain(v), 1.0 + 2.0 * (1.0 - 0.1 / 0.13), 1e-12) << "just past the margin";
+  v.refused.match = 0.88;
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.88)
+      << "preferred is closer, but by less than the margin: the refused resonance decides";
   v.refused.match = 0.95;
   EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.95) << "refused is the closer";
   v.preferred = {};
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.95);
-  v.preferred = {.category = 1, .choice = 0.5, .match = 0.95};
-  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0) << "a tie leaves the region";
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.95) << "only the refused memory resonates";
+  v.preferred = {.category = 1, .choice = 0.5, .match = 1.0};
+  v.refused.match = 1.0;
+  EXPECT_DOUBLE_EQ(memory.gain(v), 0.5) << "two perfect matches: refused, no division by zero";
+}
+
+TEST(PreferenceMemory, MarginZeroIsTheCloserMemoryAndBadMarginsAreRefused) {
+  PreferenceMemory memory({}, {.vigilance = 0.8},
+                          {.reinforcement = 2.0, .inhibition = 0.5, .preference_margin = 0.0});
+  PreferenceVerdict v;
+  v.preferred = {.category = 0, .choice = 0.5, .match = 0.91};
+  v.refused = {.category = 1, .choice = 0.5, .match = 0.90};
+  EXPECT_GT(memory.gain(v), 1.0) << "closer by any amount";
+  v.preferred.match = 0.90;
+  EXPECT_DOUBLE_EQ(memory.gain(v), 1.0 - 0.5 * 0.90) << "a tie refuses";
   EXPECT_THROW(PreferenceMemory({}, {}, {.inhibition = 1.5}), SmartError);
+  EXPECT_THROW(PreferenceMemory({}, {}, {.preference_margin = 1.0}), SmartError);
+  EXPECT_THROW(PreferenceMemory({}, {}, {.preference_margin = -0.1}), SmartError);
 }
 
 }  // namespace

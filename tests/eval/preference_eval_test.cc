@@ -94,6 +94,12 @@ TEST(Table2, BadOptionsAreRefused) {
   o.test = 2;
   o.model = "nope";
   EXPECT_THROW(evaluatePreference(o), SmartError);
+  o.model = "icos-ica";
+  o.preference_margin = 1.0;
+  EXPECT_THROW(evaluatePreference(o), SmartError);
+  o.preference_margin = 0.15;
+  o.modulation_candidates = -1;
+  EXPECT_THROW(evaluatePreference(o), SmartError);
 }
 
 }  // namespace

@@ -110,9 +110,29 @@ Supervision superviseTarget(const std::string& region_class) {
   return region_class == kTargetClass ? Supervision::Prefer : Supervision::Refuse;
 }
 
+int targetPixels(const RenderedView& view) {
+  int pixels = 0;
+  for (const SceneObject& o : view.head->objects())
+    if (o.object_class == kTargetClass)
+      pixels += cv::countNonZero(view.frame.left.segmentation == o.id);
+  return pixels;
+}
+
 bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions) {
   return !regions.empty() &&
          leftClassAt(view, regions.front().x, regions.front().y) == kTargetClass;
+}
+
+bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions,
+                         int tolerance_px) {
+  if (regions.empty()) return false;
+  const long cx = std::lround(regions.front().x), cy = std::lround(regions.front().y);
+  for (int dy = -tolerance_px; dy <= tolerance_px; ++dy)
+    for (int dx = -tolerance_px; dx <= tolerance_px; ++dx)
+      if (dx * dx + dy * dy <= tolerance_px * tolerance_px &&
+          leftClassAt(view, cx + dx, cy + dy) == kTargetClass)
+        return true;
+  return false;
 }
 
 Table2Result evaluatePreference(const Table2Options& o,
@@ -174,9 +194,12 @@ Table2Result evaluatePreference(const Table2Options& o,
   LoggedModulator logged(modulator);
   std::optional<RenderedView> fig13_view;
   bool fig13_turned = false;
-  int bottom_up = 0, top_down = 0;
+  int bottom_up = 0, top_down = 0, top_down_near = 0;
+  // A target smaller than one SM pixel (4 x 4 image pixels) cannot be attended.
+  constexpr int kVisibleTargetPixels = 16;
   for (int j = 0; j < o.test; ++j) {
     RenderedView view = render(o.seed + o.train + j);
+    result.test_target_visible += targetPixels(view) >= kVisibleTargetPixels;
     builder.compute(view.frame.left.color, maps);
     const bool bu = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path));
     logged.setView(&view, j);
@@ -189,6 +212,7 @@ Table2Result evaluatePreference(const Table2Options& o,
                     td ? "" : " (miss)");
     bottom_up += bu;
     top_down += td;
+    top_down_near += firstAreaNearTarget(view, td_path);
     // Fig. 13 shows the first test image the memory turns to the target (else the first one).
     if (!fig13_view || (td && !bu && !fig13_turned)) {
       fig13_turned = td && !bu;
@@ -198,6 +222,7 @@ Table2Result evaluatePreference(const Table2Options& o,
   }
   result.bottom_up = hitCount(bottom_up, o.test);
   result.top_down = hitCount(top_down, o.test);
+  result.top_down_near = hitCount(top_down_near, o.test);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!o.out_dir.empty()) {
@@ -241,9 +266,11 @@ nlohmann::json Table2Result::json() const {
           {"target_class", kTargetClass},
           {"train_target_in_judged_regions", train_target_in_path},
           {"train_target_first", train_target_first},
+          {"test_target_visible", test_target_visible},
           {"categories", {{"preferred", preferred_categories}, {"refused", refused_categories}}},
           {"bottom_up", hits(bottom_up)},
-          {"top_down", hits(top_down)}};
+          {"top_down", hits(top_down)},
+          {"top_down_target_within_4px", hits(top_down_near)}};
 }
 
 std::string Table2Result::markdown() const {
@@ -259,12 +286,17 @@ std::string Table2Result::markdown() const {
      << "| training images whose target was among the judged regions | " << train_target_in_path
      << " | " << kPaperTrain << " (lips first in all) |\n"
      << "| test images | " << test << " | " << kPaperTest << " |\n"
+     << "| test images showing the target (16 pixels or more) | " << test_target_visible << " | "
+     << kPaperTest << " |\n"
      << "| test images with the target in the 1st salient area, bottom-up SM | " << bottom_up.hits
      << " (" << percent(bottom_up.percent) << ") | " << kPaperBottomUp << " ("
      << percent(100.0 * kPaperBottomUp / kPaperTest) << ") |\n"
      << "| ... with the low-level top-down SM | **" << top_down.hits << " ("
      << percent(top_down.percent) << ")** | " << kPaperTopDown << " ("
-     << percent(100.0 * kPaperTopDown / kPaperTest) << ") |\n";
+     << percent(100.0 * kPaperTopDown / kPaperTest) << ") |\n"
+     << "| ... top-down, a target pixel within " << kNearTargetPx
+     << " px (one SM pixel) of the area's centre | " << top_down_near.hits << " ("
+     << percent(top_down_near.percent) << ") | - |\n";
   return md.str();
 }
 

@@ -44,8 +44,10 @@ struct Table2Result {
   int train = 0, test = 0;
   int train_target_in_path = 0;  // training images whose target was among the judged regions
   int train_target_first = 0;    // ... was the first salient area (bottom-up)
+  int test_target_visible = 0;   // test images showing the target (targetPixels >= 16)
   int preferred_categories = 0, refused_categories = 0;
   HitCount bottom_up, top_down;
+  HitCount top_down_near;  // top-down, a target pixel within kNearTargetPx of the centre
   double wall_s = 0;
   nlohmann::json json() const;   // {"train":..,"test":..,"bottom_up":{..},"top_down":{..}}
   std::string markdown() const;  // the table beside the paper's
@@ -55,8 +57,17 @@ struct Table2Result {
 // object, floor, wall, sky) refused.
 Supervision superviseTarget(const std::string& region_class);
 
+// How many pixels of the left image show a target-class object.
+int targetPixels(const RenderedView& view);
+
 // Is the first salient area on the target? Its centre pixel's segmentation class decides.
 bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions);
+
+// Is a target pixel within tolerance_px of the first salient area's centre? (The SM's pixel is
+// 4 image pixels: its peak locates a region only to that.)
+inline constexpr int kNearTargetPx = 4;
+bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions,
+                         int tolerance_px = kNearTargetPx);
 
 // progress(phase "train"/"test", i, n) after each image.
 Table2Result evaluatePreference(

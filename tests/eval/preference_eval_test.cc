@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <opencv2/imgproc.hpp>
 
@@ -51,6 +52,28 @@ TEST(PreferenceEval, FirstAreaCountsAsAHitOnlyOnTheTarget) {
   EXPECT_FALSE(firstAreaOnTarget(view, {left, centre}));
   EXPECT_FALSE(firstAreaOnTarget(view, {sky}));
   EXPECT_FALSE(firstAreaOnTarget(view, {}));
+  // Beside the target: 3 px left of its leftmost pixel on the centre row is near (within 4 px,
+  // one SM pixel) but not on it; 6 px left is neither.
+  const SceneObject* lips = nullptr;
+  for (const SceneObject& o : view.head->objects())
+    if (o.name == "lips_1") lips = &o;
+  ASSERT_NE(lips, nullptr);
+  EXPECT_EQ(targetPixels(view), cv::countNonZero(view.frame.left.segmentation == lips->id));
+  EXPECT_GE(targetPixels(view), 16);
+  const cv::Mat row = view.frame.left.segmentation.row(120) == lips->id;
+  std::vector<cv::Point> on_row;
+  cv::findNonZero(row, on_row);
+  ASSERT_FALSE(on_row.empty());
+  const int leftmost =
+      std::min_element(on_row.begin(), on_row.end(), [](auto a, auto b) { return a.x < b.x; })->x;
+  AttendedRegion beside, apart;
+  beside.x = leftmost - 3, beside.y = 120;
+  apart.x = leftmost - 6, apart.y = 120;
+  EXPECT_FALSE(firstAreaOnTarget(view, {beside}));
+  EXPECT_TRUE(firstAreaNearTarget(view, {beside}));
+  EXPECT_FALSE(firstAreaNearTarget(view, {apart}));
+  EXPECT_TRUE(firstAreaNearTarget(view, {centre}));
+  EXPECT_FALSE(firstAreaNearTarget(view, {}));
   fs::remove_all(dir);
 }
 
@@ -64,7 +87,11 @@ TEST(Table2, SmallRunHasTheSchemaAndCountsWithinBounds) {
   const nlohmann::json j = r.json();
   EXPECT_EQ(j["train"], 3);
   EXPECT_EQ(j["test"], 4);
-  for (const char* k : {"bottom_up", "top_down"}) {
+  EXPECT_GE(j["test_target_visible"].get<int>(), 0);
+  EXPECT_LE(j["test_target_visible"].get<int>(), 4);
+  EXPECT_GE(j["top_down_target_within_4px"]["hits"].get<int>(), j["top_down"]["hits"].get<int>())
+      << "on the target is also within 4 px of it";
+  for (const char* k : {"bottom_up", "top_down", "top_down_target_within_4px"}) {
     const int hits = j[k]["hits"];
     EXPECT_GE(hits, 0);
     EXPECT_LE(hits, 4);

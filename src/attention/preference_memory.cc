@@ -51,11 +51,13 @@ PreferenceVerdict PreferenceMemory::judge(const Eigen::Ref<const Eigen::VectorXf
 double PreferenceMemory::gain(const PreferenceVerdict& v) const {
   const double s_p = v.preferred.resonated() ? v.preferred.match : 0.0;
   const double s_r = v.refused.resonated() ? v.refused.match : 0.0;
-  // A region may resonate with both memories (their patterns share much background). Preference
-  // needs the preferred memory clearly closer: its mismatch 1 - s_p at most (1 - margin) times the
-  // refused memory's (1 when that does not resonate). Otherwise a resonance with the refused
-  // memory refuses: a region as near one as the other is not taken for the preferred pattern.
-  // 1 - d_p / d_r with d = 1 - s the mismatch; s_p when s_r = 0; a perfect refused match wins.
+  // A region may resonate with both memories (their patterns share much background), so which
+  // memory is closer, and by how much, decides. With d = 1 - s the mismatch to each memory (1
+  // when it does not resonate), the contrast 1 - d_p / d_r says how much closer the preferred
+  // memory is (s_p when the refused memory does not resonate; 0 against a perfect refused match).
+  // A contrast above the margin prefers, with a reinforcement in proportion to it, so that a
+  // region barely nearer the preferred memory is not raised as much as a clear one; otherwise a
+  // refused resonance refuses.
   const double contrast = s_r < 1.0 ? 1.0 - (1.0 - s_p) / (1.0 - s_r) : 0.0;
   if (s_p > 0 && contrast > gain_.preference_margin) return 1.0 + gain_.reinforcement * contrast;
   if (s_r > 0) return 1.0 - gain_.inhibition * s_r;

@@ -24,14 +24,16 @@ struct FeatureLayout {
 enum class Supervision { Prefer, Refuse, Ignore };
 
 // How strongly a resonance changes saliency. With s_p, s_r the matches (Eq. 3, in [rho, 1]) of
-// the resonating preferred and refused categories (0 without resonance): gain = 1 + reinforcement
-// * s_p when the preferred memory is clearly the closer, 1 - s_p < (1 - preference_margin) *
-// (1 - s_r); else 1 - inhibition * s_r when the refused memory resonates; else 1.
+// the resonating preferred and refused categories (0 without resonance) and the contrast
+// c = 1 - (1 - s_p) / (1 - s_r) (how much smaller the mismatch to the preferred memory is):
+// gain = 1 + reinforcement * c when c > preference_margin; else 1 - inhibition * s_r when the
+// refused memory resonates; else 1.
 struct PreferenceGainParams {
-  double reinforcement = 3.0;  // preferred, perfect match: gain 4
+  double reinforcement = 3.0;  // preferred, perfect match (c = 1): gain 4
   double inhibition = 0.95;    // refused, perfect match: gain 0.05
-  // How much closer (relative mismatch) the preferred memory must be than the refused one for a
-  // region to count as preferred; 0: whichever is closer (a tie refuses). Measured in ATTENTION.md.
+  // The contrast c a region needs to count as preferred: its mismatch to the preferred memory
+  // below (1 - margin) times the refused one's. 0: whichever is closer (a tie refuses). Measured
+  // in docs/ATTENTION.md (Table 2).
   double preference_margin = 0.15;
   // Vigilance of recognition (Eq. 3 when judging a region), below the learning vigilance:
   // learning keeps categories specific (about one per trained region), recognition accepts a

@@ -63,6 +63,33 @@ TEST(PreferenceMemory, PreferenceNeedsThePreferredMemoryClearlyCloser) {
   EXPECT_DOUBLE_EQ(memory.gain(v), 0.5) << "two perfect matches: refused, no division by zero";
 }
 
+// Regions between a preferred and a refused pattern: the more of the preferred pattern a region
+// holds, the more it is raised; one about as near the refused pattern is refused, not raised.
+TEST(PreferenceMemory, ABlendIsRaisedLessThanThePreferredPatternAndAnEvenBlendIsRefused) {
+  PreferenceMemory memory({}, kPreferenceArtDefaults, {.recognition_vigilance = 0.7});
+  PatchSampler sampler(5);
+  const Eigen::VectorXf liked = sampler.smooth(), disliked = sampler.smooth();
+  for (int k = 0; k < 5; ++k) {
+    memory.train(sampler.noisyCopy(liked, 0.02), Supervision::Prefer);
+    memory.train(sampler.noisyCopy(disliked, 0.02), Supervision::Refuse);
+  }
+  auto buffers = memory.makeBuffers();
+  auto gainOf = [&](double share_liked) {
+    const Eigen::VectorXf blend = share_liked * liked + (1.0 - share_liked) * disliked;
+    const PreferenceVerdict v = memory.judge(blend, buffers);
+    EXPECT_TRUE(v.preferred.resonated() && v.refused.resonated()) << "share " << share_liked;
+    return memory.gain(v);
+  };
+  const double pure = gainOf(1.0), most = gainOf(0.8), some = gainOf(0.65), even = gainOf(0.5);
+  EXPECT_GT(pure, most);
+  EXPECT_GT(most, some);
+  EXPECT_GT(some, 1.0) << "still clearly nearer the preferred pattern";
+  EXPECT_LT(some, 0.75 * pure) << "raised in proportion to the contrast, not all alike";
+  EXPECT_LT(gainOf(0.54), 1.0) << "nearer the preferred pattern by less than the margin: refused";
+  EXPECT_LT(even, 1.0) << "as near one as the other: refused";
+  EXPECT_LT(gainOf(0.2), 1.0);
+}
+
 TEST(PreferenceMemory, MarginZeroIsTheCloserMemoryAndBadMarginsAreRefused) {
   PreferenceMemory memory({}, {.vigilance = 0.8},
                           {.reinforcement = 2.0, .inhibition = 0.5, .preference_margin = 0.0});

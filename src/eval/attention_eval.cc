@@ -82,7 +82,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
     result.models.push_back({m});
   }
   ScratchDir scenes("smart-table1");
-  SaliencyMaps maps;
+  SaliencyMaps maps, single;
   std::vector<FigurePanel> fig_paths, fig_maps;
   for (int i = 0; i < o.images; ++i) {
     SceneGeneratorOptions g;
@@ -99,6 +99,20 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
       for (int k = 0; k < kTable1Ranks; ++k) {
         result.models[m].per_rank[k] += on[k];
         result.models[m].per_rank_tolerant[k] += near[k];
+      }
+      if (params[m].model == SaliencyModel::IcosIca) {
+        // Each conspicuity map alone as the SM: which features prefer objects on these scenes.
+        single = maps;
+        const std::array<const cv::Mat*, kConspicuityMaps.size()> planes = {
+            &maps.intensity, &maps.orientation, &maps.symmetry, &maps.color};
+        for (size_t f = 0; f < planes.size(); ++f) {
+          single.saliency = *planes[f];
+          const auto single_on =
+              regionsOnObjects(view.frame.left.segmentation,
+                               computeScanPath(single, kTable1Ranks, params[m].scan_path));
+          for (bool b : single_on) result.single_map_on_objects[f] += b;
+        }
+        result.single_map_done = true;
       }
       if (i == 0) {  // Fig. 11: the three models' scan paths on the first scene
         fig_paths.push_back({drawScanPath(view.frame.left.color, regions),
@@ -137,7 +151,13 @@ nlohmann::json Table1Result::json() const {
                              {{"per_rank", m.per_rank_tolerant},
                               {"total", m.total_tolerant},
                               {"percent", std::round(m.percent_tolerant * 10) / 10}}}};
-  return {{"images", images}, {"models", models_json}};
+  if (!single_map_done) return {{"images", images}, {"models", models_json}};
+  nlohmann::json single = nlohmann::json::object();
+  for (size_t f = 0; f < kConspicuityMaps.size(); ++f)
+    single[kConspicuityMaps[f]] = {
+        {"total", single_map_on_objects[f]},
+        {"percent", std::round(1000.0 * single_map_on_objects[f] / (kTable1Ranks * images)) / 10}};
+  return {{"images", images}, {"models", models_json}, {"single_map", single}};
 }
 
 std::string Table1Result::markdown() const {

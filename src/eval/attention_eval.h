@@ -42,11 +42,19 @@ struct ModelObjectCounts {
   double percent_tolerant = 0;
 };
 
+// One conspicuity map alone as the saliency map (a diagnostic: how object-preferable each
+// feature is on these scenes), first five areas of its scan path; the maps of the icos-ica model
+// (only when it is among the models evaluated).
+inline constexpr std::array<const char*, 4> kConspicuityMaps = {"I", "O", "S", "C"};
+
 struct Table1Result {
   int images = 0;
   std::vector<ModelObjectCounts> models;
+  std::array<int, kConspicuityMaps.size()> single_map_on_objects{};  // of 5 * images areas
+  bool single_map_done = false;
   double wall_s = 0;
-  nlohmann::json json() const;   // {"images":N,"models":{"ico":{"per_rank":..,..},..}}
+  // {"images":N,"models":{"ico":{"per_rank":..,..},..},"single_map":{"I":{"total","percent"},..}}
+  nlohmann::json json() const;
   std::string markdown() const;  // the table beside the paper's
 };
 

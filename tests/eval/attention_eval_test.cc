@@ -90,6 +90,13 @@ TEST(Table1, SmallRunHasTheSchemaCountsWithinBoundsAndARepeatableFigure) {
     EXPECT_EQ(m["total"], total);
     EXPECT_NEAR(m["percent"].get<double>(), 100.0 * total / 15, 0.051);
   }
+  ASSERT_EQ(j["single_map"].size(), 4u);
+  for (const char* map : {"I", "O", "S", "C"}) {
+    const int total = j["single_map"][map]["total"];
+    EXPECT_GE(total, 0) << map;
+    EXPECT_LE(total, 15) << map;
+    EXPECT_NEAR(j["single_map"][map]["percent"].get<double>(), 100.0 * total / 15, 0.051) << map;
+  }
   for (const char* f : {"table1.json", "table1.md", "fig11_scan_paths.png"})
     EXPECT_TRUE(fs::exists(a / f)) << f;
   o.out_dir = b;

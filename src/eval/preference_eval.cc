@@ -1,5 +1,7 @@
 #include "eval/preference_eval.h"
 
+#include <spdlog/spdlog.h>
+
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -59,6 +61,32 @@ TopDownPath topDownPath(const SaliencyMaps& maps, const ScanPathParams& params,
   return out;
 }
 
+// The memory's modulator, logging every region it is asked about with its class (SMART_LOG=debug):
+// what the memory recognised and what it got wrong.
+class LoggedModulator : public RegionModulator {
+ public:
+  explicit LoggedModulator(PreferenceModulator& inner) : inner_(inner) {}
+  void setView(const RenderedView* view, int image) { view_ = view, image_ = image; }
+  double gain(const AttendedRegion& region, const FeaturePatch& patch) override {
+    const double g = inner_.gain(region, patch);
+    if (view_ != nullptr && spdlog::should_log(spdlog::level::debug)) {
+      const PreferenceVerdict& v = inner_.lastVerdict();
+      spdlog::debug(
+          "table2 test {}: ({:.0f}, {:.0f}) \"{}\" saliency {:.3f} s_p {:.3f} s_r {:.3f} gain "
+          "{:.2f}",
+          image_, region.x, region.y, leftClassAt(*view_, region.x, region.y), region.saliency,
+          v.preferred.resonated() ? v.preferred.match : 0.0,
+          v.refused.resonated() ? v.refused.match : 0.0, g);
+    }
+    return g;
+  }
+
+ private:
+  PreferenceModulator& inner_;
+  const RenderedView* view_ = nullptr;
+  int image_ = 0;
+};
+
 }  // namespace
 
 void Table2Options::validate() const {
@@ -69,8 +97,12 @@ void Table2Options::validate() const {
               std::to_string(objects));
   require(train_regions >= 1, "table2: --train-regions must be at least 1");
   require(modulation_retries >= 0, "table2: --retries must be >= 0");
+  require(modulation_candidates >= 0, "table2: --candidates must be >= 0");
   require(recognition_vigilance > 0 && recognition_vigilance <= 1,
           "table2: --recognition-vigilance must be in (0, 1]");
+  require(
+      preference_margin >= 0 && preference_margin < 1,
+      "table2: --preference-margin must be in [0, 1), got " + std::to_string(preference_margin));
   parseSaliencyModel(model);
 }
 
@@ -78,9 +110,29 @@ Supervision superviseTarget(const std::string& region_class) {
   return region_class == kTargetClass ? Supervision::Prefer : Supervision::Refuse;
 }
 
+int targetPixels(const RenderedView& view) {
+  int pixels = 0;
+  for (const SceneObject& o : view.head->objects())
+    if (o.object_class == kTargetClass)
+      pixels += cv::countNonZero(view.frame.left.segmentation == o.id);
+  return pixels;
+}
+
 bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions) {
   return !regions.empty() &&
          leftClassAt(view, regions.front().x, regions.front().y) == kTargetClass;
+}
+
+bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions,
+                         int tolerance_px) {
+  if (regions.empty()) return false;
+  const long cx = std::lround(regions.front().x), cy = std::lround(regions.front().y);
+  for (int dy = -tolerance_px; dy <= tolerance_px; ++dy)
+    for (int dx = -tolerance_px; dx <= tolerance_px; ++dx)
+      if (dx * dx + dy * dy <= tolerance_px * tolerance_px &&
+          leftClassAt(view, cx + dx, cy + dy) == kTargetClass)
+        return true;
+  return false;
 }
 
 Table2Result evaluatePreference(const Table2Options& o,
@@ -92,10 +144,12 @@ Table2Result evaluatePreference(const Table2Options& o,
   SaliencyParams params;
   params.model = parseSaliencyModel(o.model);
   params.scan_path.max_modulation_retries = o.modulation_retries;
+  params.scan_path.modulation_candidates = o.modulation_candidates;
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
   PreferenceGainParams gain;
   gain.recognition_vigilance = o.recognition_vigilance;
+  gain.preference_margin = o.preference_margin;
   PreferenceMemory memory(saliencyFeatureLayout(), kPreferenceArtDefaults, gain);
   ScratchDir scenes("smart-table2");
   auto render = [&](uint64_t seed) {
@@ -137,16 +191,28 @@ Table2Result evaluatePreference(const Table2Options& o,
 
   // Test: first salient area, bottom-up and with the memory's modulator.
   PreferenceModulator modulator(memory);
+  LoggedModulator logged(modulator);
   std::optional<RenderedView> fig13_view;
   bool fig13_turned = false;
-  int bottom_up = 0, top_down = 0;
+  int bottom_up = 0, top_down = 0, top_down_near = 0;
+  // A target smaller than one SM pixel (4 x 4 image pixels) cannot be attended.
+  constexpr int kVisibleTargetPixels = 16;
   for (int j = 0; j < o.test; ++j) {
     RenderedView view = render(o.seed + o.train + j);
+    result.test_target_visible += targetPixels(view) >= kVisibleTargetPixels;
     builder.compute(view.frame.left.color, maps);
     const bool bu = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path));
-    const bool td = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path, &modulator));
+    logged.setView(&view, j);
+    const auto td_path = computeScanPath(maps, 1, params.scan_path, &logged);
+    logged.setView(nullptr, j);
+    const bool td = firstAreaOnTarget(view, td_path);
+    if (!td_path.empty())
+      spdlog::debug("table2 test {}: first area ({:.0f}, {:.0f}) \"{}\"{}", j, td_path[0].x,
+                    td_path[0].y, leftClassAt(view, td_path[0].x, td_path[0].y),
+                    td ? "" : " (miss)");
     bottom_up += bu;
     top_down += td;
+    top_down_near += firstAreaNearTarget(view, td_path);
     // Fig. 13 shows the first test image the memory turns to the target (else the first one).
     if (!fig13_view || (td && !bu && !fig13_turned)) {
       fig13_turned = td && !bu;
@@ -156,6 +222,7 @@ Table2Result evaluatePreference(const Table2Options& o,
   }
   result.bottom_up = hitCount(bottom_up, o.test);
   result.top_down = hitCount(top_down, o.test);
+  result.top_down_near = hitCount(top_down_near, o.test);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
   if (!o.out_dir.empty()) {
@@ -199,9 +266,11 @@ nlohmann::json Table2Result::json() const {
           {"target_class", kTargetClass},
           {"train_target_in_judged_regions", train_target_in_path},
           {"train_target_first", train_target_first},
+          {"test_target_visible", test_target_visible},
           {"categories", {{"preferred", preferred_categories}, {"refused", refused_categories}}},
           {"bottom_up", hits(bottom_up)},
-          {"top_down", hits(top_down)}};
+          {"top_down", hits(top_down)},
+          {"top_down_target_within_4px", hits(top_down_near)}};
 }
 
 std::string Table2Result::markdown() const {
@@ -217,12 +286,17 @@ std::string Table2Result::markdown() const {
      << "| training images whose target was among the judged regions | " << train_target_in_path
      << " | " << kPaperTrain << " (lips first in all) |\n"
      << "| test images | " << test << " | " << kPaperTest << " |\n"
+     << "| test images showing the target (16 pixels or more) | " << test_target_visible << " | "
+     << kPaperTest << " |\n"
      << "| test images with the target in the 1st salient area, bottom-up SM | " << bottom_up.hits
      << " (" << percent(bottom_up.percent) << ") | " << kPaperBottomUp << " ("
      << percent(100.0 * kPaperBottomUp / kPaperTest) << ") |\n"
      << "| ... with the low-level top-down SM | **" << top_down.hits << " ("
      << percent(top_down.percent) << ")** | " << kPaperTopDown << " ("
-     << percent(100.0 * kPaperTopDown / kPaperTest) << ") |\n";
+     << percent(100.0 * kPaperTopDown / kPaperTest) << ") |\n"
+     << "| ... top-down, a target pixel within " << kNearTargetPx
+     << " px (one SM pixel) of the area's centre | " << top_down_near.hits << " ("
+     << percent(top_down_near.percent) << ") | - |\n";
   return md.str();
 }
 

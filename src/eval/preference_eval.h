@@ -25,10 +25,12 @@ struct Table2Options {
   int width = 320, height = 240;
   std::string model = "icos-ica";
   // Top-down settings (the project's defaults unless changed): winner-take-all re-choices per
-  // attended region (ScanPathParams::max_modulation_retries) and the memory's recognition
-  // vigilance.
+  // attended region (ScanPathParams::max_modulation_retries), candidates asked before each
+  // choice (modulation_candidates), the memory's recognition vigilance and preference margin.
   int modulation_retries = ScanPathParams{}.max_modulation_retries;
+  int modulation_candidates = ScanPathParams{}.modulation_candidates;
   double recognition_vigilance = PreferenceGainParams{}.recognition_vigilance;
+  double preference_margin = PreferenceGainParams{}.preference_margin;
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
 };
@@ -42,8 +44,10 @@ struct Table2Result {
   int train = 0, test = 0;
   int train_target_in_path = 0;  // training images whose target was among the judged regions
   int train_target_first = 0;    // ... was the first salient area (bottom-up)
+  int test_target_visible = 0;   // test images showing the target (targetPixels >= 16)
   int preferred_categories = 0, refused_categories = 0;
   HitCount bottom_up, top_down;
+  HitCount top_down_near;  // top-down, a target pixel within kNearTargetPx of the centre
   double wall_s = 0;
   nlohmann::json json() const;   // {"train":..,"test":..,"bottom_up":{..},"top_down":{..}}
   std::string markdown() const;  // the table beside the paper's
@@ -53,8 +57,17 @@ struct Table2Result {
 // object, floor, wall, sky) refused.
 Supervision superviseTarget(const std::string& region_class);
 
+// How many pixels of the left image show a target-class object.
+int targetPixels(const RenderedView& view);
+
 // Is the first salient area on the target? Its centre pixel's segmentation class decides.
 bool firstAreaOnTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions);
+
+// Is a target pixel within tolerance_px of the first salient area's centre? (The SM's pixel is
+// 4 image pixels: its peak locates a region only to that.)
+inline constexpr int kNearTargetPx = 4;
+bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedRegion>& regions,
+                         int tolerance_px = kNearTargetPx);
 
 // progress(phase "train"/"test", i, n) after each image.
 Table2Result evaluatePreference(

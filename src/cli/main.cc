@@ -1,6 +1,7 @@
 // smart: the one binary. Each subcommand lives in its own file (*_command.cc) as a thin layer
 // over the libraries; errors from them end here as one line on stderr and exit code 1.
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <cstdlib>
@@ -23,6 +24,8 @@ int main(int argc, char** argv) {
   smart::cli::registerEvalCommand(app);
   smart::cli::registerStereoCommand(app);
   smart::cli::registerViewCommand(app);
+  // The libraries' log goes to stderr: stdout carries the commands' JSON.
+  spdlog::set_default_logger(spdlog::stderr_color_st("smart"));
   spdlog::set_pattern("[%l] %v");
   // SMART_LOG=debug (or info, warn, ...) sets how much the libraries say on stderr.
   if (const char* level = std::getenv("SMART_LOG")) spdlog::set_level(spdlog::level::from_str(level));

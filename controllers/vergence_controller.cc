@@ -79,9 +79,8 @@ struct VergenceController::Impl {
   // Each eye's horizontal errors (degrees) on the frames since the landmark was chosen or the
   // aim last moved, newest last (see VergenceParams::hunting_frames).
   std::array<std::vector<double>, 2> error_history;
-  double neck_pan_target = 0;  // held while verging on one landmark
-  int fruitless_searches = 0;  // search frames in a row without a landmark
-  bool turned_home = false;    // the stalled search turned the head home (once per landmark)
+  double neck_pan_target = 0;     // held while verging on one landmark
+  int frames_since_fixation = 0;  // or since the last turn home
 
   int fixation_index = 0;
   double first_frame_time = 0;
@@ -210,12 +209,10 @@ struct VergenceController::Impl {
     }
     if (regions[0].regions.empty() && regions[1].regions.empty()) relieveIor();
     if (selection.landmark) {
-      fruitless_searches = 0;
-      turned_home = false;
       startTracking(*selection.landmark, state, obs);
-    } else if (++fruitless_searches >= params.stalled_search_frames && !turned_home) {
-      turned_home = true;
-      spdlog::debug("search stalled for {} frames: turning home", fruitless_searches);
+    } else if (frames_since_fixation >= params.stalled_frames) {
+      spdlog::debug("no fixation for {} frames: turning home", frames_since_fixation);
+      frames_since_fixation = 0;
       neck_pan_target = 0;
       head.write(limits.clamp(JointVector::Zero()));
     }
@@ -465,6 +462,7 @@ struct VergenceController::Impl {
           object.radius_px, here.filled ? "on it" : "-",
           tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
+      frames_since_fixation = 0;
       recentreNeck(state);
       if (obs) obs->onFixation(f);
       return;
@@ -505,6 +503,7 @@ struct VergenceController::Impl {
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_tracking = tracking;
+    ++frames_since_fixation;
     if (tracking)
       track(state, obs, times);
     else
@@ -576,8 +575,7 @@ void VergenceController::reset() {
   s.feature[0] = s.feature[1] = cv::Point2d();
   s.aim_offset = cv::Point2d();
   s.frames = 0;
-  s.fruitless_searches = 0;
-  s.turned_home = false;
+  s.frames_since_fixation = 0;
   s.started = false;
 }
 

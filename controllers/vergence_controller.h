@@ -58,11 +58,12 @@ struct VergenceParams {
   // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
-  // After this many search frames in a row without a verified landmark, the head turns back to
-  // its home pose (every joint at 0: straight ahead, eyes parallel), once until the next
-  // landmark: with the neck turned towards a fixated object, the objects left to see are often
-  // at one eye's border only, outside the other's view, and the search stalls on plain floor.
-  int stalled_search_frames = 30;
+  // When this many frames passed without a fixation (since the last one or the last turn
+  // home), a search frame without a landmark turns the head back to its home pose (every joint
+  // at 0: straight ahead, eyes parallel). With the neck turned towards fixated objects the
+  // search drifts to the scene's edge (a wall's end, the void beside it), or the objects left to
+  // see are at one eye's border only, outside the other's view, and it stalls on plain floor.
+  int stalled_frames = 60;
   int search_regions = 6;  // regions taken from each eye's scan path per search frame
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.

@@ -52,9 +52,7 @@ struct VergenceController::Impl {
   std::array<SaliencyMaps, 2> maps;
   std::array<ScanPath, 2> scans;
   std::array<EyeRegions, 2> regions;
-  std::array<cv::Mat, 2> color;        // headers over frame's images
-  std::array<cv::Mat, 2> grey, patch;  // the final verification's buffers (centreAgreement)
-  cv::Mat centre_score;
+  std::array<cv::Mat, 2> color;  // headers over frame's images
   StereoFrame frame;
   LandmarkSelector selector;
   std::vector<IorPoint> ior;
@@ -236,30 +234,14 @@ struct VergenceController::Impl {
   }
 
   // The object under a point seen in both eyes (`at` per eye, `m` the master), looked for in a
-  // window of `window_ior_radii` IOR radii around it (ObjectCentreFinder).
-  ObjectCentre objectAround(Eye m, const cv::Point2d (&at)[2], double window_ior_radii) {
+  // window of `window_ior_radii` IOR radii around it (ObjectCentreFinder), its silhouette grown
+  // in a window of fill_half_px (0: twice as large).
+  ObjectCentre objectAround(Eye m, const cv::Point2d (&at)[2], double window_ior_radii,
+                            int fill_half_px = 0) {
     const int mi = eyeIndex(m), si = 1 - mi;
     return object_centre.find(color[mi], color[si], at[mi], at[si],
-                              static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())));
-  }
-
-  // NCC between the two eyes' patches around the aimed points (VergenceParams::centre_min_ncc),
-  // in a patch twice as large when the first is too plain; 1 when that one is too plain to tell.
-  double centreAgreement() {
-    for (int e = 0; e < 2; ++e) cv::cvtColor(color[e], grey[e], cv::COLOR_BGR2GRAY);
-    for (const int side : {params.centre_patch_px, 2 * params.centre_patch_px - 1}) {
-      bool plain = false;
-      for (int e = 0; e < 2; ++e) {
-        cv::getRectSubPix(grey[e], {side, side}, cv::Point2f(position[e]), patch[e], CV_32F);
-        cv::Scalar mean, stddev;
-        cv::meanStdDev(patch[e], mean, stddev);
-        plain |= stddev[0] < params.centre_min_std;
-      }
-      if (plain) continue;
-      cv::matchTemplate(patch[0], patch[1], centre_score, cv::TM_CCOEFF_NORMED);
-      return centre_score.at<float>(0, 0);
-    }
-    return 1.0;
+                              static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())),
+                              fill_half_px);
   }
 
   // The tracked landmark (feature[]) and the aimed point (position[] = feature + aim_offset).
@@ -391,7 +373,9 @@ struct VergenceController::Impl {
       // the object's depth); the aim moves onto the silhouette's middle once, else the landmark
       // is given up.
       const int mi = eyeIndex(master);
-      const ObjectCentre here = objectAround(master, position, params.reaim_window_ior_radii);
+      // The silhouette may take the whole image: a near object is large.
+      const ObjectCentre here = objectAround(master, position, params.reaim_window_ior_radii,
+                                             std::max(camera().width, camera().height));
       if (params.require_silhouette && !(here.valid && here.filled)) {
         abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
         return;
@@ -408,11 +392,6 @@ struct VergenceController::Impl {
         for (auto& h : error_history) h.clear();
         updatePositions();
         commandTowards(state);
-        return;
-      }
-      const double centre_ncc = centreAgreement();
-      if (centre_ncc < params.centre_min_ncc) {
-        abandon(state, obs, "the two eyes' views of the fixated point differ", centre_ncc);
         return;
       }
       FixationEvent f;

@@ -40,18 +40,10 @@ struct VergenceParams {
   double approach_deg = 1.0;
   // After convergence both eyes' views must agree this well: the final verification.
   double fixate_min_ncc = 0.7;
-  // ...and the two eyes' patches around the fixated point must be alike (NCC, side
-  // centre_patch_px): converged eyes see the same surface point, so what surrounds their optical
-  // axes matches; axes that pass beside an object onto the background, or meet different
-  // points of one texture, do not. A patch with less contrast than centre_min_std (grey levels)
-  // cannot tell: then patches twice as large are compared, and when those are plain too it passes.
   // Figure and ground: an object is a bounded region. A fixated point around which no bounded
   // silhouette is found (ObjectCentre::filled) lies on the background (a wall, the floor) or on
   // something larger than the window.
   bool require_silhouette = true;
-  double centre_min_ncc = 0.8;
-  int centre_patch_px = 15;
-  double centre_min_std = 4.0;
   // The neck turns when the eyes' mean pan would exceed this, so the landmark stays near the
   // centre of the field (degrees).
   double neck_recenter_deg = 12.0;

@@ -21,8 +21,8 @@ void channelMaxAbsDiff(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Ma
 }  // namespace
 
 ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slave,
-                                      cv::Point2d at_master, cv::Point2d at_slave,
-                                      int half_window) {
+                                      cv::Point2d at_master, cv::Point2d at_slave, int half_window,
+                                      int fill_half_window) {
   ObjectCentre out;
   const int s = params_.shift_px;
   const cv::Point cm(static_cast<int>(std::lround(at_master.x)),
@@ -67,16 +67,17 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
   // cover it (shading, texture density), by other objects in the window and by the window's
   // edge when the object is larger. The object's silhouette is the smoothly coloured region
   // around it that ends at the colour edge against the background: grown from the centroid over
-  // the blurred image (which averages out texels finer than a pixel) in a window twice as large.
-  // When it ends inside that window, its centroid is the middle.
+  // the blurred image (which averages out texels finer than a pixel) in a larger window
+  // (fill_half_window, by default twice the first; cut by the image). When it ends inside that
+  // window, its centroid is the middle.
   const cv::Point seed(cm.x - h + static_cast<int>(std::lround(mx)),
                        cm.y - h + static_cast<int>(std::lround(my)));
-  const int fh = std::min(
-      {2 * half_window, seed.x, seed.y, master.cols - 1 - seed.x, master.rows - 1 - seed.y});
-  if (fh >= 4) {
-    const int fside = 2 * fh + 1;
-    cv::GaussianBlur(master(cv::Rect(seed.x - fh, seed.y - fh, fside, fside)), smooth_, {0, 0},
-                     params_.smooth_sigma_px);
+  const int fh = fill_half_window > 0 ? fill_half_window : 2 * half_window;
+  const cv::Rect frect = cv::Rect(seed.x - fh, seed.y - fh, 2 * fh + 1, 2 * fh + 1) &
+                         cv::Rect(0, 0, master.cols, master.rows);
+  if (frect.width >= 9 && frect.height >= 9) {
+    const cv::Point local = seed - frect.tl();
+    cv::GaussianBlur(master(frect), smooth_, {0, 0}, params_.smooth_sigma_px);
     // The colour step allowed between neighbours: the largest that keeps the region inside the
     // window. A soft or low-contrast stretch of the silhouette lets a generous step leak into
     // the background; a small one breaks a textured object into pieces.
@@ -85,16 +86,17 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
     bool bounded = false;
     for (const int fill_step :
          {params_.fill_step, params_.fill_step * 2 / 3, params_.fill_step / 2}) {
-      fill_.create(fside + 2, fside + 2, CV_8UC1);
+      fill_.create(frect.height + 2, frect.width + 2, CV_8UC1);
       fill_.setTo(0);
       const cv::Scalar step = cv::Scalar::all(fill_step);
-      area = cv::floodFill(smooth_, fill_, {fh, fh}, cv::Scalar(), &box, step, step,
+      area = cv::floodFill(smooth_, fill_, local, cv::Scalar(), &box, step, step,
                            4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
-      bounded = box.x > 0 && box.y > 0 && box.x + box.width < fside && box.y + box.height < fside;
+      bounded = box.x > 0 && box.y > 0 && box.x + box.width < frect.width &&
+                box.y + box.height < frect.height;
       if (bounded) break;
     }
     if (bounded && area >= params_.min_pixels) {
-      const cv::Moments m = cv::moments(fill_(cv::Rect(1, 1, fside, fside)), true);
+      const cv::Moments m = cv::moments(fill_(cv::Rect(1, 1, frect.width, frect.height)), true);
       const double fx = m.m10 / m.m00, fy = m.m01 / m.m00;
       double fill_r2 = 0;
       for (int y = box.y; y < box.y + box.height; ++y) {
@@ -104,15 +106,15 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
       }
       // Back to the coordinates of the specific pixels' window; a silhouette whose middle lies
       // outside it is not the one around the landmark (a patch of background, another object).
-      const double sx_w = seed.x - fh + fx - (cm.x - h), sy_w = seed.y - fh + fy - (cm.y - h);
+      const double sx_w = frect.x + fx - (cm.x - h), sy_w = frect.y + fy - (cm.y - h);
       if (sx_w >= 0 && sy_w >= 0 && sx_w < side && sy_w < side) {
         mx = sx_w;
         my = sy_w;
         r2 = fill_r2;
         out.filled = true;
         // Whether the landmark itself is on the silhouette (or within 2 px of it).
-        const cv::Point at(static_cast<int>(std::lround(at_master.x)) - (seed.x - fh) + 1,
-                           static_cast<int>(std::lround(at_master.y)) - (seed.y - fh) + 1);
+        const cv::Point at(static_cast<int>(std::lround(at_master.x)) - frect.x + 1,
+                           static_cast<int>(std::lround(at_master.y)) - frect.y + 1);
         const cv::Rect near =
             cv::Rect(at.x - 2, at.y - 2, 5, 5) & cv::Rect(0, 0, fill_.cols, fill_.rows);
         out.landmark_on_silhouette = near.area() > 0 && cv::countNonZero(fill_(near)) > 0;

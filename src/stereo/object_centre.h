@@ -31,9 +31,10 @@ class ObjectCentreFinder {
  public:
   explicit ObjectCentreFinder(const ObjectCentreParams& params = {}) : params_(params) {}
   // master/slave: CV_8UC3 images; at_master/at_slave: the landmark in each (pixel centres at
-  // integers); half_window: half side of the square searched around the landmark.
+  // integers); half_window: half side of the square searched around the landmark;
+  // fill_half_window: of the square the silhouette is grown in (0: twice half_window).
   ObjectCentre find(const cv::Mat& master, const cv::Mat& slave, cv::Point2d at_master,
-                    cv::Point2d at_slave, int half_window);
+                    cv::Point2d at_slave, int half_window, int fill_half_window = 0);
 
  private:
   ObjectCentreParams params_;

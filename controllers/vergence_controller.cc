@@ -30,8 +30,6 @@ double median(std::vector<double> v) {
 
 int eyeIndex(Eye e) { return static_cast<int>(e); }
 
-std::string fmtDegrees(double deg) { return fmt::format("{:.2f} deg", deg); }
-
 // Rejected or lost candidates are masked only for a while (the scene or the view may change);
 // fixated ones for the rest of the run.
 struct IorPoint {
@@ -434,12 +432,12 @@ struct VergenceController::Impl {
                    std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));
       addIor(p.base_point, extent);
       spdlog::debug(
-          "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}, object {} "
-          "{:.1f} px, {}), mode {}",
+          "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}, silhouette "
+          "{:.1f} px, wider window: {} {:.1f} px), mode {}",
           p.base_point.x(), p.base_point.y(), p.base_point.z(), extent, zdr.radius_px,
+          here.radius_px,
           object.valid ? (object.filled ? "silhouette" : "specific pixels") : "none",
-          object.radius_px, here.filled ? "on it" : "-",
-          tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
+          object.radius_px, tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
       frames_since_fixation = 0;
       recentreNeck(state);
@@ -449,8 +447,8 @@ struct VergenceController::Impl {
     if (frames >= params.approach_frames &&
         std::max(std::abs(e_l), std::abs(e_r)) > params.approach_deg) {
       abandon(state, obs,
-              "not approaching: " + std::to_string(frames) + " frames and still " +
-                  fmtDegrees(std::max(std::abs(e_l), std::abs(e_r))) + " off",
+              fmt::format("not approaching: {} frames and still {:.2f} deg off", frames,
+                          std::max(std::abs(e_l), std::abs(e_r))),
               std::min(ncc[0], ncc[1]));
       return;
     }

@@ -127,8 +127,9 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   return out;
 }
 
-VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all) {
+VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all, int scenes) {
   VergenceMetrics m;
+  m.scenes = scenes;
   m.fixations = static_cast<int>(all.size());
   std::vector<double> card_verg, card_depth, round_point, conv;
   int same = 0;
@@ -160,6 +161,8 @@ VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all) {
   m.card_depth_error_median = quantile(card_depth, 0.5);
   m.round_pointing_median_deg = quantile(round_point, 0.5);
   m.convergence_median_ms = quantile(conv, 0.5);
+  // Every scene counts: one that made fewer than 5 fixations within its frame budget has not
+  // shown 5 different objects.
   int scenes_with_5 = 0, distinct5 = 0;
   for (const auto& [scene, objects] : objects_by_scene) {
     if (objects.size() < 5) continue;
@@ -167,7 +170,8 @@ VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all) {
     std::set<std::string> first(objects.begin(), objects.begin() + 5);
     distinct5 += first.size() == 5 && !first.count("");
   }
-  m.first5_distinct_share = scenes_with_5 ? double(distinct5) / scenes_with_5 : NAN;
+  m.scenes_short_of_5 = scenes - scenes_with_5;
+  m.first5_distinct_share = scenes > 0 ? double(distinct5) / scenes : NAN;
   return m;
 }
 
@@ -210,14 +214,12 @@ VergenceEvalResult evaluateVergence(
     track.push_back(s.median.track_ms);
     cmd.push_back(s.median.command_ms);
     total.push_back(s.median.total_ms);
-    VergenceMetrics so_far = scoreFixations(result.fixations);
-    so_far.scenes = static_cast<int>(i + 1);
+    VergenceMetrics so_far = scoreFixations(result.fixations, static_cast<int>(i + 1));
     if (progress)
       progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
   }
   const VergenceMetrics totals = result.metrics;
-  result.metrics = scoreFixations(result.fixations);
-  result.metrics.scenes = static_cast<int>(scenes.size());
+  result.metrics = scoreFixations(result.fixations, static_cast<int>(scenes.size()));
   result.metrics.frames = totals.frames;
   result.metrics.rejections = totals.rejections;
   result.metrics.wall_s = totals.wall_s;
@@ -275,6 +277,7 @@ nlohmann::json VergenceEvalResult::json() const {
                         {"pointing_error_median_deg", num(m.round_pointing_median_deg)}}},
                       {"convergence_median_ms", num(m.convergence_median_ms)},
                       {"first5_distinct_share", num(m.first5_distinct_share)},
+                      {"scenes_short_of_5_fixations", m.scenes_short_of_5},
                       {"ms_per_stage",
                        {{"grab", m.stage_median.grab_ms},
                         {"saliency", m.stage_median.saliency_ms},
@@ -328,7 +331,8 @@ std::string VergenceEvalResult::markdown() const {
      << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
      << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
-     << "| scenes whose first 5 fixations are on 5 different objects | "
+     << "| scenes whose first 5 fixations are on 5 different objects (" << m.scenes_short_of_5
+     << " scenes made fewer than 5) | "
      << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
      << verdict(m.first5_distinct_share >= 1.0) << " |\n"
      << "| control frames per wall second (one thread, rendering included) | "

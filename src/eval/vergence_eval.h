@@ -52,6 +52,7 @@ struct VergenceMetrics {
   double round_pointing_median_deg = NAN;
   double convergence_median_ms = NAN;
   double first5_distinct_share = NAN;  // scenes whose first 5 fixations are on 5 objects
+  int scenes_short_of_5 = 0;           // scenes that made fewer than 5 fixations (not among them)
   double frames_per_wall_s = 0;
   StageTimes stage_median;  // over all frames of all scenes
 };
@@ -74,7 +75,7 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
                                              const VergenceEvalOptions& options,
                                              RunSummary* summary);
 
-// Scores a set of fixations (used by the regression tests on their own short runs).
-VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& fixations);
+// Scores the fixations of `scenes` scenes (used by the regression tests on their own short runs).
+VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& fixations, int scenes);
 
 }  // namespace smart

@@ -36,6 +36,7 @@ struct IorPoint {
   Eigen::Vector3d base_point;
   double angular_radius;
   double expires = INFINITY;  // backend time
+  int fixation = -1;          // the fixation's index, for a fixated one
 };
 
 }  // namespace
@@ -62,6 +63,7 @@ struct VergenceController::Impl {
   ZeroDisparityFilter zero_disparity;
   ObjectCentreFinder object_centre;
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // head-base frame
+  Eigen::Vector3d chosen_point = Eigen::Vector3d::Zero();  // the landmark when it was chosen
   Eye master = Eye::Left;
   double start_time = 0;
   int frames = 0;
@@ -102,9 +104,22 @@ struct VergenceController::Impl {
 
   // Masks a place for the rest of the run; the disc is at least the scan path's IOR radius and
   // covers `extent_px` (the fixated object) when that is larger.
-  void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY) {
-    ior.push_back(
-        {base_point, std::atan(std::max(iorRadiusPx(), 1.2 * extent_px) / camera().fx), expires});
+  void addIor(const Eigen::Vector3d& base_point, double extent_px = 0, double expires = INFINITY,
+              int fixation = -1) {
+    ior.push_back({base_point, std::atan(std::max(iorRadiusPx(), 1.2 * extent_px) / camera().fx),
+                   expires, fixation});
+  }
+  // The fixated region (IOR for the rest of the run) that a point seen from the eye's camera
+  // falls in: within its disc and at its depth (within return_depth_ratio), else null. A
+  // landmark chosen outside every disc can still end there: the aim moves onto its object's
+  // middle, and an object larger than the disc has spots outside it.
+  const IorPoint* fixatedRegionAt(Eye eye, const JointVector& q, const Eigen::Vector3d& point) {
+    const Eigen::Vector3d from = kinematics.baseTcamera(eye, q).translation();
+    for (const IorPoint& r : ior)
+      if (r.fixation >= 0 && liesInFixatedRegion(from, point, r.base_point, r.angular_radius,
+                                                 params.return_depth_ratio))
+        return &r;
+    return nullptr;
   }
   // The scan path's IOR radius in image pixels (before the first search: a sixth of the height).
   double iorRadiusPx() const {
@@ -260,6 +275,7 @@ struct VergenceController::Impl {
     tracking = true;
     master = l.master;
     estimate = l.point.base_point;
+    chosen_point = l.point.base_point;
     depth_estimate = l.point.depth_m;
     aim_offset = objectCentreOffset(l);
     reaimed = false;
@@ -392,6 +408,16 @@ struct VergenceController::Impl {
         commandTowards(state);
         return;
       }
+      // Inhibition of return holds for where the eyes end up, not only for where the landmark
+      // was chosen: a fixation inside a fixated region is a return. The chosen spot joins that
+      // region's IOR, so that it is not chosen again.
+      if (const IorPoint* r = fixatedRegionAt(master, q, p.base_point)) {
+        const std::string reason =
+            fmt::format("returns to fixation #{}'s region (inhibition of return)", r->fixation);
+        addIor(chosen_point);
+        abandon(state, obs, reason, std::min(ncc[0], ncc[1]));
+        return;
+      }
       FixationEvent f;
       f.index = fixation_index++;
       f.t = state.time;
@@ -430,7 +456,7 @@ struct VergenceController::Impl {
       const double extent =
           std::max(tracker.extentPx(),
                    std::min(std::max(zdr.valid ? zdr.radius_px : 0.0, object_px), 1.5 * ior_px));
-      addIor(p.base_point, extent);
+      addIor(p.base_point, extent, INFINITY, f.index);
       spdlog::debug(
           "fixation at base ({:.3f}, {:.3f}, {:.3f}) extent {:.1f} px (zdr {:.1f}, silhouette "
           "{:.1f} px, wider window: {} {:.1f} px), mode {}",

@@ -50,6 +50,9 @@ struct VergenceParams {
   // IOR in head coordinates: a fixated landmark is masked by a disc of this angular radius
   // (the scan path's IOR radius seen at the camera's focal length) around its head-frame point.
   double rejected_ior_s = 1.0;  // how long a rejected or lost candidate stays masked
+  // A converged point inside a fixated region's disc and within this relative depth of it is a
+  // return to that region: given up, not a new fixation.
+  double return_depth_ratio = 0.08;
   // When this many frames passed without a fixation (since the last one or the last turn
   // home), a search frame without a landmark turns the head back to its home pose (every joint
   // at 0: straight ahead, eyes parallel). With the neck turned towards fixated objects the

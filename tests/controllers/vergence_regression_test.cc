@@ -3,9 +3,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <map>
 
 #include "core/image_io.h"
+#include "eval/paper_scenes.h"
 #include "eval/vergence_eval.h"
+#include "sim/scene_generator.h"
 
 namespace smart {
 namespace {
@@ -41,6 +44,29 @@ TEST(VergenceRegression, NoFixationOnWhatOnlyOneEyeSees) {
   for (const ScoredFixation& f : fixations) {
     EXPECT_FALSE(f.monocular) << f.record.truth->object;
     EXPECT_NE(f.record.truth->object, "hidden_ball");
+  }
+}
+
+TEST(VergenceRegression, AnObjectLargerThanItsIorDiscIsNotFixatedTwice) {
+  // Two generated scenes (those of `smart eval vergence --seed 1`, generated_000 and _016) where
+  // a checkered card and an ellipsoid were fixated twice: a landmark chosen on the object outside
+  // its fixation's IOR disc, the aim then moved onto the object's middle, inside the disc.
+  ScratchDir dir("smart-return-test");
+  for (const unsigned seed : {1u, 17u}) {
+    SceneGeneratorOptions g;
+    g.seed = seed;
+    g.objects = 8;
+    VergenceEvalOptions o;
+    o.fixations_per_scene = 5;
+    o.max_frames_per_scene = 500;
+    const auto fixations = runVergenceScene(
+        writeGeneratedScene(dir.path(), "generated_" + std::to_string(seed) + ".xml", g), o,
+        nullptr);
+    EXPECT_GE(fixations.size(), 4u) << "seed " << seed;
+    std::map<std::string, int> times;
+    for (const ScoredFixation& f : fixations)
+      if (f.record.truth && !f.record.truth->object.empty()) ++times[f.record.truth->object];
+    for (const auto& [object, n] : times) EXPECT_EQ(n, 1) << object << ", seed " << seed;
   }
 }
 

@@ -79,6 +79,7 @@ struct VergenceController::Impl {
   std::array<std::vector<double>, 2> error_history;
   double neck_pan_target = 0;     // held while verging on one landmark
   int frames_since_fixation = 0;  // or since the last turn home
+  int stalls = 0;                 // stalled searches since the last fixation
 
   int fixation_index = 0;
   double first_frame_time = 0;
@@ -222,10 +223,19 @@ struct VergenceController::Impl {
     if (selection.landmark) {
       startTracking(*selection.landmark, state, obs);
     } else if (frames_since_fixation >= params.stalled_frames) {
-      spdlog::debug("no fixation for {} frames: turning home", frames_since_fixation);
+      // The first stall since a fixation turns home; the next ones look around from there, the
+      // neck panned to each of stall_pans_deg in turn (eyes parallel, tilt level).
+      const auto& pans = params.stall_pans_deg;
+      const double pan_deg = pans.empty() ? 0.0 : pans[stalls % pans.size()];
+      spdlog::debug("no fixation for {} frames: turning to neck pan {:.0f} deg",
+                    frames_since_fixation, pan_deg);
+      ++stalls;
       frames_since_fixation = 0;
-      neck_pan_target = 0;
-      head.write(limits.clamp(JointVector::Zero()));
+      JointVector turn = JointVector::Zero();
+      turn[0] = pan_deg * M_PI / 180;
+      turn = limits.clamp(turn);
+      neck_pan_target = turn[0];
+      head.write(turn);
     }
     times.select_ms = msSince(t0);
   }
@@ -466,6 +476,7 @@ struct VergenceController::Impl {
           object.radius_px, tracker.mode() == LandmarkTracker::Mode::Blob ? "blob" : "template");
       tracking = false;
       frames_since_fixation = 0;
+      stalls = 0;
       recentreNeck(state);
       if (obs) obs->onFixation(f);
       return;
@@ -579,6 +590,7 @@ void VergenceController::reset() {
   s.aim_offset = cv::Point2d();
   s.frames = 0;
   s.frames_since_fixation = 0;
+  s.stalls = 0;
   s.started = false;
 }
 

@@ -59,7 +59,11 @@ struct VergenceParams {
   // search drifts to the scene's edge (a wall's end, the void beside it), or the objects left to
   // see are at one eye's border only, outside the other's view, and it stalls on plain floor.
   int stalled_frames = 60;
-  int search_regions = 6;  // regions taken from each eye's scan path per search frame
+  // The neck pan (degrees) of each stall since the last fixation, in turn: the first is home,
+  // the next ones look to either side, where objects seen by one eye only, or at one eye's
+  // border, come into both views.
+  std::vector<double> stall_pans_deg = {0, 20, -20, 40, -40};
+  int search_regions = 8;  // regions taken from each eye's scan path per search frame
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
   bool aim_at_object_centre = true;

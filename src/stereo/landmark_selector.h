@@ -20,7 +20,7 @@ namespace smart {
 
 struct LandmarkParams {
   int master_regions = 3;              // master regions considered per selection
-  int slave_regions = 5;               // successive slave regions compared with each
+  int slave_regions = 8;               // successive slave regions compared with each
   double y_threshold_fraction = 0.05;  // |y_master - y_slave| limit, fraction of image height
   // Verification: the central part of the master's IOR region (half the IOR radius on a side)
   // is searched by colour NCC inside the candidate's IOR region; this score or better verifies,

@@ -38,9 +38,10 @@ TEST(VergenceRegression, CardsInTheNearFarSceneAreVergedAndRangedWithinTheBars) 
 }
 
 TEST(VergenceRegression, NoFixationOnWhatOnlyOneEyeSees) {
-  // The hidden ball is salient in the left eye only: it must never be fixated. (The loop does
-  // not yet reach a fixation on this scene within the frame budget: see docs/STEREO.md.)
+  // The hidden ball is salient in the left eye only: it must never be fixated; what both eyes
+  // see (the post, the cards, the box) may be.
   const auto fixations = run("occlusion", 3);
+  EXPECT_GE(fixations.size(), 1u) << "nothing fixated in 500 frames";
   for (const ScoredFixation& f : fixations) {
     EXPECT_FALSE(f.monocular) << f.record.truth->object;
     EXPECT_NE(f.record.truth->object, "hidden_ball");

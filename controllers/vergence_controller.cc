@@ -428,6 +428,15 @@ struct VergenceController::Impl {
         abandon(state, obs, reason, std::min(ncc[0], ncc[1]));
         return;
       }
+      // The same in the slave eye: both axes must meet the object.
+      const Eye slave = master == Eye::Left ? Eye::Right : Eye::Left;
+      const ObjectCentre there = objectAround(slave, position, params.reaim_window_ior_radii,
+                                              std::max(camera().width, camera().height));
+      if (there.valid && there.filled && !there.landmark_on_silhouette) {
+        abandon(state, obs, "the slave eye's axis passes beside the object",
+                std::min(ncc[0], ncc[1]));
+        return;
+      }
       FixationEvent f;
       f.index = fixation_index++;
       f.t = state.time;

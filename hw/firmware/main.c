@@ -61,6 +61,25 @@ static void on_frame(const smart_frame* f, void* context) {
       reply_ack(f, rejected ? SMART_STATUS_BEYOND_LIMIT : SMART_STATUS_OK, rejected);
       return;
     }
+    case SMART_MSG_MOVE: {
+      /* SET_TARGETS and READ_STATE in one exchange: the per-frame command. */
+      if (!smart_unpack_targets(f, &targets)) break;
+      const uint8_t rejected = control_set_targets(targets.counts);
+      smart_state state;
+      control_snapshot(&state);
+      smart_motion motion;
+      motion.status = rejected ? SMART_STATUS_BEYOND_LIMIT : SMART_STATUS_OK;
+      motion.rejected_mask = rejected;
+      motion.uptime_ms = state.uptime_ms;
+      for (uint8_t j = 0; j < SMART_JOINTS; ++j) {
+        motion.position[j] = state.position[j];
+        motion.velocity[j] = state.velocity[j];
+      }
+      motion.fault_flags = state.fault_flags;
+      motion.tilt_adc = state.tilt_adc;
+      reply(f, payload, smart_pack_motion(&motion, payload));
+      return;
+    }
     case SMART_MSG_READ_STATE: {
       if (f->length != 0) break;
       smart_state state;

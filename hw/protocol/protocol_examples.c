@@ -20,7 +20,7 @@ int main(void) {
   const smart_pong pong = {SMART_STATUS_OK, SMART_PROTOCOL_VERSION, SMART_FIRMWARE_VERSION,
                            SMART_JOINTS, 100000, 57600};
   uint8_t payload[SMART_MAX_PAYLOAD];
-  print_frame("its reply: status 0, protocol 1, firmware 1.0, 4 joints, 100000 counts/rev, 57600 baud",
+  print_frame("its reply: status 0, protocol 2, firmware 1.0, 4 joints, 100000 counts/rev, 57600 baud",
               SMART_MSG_PING | SMART_REPLY, 1, payload, smart_pack_pong(&pong, payload));
   const smart_targets targets = {{4000, -2500, 5000, -5000}};
   print_frame("SET_TARGETS 4000, -2500, 5000, -5000 counts, seq 2", SMART_MSG_SET_TARGETS, 2,
@@ -51,5 +51,15 @@ int main(void) {
   print_frame("CALIBRATE: the joints are now at 0, 1432, 0, 0 counts, seq 6", SMART_MSG_CALIBRATE, 6,
               payload, smart_pack_targets(&here, payload));
   print_frame("STOP, seq 7", SMART_MSG_STOP, 7, NULL, 0);
+  print_frame("MOVE 4000, -2500, 5000, -5000 counts, seq 8", SMART_MSG_MOVE, 8, payload,
+              smart_pack_targets(&targets, payload));
+  smart_motion m = {0};
+  m.uptime_ms = 1250;
+  m.position[0] = 3998; m.position[1] = -2500; m.position[2] = 5001; m.position[3] = -5000;
+  m.velocity[0] = 100;
+  m.tilt_adc = 535;
+  print_frame("its reply: accepted, uptime 1250 ms, positions 3998 -2500 5001 -5000, velocities "
+              "100 0 0 0, no faults, tilt ADC 535",
+              SMART_MSG_MOVE | SMART_REPLY, 8, payload, smart_pack_motion(&m, payload));
   return 0;
 }

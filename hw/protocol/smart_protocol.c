@@ -87,6 +87,18 @@ uint8_t smart_pack_state(const smart_state* m, uint8_t* payload) {
   return (uint8_t)(p - payload);
 }
 
+uint8_t smart_pack_motion(const smart_motion* m, uint8_t* payload) {
+  uint8_t* p = payload;
+  *p++ = m->status;
+  *p++ = m->rejected_mask;
+  p = put_u32(p, m->uptime_ms);
+  for (uint8_t j = 0; j < SMART_JOINTS; ++j) p = put_u32(p, (uint32_t)m->position[j]);
+  for (uint8_t j = 0; j < SMART_JOINTS; ++j) p = put_u32(p, (uint32_t)m->velocity[j]);
+  p = put_u16(p, m->fault_flags);
+  p = put_u16(p, m->tilt_adc);
+  return (uint8_t)(p - payload);
+}
+
 int smart_unpack_pong(const smart_frame* f, smart_pong* out) {
   if (f->type != (SMART_MSG_PING | SMART_REPLY) || f->length != SMART_PONG_SIZE) return 0;
   const uint8_t* p = f->payload;
@@ -99,9 +111,10 @@ int smart_unpack_pong(const smart_frame* f, smart_pong* out) {
   return 1;
 }
 
-/* Targets travel in SET_TARGETS and CALIBRATE requests. */
+/* Targets travel in SET_TARGETS, CALIBRATE and MOVE requests. */
 int smart_unpack_targets(const smart_frame* f, smart_targets* out) {
-  if ((f->type != SMART_MSG_SET_TARGETS && f->type != SMART_MSG_CALIBRATE) ||
+  if ((f->type != SMART_MSG_SET_TARGETS && f->type != SMART_MSG_CALIBRATE &&
+       f->type != SMART_MSG_MOVE) ||
       f->length != SMART_TARGETS_SIZE)
     return 0;
   for (uint8_t j = 0; j < SMART_JOINTS; ++j) out->counts[j] = (int32_t)get_u32(f->payload + 4 * j);
@@ -128,6 +141,21 @@ int smart_unpack_state(const smart_frame* f, smart_state* out) {
   out->fault_flags = get_u16(p);
   out->tilt_adc = get_u16(p + 2);
   out->rx_bad_frames = get_u16(p + 4);
+  return 1;
+}
+
+int smart_unpack_motion(const smart_frame* f, smart_motion* out) {
+  if (f->type != (SMART_MSG_MOVE | SMART_REPLY) || f->length != SMART_MOTION_SIZE) return 0;
+  const uint8_t* p = f->payload;
+  out->status = p[0];
+  out->rejected_mask = p[1];
+  p += 2;
+  out->uptime_ms = get_u32(p);
+  p += 4;
+  for (uint8_t j = 0; j < SMART_JOINTS; ++j, p += 4) out->position[j] = (int32_t)get_u32(p);
+  for (uint8_t j = 0; j < SMART_JOINTS; ++j, p += 4) out->velocity[j] = (int32_t)get_u32(p);
+  out->fault_flags = get_u16(p);
+  out->tilt_adc = get_u16(p + 2);
   return 1;
 }
 

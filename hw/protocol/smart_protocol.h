@@ -22,7 +22,7 @@ extern "C" {
 #define SMART_MAX_FRAME (SMART_HEADER_SIZE + SMART_MAX_PAYLOAD + SMART_CRC_SIZE)
 #define SMART_JOINTS 4u
 
-#define SMART_PROTOCOL_VERSION 1u
+#define SMART_PROTOCOL_VERSION 2u /* 2: MOVE */
 #define SMART_FIRMWARE_VERSION 0x0100u /* 1.0 */
 
 /* Requests from the host; the reply has the same SEQ and TYPE | SMART_REPLY. */
@@ -33,6 +33,8 @@ enum smart_message_type {
   SMART_MSG_HOME = 0x04,        /* -> smart_ack; targets := 0 counts */
   SMART_MSG_CALIBRATE = 0x05,   /* smart_targets (counts the joints are at now) -> smart_ack */
   SMART_MSG_STOP = 0x06,        /* -> smart_ack; targets := positions, motors off */
+  SMART_MSG_MOVE = 0x07,        /* smart_targets -> smart_motion: SET_TARGETS and the state
+                                 * right after, in one exchange (the per-frame command) */
   SMART_REPLY = 0x80
 };
 
@@ -94,6 +96,19 @@ typedef struct {
 } smart_state;
 #define SMART_STATE_SIZE 59u
 
+/* MOVE's reply: the targets' verdict and what a control frame reads of the state, sampled
+ * when the targets were taken (without READ_STATE's targets and bad-frame count). */
+typedef struct {
+  uint8_t status;                 /* as SET_TARGETS' ack: OK, or BEYOND_LIMIT (nothing done) */
+  uint8_t rejected_mask;          /* bit j: joint j's target was beyond its limit */
+  uint32_t uptime_ms;
+  int32_t position[SMART_JOINTS];
+  int32_t velocity[SMART_JOINTS];
+  uint16_t fault_flags;
+  uint16_t tilt_adc;
+} smart_motion;
+#define SMART_MOTION_SIZE 42u
+
 /* CRC-16/CCITT-FALSE; check value of "123456789" is 0x29B1. Pass 0xFFFF as crc to start. */
 uint16_t smart_crc16_update(uint16_t crc, const uint8_t* data, size_t length);
 uint16_t smart_crc16(const uint8_t* data, size_t length);
@@ -109,10 +124,12 @@ uint8_t smart_pack_pong(const smart_pong* m, uint8_t* payload);
 uint8_t smart_pack_targets(const smart_targets* m, uint8_t* payload);
 uint8_t smart_pack_ack(const smart_ack* m, uint8_t* payload);
 uint8_t smart_pack_state(const smart_state* m, uint8_t* payload);
+uint8_t smart_pack_motion(const smart_motion* m, uint8_t* payload);
 int smart_unpack_pong(const smart_frame* f, smart_pong* out);
 int smart_unpack_targets(const smart_frame* f, smart_targets* out);
 int smart_unpack_ack(const smart_frame* f, smart_ack* out);
 int smart_unpack_state(const smart_frame* f, smart_state* out);
+int smart_unpack_motion(const smart_frame* f, smart_motion* out);
 
 /* Streaming parser: bytes in, whole frames out through a callback. A frame whose start bytes,
  * length or CRC are wrong is dropped and its bytes after the first start byte are scanned

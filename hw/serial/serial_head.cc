@@ -88,21 +88,35 @@ SerialHead::~SerialHead() {
   }
 }
 
-HeadState SerialHead::read() {
-  const smart_state s = link_.readState();
+HeadState SerialHead::stateOf(uint32_t uptime_ms, const int32_t (&position)[SMART_JOINTS],
+                              const int32_t (&velocity)[SMART_JOINTS], uint16_t fault_flags,
+                              uint16_t tilt_adc) {
   HeadState h;
   for (int j = 0; j < kHeadJointCount; ++j) {
-    h.counts[j] = s.position[j];
-    h.velocities[j] = s.velocity[j] * 2 * M_PI / encoder_.counts_per_revolution;
+    h.counts[j] = position[j];
+    h.velocities[j] = velocity[j] * 2 * M_PI / encoder_.counts_per_revolution;
   }
   h.angles = encoder_.toRadians(h.counts);
   // One measured axis (forward); the vertical one follows for a still head, sideways is 0.
   const double forward =
-      (millivoltsOf(s.tilt_adc) - SMART_BOARD_TILT_ZERO_MV) / SMART_BOARD_TILT_MV_PER_G * kGravity;
+      (millivoltsOf(tilt_adc) - SMART_BOARD_TILT_ZERO_MV) / SMART_BOARD_TILT_MV_PER_G * kGravity;
   h.tilt_acceleration = Eigen::Vector3d(
       forward, 0, std::sqrt(std::max(0.0, kGravity * kGravity - forward * forward)));
-  h.fault_flags = s.fault_flags;
-  h.time = s.uptime_ms / 1000.0;
+  h.fault_flags = fault_flags;
+  h.time = uptime_ms / 1000.0;
+  return h;
+}
+
+HeadState SerialHead::read() {
+  HeadState h;
+  if (moved_state_ &&
+      std::chrono::steady_clock::now() - moved_at_ <= options_.reuse_state_within) {
+    h = *moved_state_;
+  } else {
+    const smart_state s = link_.readState();
+    h = stateOf(s.uptime_ms, s.position, s.velocity, s.fault_flags, s.tilt_adc);
+  }
+  moved_state_.reset();
   last_angles_ = h.angles;
   return h;
 }
@@ -117,10 +131,12 @@ void SerialHead::write(const JointVector& targets) {
                        std::to_string(limits_.lower[j]) + ", " + std::to_string(limits_.upper[j]) +
                        "] rad; not sent");
   }
-  const smart_ack ack = link_.setTargets(counts);
-  require(ack.status == SMART_STATUS_OK,
-          "serial: the firmware refused the targets (status " + std::to_string(ack.status) +
-              ", joint mask 0x" + std::to_string(ack.rejected_mask) + ")");
+  const smart_motion m = link_.move(counts);
+  require(m.status == SMART_STATUS_OK,
+          "serial: the firmware refused the targets (status " + std::to_string(m.status) +
+              ", joint mask 0x" + std::to_string(m.rejected_mask) + ")");
+  moved_state_ = stateOf(m.uptime_ms, m.position, m.velocity, m.fault_flags, m.tilt_adc);
+  moved_at_ = std::chrono::steady_clock::now();
 }
 
 void SerialHead::grab(StereoFrame& frame) {

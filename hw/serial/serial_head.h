@@ -4,6 +4,7 @@
 #pragma once
 
 #include <chrono>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -18,6 +19,9 @@ struct SerialHeadOptions {
   StereoSourceOptions cameras;
   double baseline = 0.12;          // m, measured on the head
   bool calibrate_from_tilt = true;  // set neck_tilt's encoder offset from the tilt sensor at start
+  // A frame's read() takes the state that came back with the previous frame's command when no
+  // longer ago than this (no READ_STATE round trip); else it asks for the state.
+  std::chrono::milliseconds reuse_state_within{5};
 };
 
 class SerialHead final : public HeadBackend {
@@ -50,8 +54,17 @@ class SerialHead final : public HeadBackend {
   EncoderCalibration encoder_;
   JointLimits limits_;
   CountVector lower_counts_, upper_counts_;
+  // The state is read when the previous frame's command went out (MOVE's reply), or afresh.
+  HeadState stateOf(uint32_t uptime_ms, const int32_t (&position)[SMART_JOINTS],
+                    const int32_t (&velocity)[SMART_JOINTS], uint16_t fault_flags,
+                    uint16_t tilt_adc);
+
   JointVector last_angles_ = JointVector::Zero();
   std::chrono::steady_clock::time_point next_tick_{};  // wait(): the end of the current period
+  // MOVE's state, and when it arrived: read() uses it when it came less than
+  // SerialHeadOptions::reuse_state_within ago (the loop went straight on to its next frame).
+  std::optional<HeadState> moved_state_;
+  std::chrono::steady_clock::time_point moved_at_{};
 };
 
 // Joint limits as the firmware enforces them (generated from models/smart_head.xml) and its

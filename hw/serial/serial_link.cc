@@ -40,6 +40,7 @@ const char* messageName(uint8_t type) {
     case SMART_MSG_HOME: return "HOME";
     case SMART_MSG_CALIBRATE: return "CALIBRATE";
     case SMART_MSG_STOP: return "STOP";
+    case SMART_MSG_MOVE: return "MOVE";
     default: return "UNKNOWN";
   }
 }
@@ -109,6 +110,18 @@ smart_ack SerialLink::setTargets(const CountVector& counts) {
   const smart_targets t = targetsOf(counts);
   uint8_t payload[SMART_TARGETS_SIZE];
   return requestAck(SMART_MSG_SET_TARGETS, payload, smart_pack_targets(&t, payload));
+}
+
+smart_motion SerialLink::move(const CountVector& counts) {
+  const smart_targets t = targetsOf(counts);
+  uint8_t payload[SMART_TARGETS_SIZE];
+  const smart_frame& f = request(SMART_MSG_MOVE, payload, smart_pack_targets(&t, payload));
+  smart_motion motion{};
+  require(smart_unpack_motion(&f, &motion), "serial: MOVE reply from " + port_.device() + " has " +
+                                                std::to_string(f.length) +
+                                                " payload bytes, expected " +
+                                                std::to_string(SMART_MOTION_SIZE));
+  return motion;
 }
 
 smart_ack SerialLink::calibrate(const CountVector& counts_now) {

@@ -34,6 +34,9 @@ class SerialLink {
   smart_state readState();
   // The ack tells which joints were refused (beyond limits); nothing moves then.
   smart_ack setTargets(const CountVector& counts);
+  // SET_TARGETS and READ_STATE in one exchange (MOVE): the verdict and the state sampled when
+  // the targets were taken. 23 + 49 bytes on the wire instead of 23 + 9 + 7 + 66.
+  smart_motion move(const CountVector& counts);
   smart_ack calibrate(const CountVector& counts_now);
   smart_ack home();
   smart_ack stop();

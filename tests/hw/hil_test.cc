@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <chrono>
 #include <random>
 #include <sstream>
@@ -114,6 +115,43 @@ TEST(Hil, AllFourJointsReachTargetsWithinTwoCountsInUnderOneSecond) {
   const CountVector physical = physicalCounts(bench);
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(physical[j], target[j], 2) << "joint " << j;
   EXPECT_EQ(s.fault_flags & (SMART_FAULT_ENCODER | SMART_FAULT_WATCHDOG), 0);
+}
+
+TEST(Hil, MoveSetsTheTargetsAndRepliesWithTheStateOfThatMoment) {
+  BenchProcess bench({"--speed", "1"});
+  SerialLink link(linkTo(bench));
+  link.ping();
+  const CountVector target(3000, -2000, 4000, -4000);
+  smart_motion m = link.move(target);
+  ASSERT_EQ(m.status, SMART_STATUS_OK);
+  const smart_state before = link.readState();
+  EXPECT_EQ(0, std::memcmp(before.target, target.data(), sizeof before.target))
+      << "MOVE's targets are the ones executed";
+  EXPECT_GE(before.uptime_ms, m.uptime_ms);
+  // Repeated, as a control loop does, until there: each reply's positions are those a
+  // READ_STATE would have read at that moment (the joints move on in between).
+  auto there = [&](const smart_motion& r) {
+    for (int j = 0; j < 4; ++j)
+      if (std::abs(r.position[j] - target[j]) > 2) return false;
+    return true;
+  };
+  for (int i = 0; i < 200 && !there(m); ++i) {
+    m = link.move(target);
+    const smart_state s = link.readState();
+    const int64_t dt_ms = static_cast<int64_t>(s.uptime_ms) - m.uptime_ms;
+    ASSERT_GE(dt_ms, 0);
+    for (int j = 0; j < 4; ++j) {
+      const int64_t travel =
+          (std::abs(int64_t{s.velocity[j]}) + std::abs(int64_t{m.velocity[j]})) * (dt_ms + 10) / 1000;
+      EXPECT_LE(std::abs(int64_t{s.position[j]} - m.position[j]), travel + 4) << "joint " << j;
+    }
+  }
+  EXPECT_TRUE(there(m)) << "MOVE repeated did not bring the joints to their targets";
+  // Beyond a limit: refused, named, nothing moves.
+  const smart_motion refused = link.move(CountVector(30000, 0, 0, 0));
+  EXPECT_EQ(refused.status, SMART_STATUS_BEYOND_LIMIT);
+  EXPECT_EQ(refused.rejected_mask, 0x01);
+  EXPECT_EQ(0, std::memcmp(link.readState().target, target.data(), sizeof before.target));
 }
 
 TEST(Hil, WatchdogStopsTheMotorsWithin300msOfACutLink) {

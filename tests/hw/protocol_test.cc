@@ -98,6 +98,46 @@ TEST(Payload, StateRoundTripsEveryField) {
   EXPECT_EQ(back.rx_bad_frames, 65535);
 }
 
+TEST(Payload, MotionRoundTripsEveryField) {
+  smart_motion m{};
+  m.status = SMART_STATUS_BEYOND_LIMIT;
+  m.rejected_mask = 0x05;
+  m.uptime_ms = 0xFEDCBA98u;
+  for (int j = 0; j < 4; ++j) {
+    m.position[j] = -25000 + 7 * j;
+    m.velocity[j] = -127323 * (j - 1);
+  }
+  m.fault_flags = SMART_FAULT_AT_LIMIT;
+  m.tilt_adc = 512;
+  smart_frame f{};
+  f.type = SMART_MSG_MOVE | SMART_REPLY;
+  f.length = smart_pack_motion(&m, f.payload);
+  ASSERT_EQ(f.length, SMART_MOTION_SIZE);
+  smart_motion back{};
+  ASSERT_TRUE(smart_unpack_motion(&f, &back));
+  EXPECT_EQ(back.status, m.status);
+  EXPECT_EQ(back.rejected_mask, 0x05);
+  EXPECT_EQ(back.uptime_ms, m.uptime_ms);
+  EXPECT_EQ(0, std::memcmp(&m.position, &back.position, sizeof m.position));
+  EXPECT_EQ(0, std::memcmp(&m.velocity, &back.velocity, sizeof m.velocity));
+  EXPECT_EQ(back.fault_flags, m.fault_flags);
+  EXPECT_EQ(back.tilt_adc, 512);
+  // A READ_STATE reply is not a MOVE reply, nor one byte short.
+  f.type = SMART_MSG_READ_STATE | SMART_REPLY;
+  EXPECT_FALSE(smart_unpack_motion(&f, &back));
+  f.type = SMART_MSG_MOVE | SMART_REPLY;
+  f.length = SMART_MOTION_SIZE - 1;
+  EXPECT_FALSE(smart_unpack_motion(&f, &back));
+  // MOVE requests carry targets like SET_TARGETS.
+  smart_frame t{};
+  t.type = SMART_MSG_MOVE;
+  const smart_targets sent{{1, -2, 3, -4}};
+  t.length = smart_pack_targets(&sent, t.payload);
+  smart_targets got{};
+  ASSERT_TRUE(smart_unpack_targets(&t, &got));
+  EXPECT_EQ(got.counts[3], -4);
+}
+
 TEST(Payload, PongAndTargetsRoundTrip) {
   const smart_pong pong{0, 1, 0x0100, 4, 100000, 57600};
   smart_frame f{};

@@ -13,7 +13,7 @@ int main(int argc, char** argv) {
   smart::bench::BenchOptions options;
   options.firmware = SMART_FW_ELF_DEFAULT;
   CLI::App app{"SMART head controller (ATmega128 firmware in simavr) on a pseudo-terminal. "
-               "Commands on stdin: cut, restore, ber RATE, drop RATE, status, stats, quit.",
+               "Commands on stdin: cut, restore, ber RATE, drop RATE, status, stats, profile, quit.",
                "smart_hw_bench"};
   app.add_option("--firmware", options.firmware, "Firmware ELF")->capture_default_str();
   app.add_option("--speed", options.speed,

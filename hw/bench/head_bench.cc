@@ -6,12 +6,14 @@
 #include <termios.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdlib>
 #include <cstring>
 #include <sstream>
 #include <thread>
+#include <utility>
 
 #include <avr_adc.h>
 #include <avr_extint.h>
@@ -19,6 +21,7 @@
 #include <avr_uart.h>
 #include <sim_avr.h>
 #include <sim_elf.h>
+#include <sim_interrupts.h>
 #include <sim_io.h>
 #include <sim_irq.h>
 
@@ -134,6 +137,13 @@ HeadBench::HeadBench(const BenchOptions& options)
   for (uint8_t n = 0; n < 8; ++n) avr_extint_set_strict_lvl_trig(avr_, n, 0);
   fixMega128ExtintSense(avr_);
   avr_cycle_timer_register(avr_, kMotorTickCycles, onMotorTick, this);
+  for (int v = 1; v < InterruptProfile::kVectors; ++v) {
+    avr_irq_t* irq = avr_get_interrupt_irq(avr_, static_cast<uint8_t>(v));
+    if (!irq) continue;  // a vector no peripheral of the simulated core raises
+    vector_hooks_[v] = {this, v};
+    avr_irq_register_notify(irq + AVR_INT_IRQ_PENDING, onVectorPending, &vector_hooks_[v]);
+    avr_irq_register_notify(irq + AVR_INT_IRQ_RUNNING, onVectorRunning, &vector_hooks_[v]);
+  }
 
   char name[256] = {};
   require(openpty(&pty_master_, &pty_slave_, name, nullptr, nullptr) == 0,
@@ -180,9 +190,65 @@ void HeadBench::onAdcTrigger(avr_irq_t*, uint32_t, void* self) {
   avr_raise_irq(bench->adc0_, static_cast<uint32_t>(std::lround(mv)));
 }
 
-uint64_t HeadBench::onMotorTick(avr_t*, uint64_t when, void* self) {
+// The flag of a vector rose (1; again while pending for a masked vector) or was cleared (0).
+void HeadBench::onVectorPending(avr_irq_t*, uint32_t value, void* hook) {
+  const auto* h = static_cast<VectorHook*>(hook);
+  VectorProfile& p = h->bench->profile_.vectors[h->vector];
+  if (!value) p.pending_since = 0;
+  else if (!p.pending_since) p.pending_since = h->bench->avr_->cycle;
+}
+
+// The vector was taken (1) or returned from (0, RETI).
+void HeadBench::onVectorRunning(avr_irq_t*, uint32_t value, void* hook) {
+  const auto* h = static_cast<VectorHook*>(hook);
+  VectorProfile& p = h->bench->profile_.vectors[h->vector];
+  const uint64_t now = h->bench->avr_->cycle;
+  if (value) {
+    if (p.pending_since) p.max_latency_cycles = std::max(p.max_latency_cycles, now - p.pending_since);
+    p.pending_since = 0;
+    p.running_since = now;
+    ++p.runs;
+  } else if (p.running_since) {
+    const uint64_t cycles = now - p.running_since;
+    p.max_cycles = std::max(p.max_cycles, cycles);
+    p.total_cycles += cycles;
+    p.running_since = 0;
+  }
+}
+
+void HeadBench::resetProfile() {
+  for (VectorProfile& p : profile_.vectors) {
+    const uint64_t pending = p.pending_since, running = p.running_since;
+    p = VectorProfile{};
+    p.pending_since = pending ? avr_->cycle : 0;
+    p.running_since = running ? avr_->cycle : 0;
+  }
+  profile_.samples = profile_.busy_samples = 0;
+}
+
+void HeadBench::printProfile(std::FILE* events) const {
+  std::fprintf(events, "t=%.6f profile busy=%.4f", simulatedTime(), profile_.busy());
+  // INT0..7 (the encoders), TIMER0_COMP (the tick), USART0 RX, UDRE.
+  static constexpr std::pair<int, const char*> kShown[] = {
+      {1, "INT0"}, {2, "INT1"}, {3, "INT2"}, {4, "INT3"}, {5, "INT4"}, {6, "INT5"},
+      {7, "INT6"}, {8, "INT7"}, {15, "TIMER0_COMP"}, {18, "USART0_RX"}, {19, "USART0_UDRE"}};
+  for (const auto& [v, name] : kShown) {
+    const VectorProfile& p = profile_.vectors[v];
+    if (!p.runs) continue;
+    std::fprintf(events, " %s=runs:%llu,latency_max:%llu,cycles_max:%llu,cycles_mean:%.0f", name,
+                 static_cast<unsigned long long>(p.runs),
+                 static_cast<unsigned long long>(p.max_latency_cycles),
+                 static_cast<unsigned long long>(p.max_cycles),
+                 static_cast<double>(p.total_cycles) / static_cast<double>(p.runs));
+  }
+  std::fprintf(events, "\n");
+}
+
+uint64_t HeadBench::onMotorTick(avr_t* avr, uint64_t when, void* self) {
   auto* bench = static_cast<HeadBench*>(self);
   bench->last_motor_tick_ = when;
+  ++bench->profile_.samples;
+  if (avr->state != cpu_Sleeping) ++bench->profile_.busy_samples;
   bench->stepMotors();
   return when + kMotorTickCycles;
 }
@@ -281,6 +347,9 @@ void HeadBench::handleCommand(const std::string& line, std::FILE* events) {
     }
   } else if (word == "status") {
     printStatus(events);
+  } else if (word == "profile") {
+    printProfile(events);
+    resetProfile();
   } else if (word == "stats") {
     const auto& up = uplink_.counts();
     const auto& down = downlink_.counts();
@@ -295,42 +364,51 @@ void HeadBench::handleCommand(const std::string& line, std::FILE* events) {
     quit_ = true;
   } else if (!word.empty()) {
     std::fprintf(events, "t=%.6f error unknown command '%s' (cut, restore, ber R, drop R, "
-                 "status, stats, quit)\n", t, word.c_str());
+                 "status, stats, profile, quit)\n", t, word.c_str());
   }
   std::fflush(events);
 }
 
-void HeadBench::run(int command_fd, std::FILE* events) {
-  if (command_fd >= 0) fcntl(command_fd, F_SETFL, fcntl(command_fd, F_GETFL) | O_NONBLOCK);
-  const uint64_t poll_cycles = avr_->frequency / 1000;  // host I/O once per simulated ms
-  uint64_t next_poll = avr_->cycle + poll_cycles;
-  const auto wall_start = std::chrono::steady_clock::now();
-  const double sim_start = simulatedTime();
-  std::string command_line;
-  bool commands_open = command_fd >= 0;
-  while (!quit_) {
+void HeadBench::runMillisecond(std::FILE* events) {
+  const uint64_t until = avr_->cycle + avr_->frequency / 1000;
+  while (avr_->cycle < until) {
     const int state = avr_run(avr_);
     if (state == cpu_Done || state == cpu_Crashed)
       throw SmartError("bench: the firmware " + std::string(state == cpu_Done ? "stopped" : "crashed") +
                        " at t=" + std::to_string(simulatedTime()) + " s (pc 0x" +
                        [this] { std::ostringstream s; s << std::hex << avr_->pc; return s.str(); }() + ")");
-    if (avr_->cycle < next_poll) continue;
-    next_poll += poll_cycles;
-    // A reset of the MCU (its watchdog) clears simavr's cycle timers: re-arm the motors.
-    if (avr_->cycle > last_motor_tick_ + 4 * kMotorTickCycles) {
-      std::fprintf(events, "t=%.6f mcu reset\n", simulatedTime());
-      std::fflush(events);
-      avr_cycle_timer_register(avr_, kMotorTickCycles, onMotorTick, this);
-      last_motor_tick_ = avr_->cycle;
-    }
-    pollPty();
-    if (motors_active_ != motors_reported_active_) {
-      motors_reported_active_ = motors_active_;
+  }
+  // A reset of the MCU (its watchdog) clears simavr's cycle timers: re-arm the motors.
+  if (avr_->cycle > last_motor_tick_ + 4 * kMotorTickCycles) {
+    if (events) std::fprintf(events, "t=%.6f mcu reset\n", simulatedTime()), std::fflush(events);
+    avr_cycle_timer_register(avr_, kMotorTickCycles, onMotorTick, this);
+    last_motor_tick_ = avr_->cycle;
+  }
+  pollPty();
+  if (motors_active_ != motors_reported_active_) {
+    motors_reported_active_ = motors_active_;
+    if (events) {
       std::fprintf(events, "t=%.6f motors %s\n",
                    static_cast<double>(motors_changed_cycle_) / avr_->frequency,
                    motors_active_ ? "active" : "idle");
       std::fflush(events);
     }
+  }
+}
+
+void HeadBench::runFor(double seconds) {
+  const double end = simulatedTime() + seconds;
+  while (simulatedTime() < end - 1e-9) runMillisecond(nullptr);
+}
+
+void HeadBench::run(int command_fd, std::FILE* events) {
+  if (command_fd >= 0) fcntl(command_fd, F_SETFL, fcntl(command_fd, F_GETFL) | O_NONBLOCK);
+  const auto wall_start = std::chrono::steady_clock::now();
+  const double sim_start = simulatedTime();
+  std::string command_line;
+  bool commands_open = command_fd >= 0;
+  while (!quit_) {
+    runMillisecond(events);
     while (commands_open) {
       char c;
       const ssize_t n = read(command_fd, &c, 1);

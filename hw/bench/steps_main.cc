@@ -113,7 +113,7 @@ JointFigures figures(const std::vector<int64_t>& counts, const std::vector<doubl
 
 std::string milliseconds(double ms) { return std::isnan(ms) ? "never" : std::to_string(std::lround(ms)); }
 
-void runCase(const StepCase& c, const smart::bench::BenchOptions& options) {
+void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool print_profile) {
   const double window_s = c.window_s;
   HeadBench bench(options);
   Host host(bench.ptyPath());
@@ -138,6 +138,7 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options) {
     }
   }
   const smart::bench::InterruptProfile profile = bench.profile();
+  if (print_profile) bench.printProfile(stderr);
   // The last state reply, against the shafts of the same moment (the joints are still by now).
   host.readState();
   bench.runFor(0.03);
@@ -185,6 +186,10 @@ int main(int argc, char** argv) {
                "polls READ_STATE every 20 ms as the closed loop does.",
                "smart_hw_steps"};
   app.add_option("--firmware", options.firmware, "Firmware ELF")->capture_default_str();
+  bool print_profile = false;
+  app.add_flag("--profile", print_profile,
+               "Also print each step's interrupt profile per vector on stderr (the bench's "
+               "'profile' line)");
   CLI11_PARSE(app, argc, argv);
   const std::vector<StepCase> cases = {
       {"eye saccade", {0, 0, degrees(15), degrees(15)}},
@@ -197,7 +202,7 @@ int main(int argc, char** argv) {
   try {
     std::printf("| step | joint | size | reach ms | settle ms | overshoot counts | peak rad/s | "
                 "lost counts |\n|---|---|---|---|---|---|---|---|\n");
-    for (const StepCase& c : cases) runCase(c, options);
+    for (const StepCase& c : cases) runCase(c, options, print_profile);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "smart_hw_steps: error: %s\n", e.what());
     return 1;

@@ -21,6 +21,8 @@ static const int32_t kModelSpeed[4] = SMART_HEAD_VELOCITY_LIMIT_COUNTS_PER_S;
 static const int32_t kDecoderSpeed[4] = SMART_FW_DECODER_MAX_COUNTS_PER_S;
 static const int32_t kFF[4] = SMART_FW_KFF_Q8, kP[4] = SMART_FW_KP_Q8;
 static const int32_t kD[4] = SMART_FW_KD_Q8, kI[4] = SMART_FW_KI_Q8;
+static const int32_t kA[4] = SMART_FW_KA_Q8;
+static const int32_t kAccel[4] = SMART_FW_ACCEL_COUNTS_PER_S2;
 
 /* Written by commands (main loop, interrupts off) and by the tick. */
 static volatile int32_t target_[4];
@@ -30,6 +32,8 @@ static volatile uint16_t since_frame_ms_;
 /* Tick-only state. */
 static int32_t setpoint_q8_[4]; /* ramped setpoint, counts * 256 */
 static int32_t step_q8_[4];     /* setpoint speed limit, counts * 256 per tick */
+static int32_t accel_q8_[4];    /* setpoint acceleration limit, counts * 256 per tick^2 */
+static int32_t v_ref_q8_[4];    /* setpoint velocity, counts * 256 per tick */
 static int32_t integral_[4];
 static int32_t previous_[4];
 static int32_t window_start_[4];
@@ -53,6 +57,7 @@ static void hold_here(const int32_t pos[4]) {
   for (uint8_t j = 0; j < 4; ++j) {
     target_[j] = pos[j];
     setpoint_q8_[j] = pos[j] * 256;
+    v_ref_q8_[j] = 0;
     integral_[j] = 0;
   }
 }
@@ -63,6 +68,7 @@ void control_init(uint16_t initial_faults) {
   for (uint8_t j = 0; j < 4; ++j) {
     const int32_t speed = kModelSpeed[j] < kDecoderSpeed[j] ? kModelSpeed[j] : kDecoderSpeed[j];
     step_q8_[j] = speed * 256 / 1000;
+    accel_q8_[j] = kAccel[j] * 256 / 1000000;
     previous_[j] = window_start_[j] = pos[j];
   }
   hold_here(pos);
@@ -75,20 +81,31 @@ void control_init(uint16_t initial_faults) {
   TIMSK |= _BV(OCIE0);
 }
 
+/* While running, one joint's target per interrupt lock: a lock over all four would hold the
+ * encoders' A interrupts for longer than an eye count lasts at the speed cap. */
 uint8_t control_set_targets(const int32_t targets[4]) {
   const uint8_t mask = beyond_limits(targets);
+  const uint16_t cleared = SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED;
+  uint8_t restarted = 0;
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     if (mask) {
       faults_ |= SMART_FAULT_LIMIT_REJECTED;
-    } else {
-      if (!running_) { /* restart from where the joints are, not from a stale setpoint */
-        for (uint8_t j = 0; j < 4; ++j) setpoint_q8_[j] = position_[j] * 256;
+    } else if (!running_) { /* restart from where the joints are, not from a stale setpoint */
+      for (uint8_t j = 0; j < 4; ++j) {
+        setpoint_q8_[j] = position_[j] * 256;
+        v_ref_q8_[j] = 0;
+        target_[j] = targets[j];
       }
-      for (uint8_t j = 0; j < 4; ++j) target_[j] = targets[j];
       running_ = 1;
-      faults_ &= (uint16_t)~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
+      faults_ &= (uint16_t)~cleared;
+      restarted = 1;
     }
   }
+  if (mask || restarted) return mask;
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { target_[j] = targets[j]; }
+  }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ &= (uint16_t)~cleared; }
   return mask;
 }
 
@@ -157,19 +174,45 @@ uint8_t control_take_tick(void) {
   return t;
 }
 
-/* One joint's PID with velocity feed-forward; returns the duty. */
+/* Trapezoidal setpoint: the velocity moves towards the speed cap (signed towards the target) by
+ * at most the acceleration limit per tick, and towards 0 once the target is within braking
+ * distance (v^2 >= 2 a d). Near the target a step of at most twice the acceleration lands on it.
+ * A target moved inside the braking distance is passed and approached again from the far side,
+ * within the acceleration limit: the motor could not follow a sharper stop. Returns the
+ * acceleration (counts * 256 per tick^2). */
+static int32_t ramp_setpoint(uint8_t j) {
+  const int32_t e = target_[j] * 256 - setpoint_q8_[j];
+  const int32_t a = accel_q8_[j];
+  int32_t v = v_ref_q8_[j];
+  const int32_t v_before = v;
+  int32_t want = e > 0 ? step_q8_[j] : (e < 0 ? -step_q8_[j] : 0);
+  const int32_t distance = (e < 0 ? -e : e) >> 8; /* counts */
+  const int32_t speed = v < 0 ? -v : v;
+  /* Braking distances at the caps are under 2000 counts: farther, no test (and no overflow). */
+  if (speed && (v > 0) == (e > 0) && distance < 4096 && speed * speed >= 2 * a * distance * 256)
+    want = 0;
+  if (v < want) {
+    v = v + a < want ? v + a : want;
+  } else if (v > want) {
+    v = v - a > want ? v - a : want;
+  }
+  const int32_t reach = e < 0 ? -e : e;
+  if ((e >= 0) == (v >= 0) && (v < 0 ? -v : v) >= reach && reach <= 2 * a) v = e;
+  v_ref_q8_[j] = v;
+  setpoint_q8_[j] += v;
+  return v - v_before;
+}
+
+/* One joint's PID with velocity and acceleration feed-forward; returns the duty. */
 static int16_t control_joint(uint8_t j, int32_t pos) {
-  /* Ramp the setpoint towards the target at the joint's speed limit. */
-  int32_t v_ref_q8 = target_[j] * 256 - setpoint_q8_[j];
-  if (v_ref_q8 > step_q8_[j]) v_ref_q8 = step_q8_[j];
-  if (v_ref_q8 < -step_q8_[j]) v_ref_q8 = -step_q8_[j];
-  setpoint_q8_[j] += v_ref_q8;
+  const int32_t a_ref_q8 = ramp_setpoint(j);
+  const int32_t v_ref_q8 = v_ref_q8_[j];
 
   int32_t error = ((setpoint_q8_[j] + 128) >> 8) - pos;
   if (error > 20000) error = 20000;
   if (error < -20000) error = -20000;
   const int32_t velocity = pos - previous_[j];
-  int32_t u_q8 = (kFF[j] * v_ref_q8 >> 8) + kP[j] * error +
+  int32_t u_q8 = (kFF[j] * v_ref_q8 >> 8) + (kA[j] * a_ref_q8 >> 8) + kP[j] * error +
                  (kD[j] * (v_ref_q8 - velocity * 256) >> 8) + integral_[j];
   int32_t u = u_q8 >> 8;
   /* Integrate only while unsaturated (anti-windup). */

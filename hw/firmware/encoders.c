@@ -1,84 +1,95 @@
-/* x4 quadrature decoding in the external interrupts: each edge of A or B reads both channels and
- * steps the count by the transition table. Eyes on INT4..7 (any edge), neck on INT0..3, whose
- * edge sense is flipped after every edge because the ATmega128 has no any-edge mode there. */
+/* x2 quadrature decoding: an interrupt on each edge of channel A only, B's level for the
+ * direction, the count steps by 2; B's level when the counts are read gives the low bit, so the
+ * resolution stays one count at half the interrupts of x4. Eyes' A on INT4/INT6 (any edge),
+ * neck's A on INT0/INT2, whose edge sense is flipped after every edge (no any-edge mode there).
+ * B's pins (INT1/3/5/7) are plain inputs: their interrupts stay masked. */
 #include "encoders.h"
 
 #include <avr/interrupt.h>
 #include <avr/io.h>
 #include <util/atomic.h>
 
-/* Channel state s = A<<1 | B. Forward (positive counts): 0 -> 2 -> 3 -> 1 -> 0 (A leads B).
- * Index old<<2 | new; 2 marks a skipped state (both channels changed between two reads). */
-static const int8_t kStep[16] = {0, -1, +1, 2, +1, 0, 2, -1, -1, 2, 0, +1, 2, +1, -1, 0};
-
-static volatile int32_t counts_[4];
-static uint8_t state_[4];
+/* Channel phases 00, 10, 11, 01 (A leads B going forward, A = bit 1 here). After an edge of A,
+ * A != B means forward. pairs_ = 2 ceil(count / 2) counts the A edges; count = pairs_ - (A ^ B),
+ * with A as the last interrupt saw it (an edge still waiting for its interrupt is not counted
+ * yet) and B as it is now (B's edges have no interrupt: they only flip the low bit). */
+static volatile int32_t pairs_[4];
+static volatile uint8_t a_[4], b_[4]; /* levels (0/1) at the last A interrupt */
 static volatile uint8_t error_;
-
-static inline __attribute__((always_inline)) void step(uint8_t joint, uint8_t state) {
-  const int8_t d = kStep[(uint8_t)(state_[joint] << 2) | state];
-  state_[joint] = state;
-  if (d == 2)
-    error_ = 1;
-  else
-    counts_[joint] += d;
-}
 
 /* Joint j has A on bit 2j and B on bit 2j+1 of its port: PIND for the neck (j = 0, 1), PINE for
  * the eyes (j = 2, 3). */
-static inline __attribute__((always_inline)) uint8_t channel_state(uint8_t pins, uint8_t joint) {
-  const uint8_t shift = (uint8_t)(2u * joint);
-  return (uint8_t)((((pins >> shift) & 1u) << 1) | ((pins >> (shift + 1u)) & 1u));
+#define A_OF(pins, j) ((uint8_t)(((pins) & (uint8_t)(1u << (2u * (j)))) != 0))
+#define B_OF(pins, j) ((uint8_t)(((pins) & (uint8_t)(2u << (2u * (j)))) != 0))
+
+/* An interrupt that finds A at its previous level saw an even number of A edges: jitter on an
+ * edge (B unchanged: nothing moved on), or, when B changed as well, two A edges with motion
+ * between them in one service: the count is ambiguous by 4, which is reported. */
+static inline __attribute__((always_inline)) void a_edge(uint8_t j, uint8_t pins) {
+  const uint8_t a = A_OF(pins, j), b = B_OF(pins, j);
+  if (a != a_[j]) {
+    if (a != b)
+      pairs_[j] += 2;
+    else
+      pairs_[j] -= 2;
+    a_[j] = a;
+  } else if (b != b_[j]) {
+    error_ = 1;
+  }
+  b_[j] = b;
 }
 
-/* INT0..3: decode, then arm the edge opposite to the pin's level (ISCn1:0 = 10 falling,
- * 11 rising). Re-read after arming so an edge between the read and the arming is not lost. */
-static inline __attribute__((always_inline)) void neck_edge(uint8_t joint, uint8_t pin) {
+/* INT0/INT2: decode, then arm the edge opposite to A's level (ISCn1:0 = 10 falling, 11 rising).
+ * Re-read after arming so that an edge between the read and the arming is not lost. */
+static inline __attribute__((always_inline)) void neck_edge(uint8_t j, uint8_t pin) {
   for (;;) {
     const uint8_t pins = PIND;
-    step(joint, channel_state(pins, joint));
+    a_edge(j, pins);
     const uint8_t level = (uint8_t)(pins & _BV(pin));
-    const uint8_t shift = (uint8_t)(2u * pin);
-    EICRA = (uint8_t)((EICRA & ~(3u << shift)) | ((level ? 2u : 3u) << shift));
+    const uint8_t falling = (uint8_t)(2u << (2u * pin)), rising = (uint8_t)(3u << (2u * pin));
+    EICRA = (uint8_t)((EICRA & (uint8_t)~rising) | (level ? falling : rising));
     EIFR = _BV(pin); /* changing the sense may set the flag */
     if ((uint8_t)(PIND & _BV(pin)) == level) break;
   }
 }
 
 ISR(INT0_vect) { neck_edge(0, 0); }
-ISR(INT1_vect) { neck_edge(0, 1); }
 ISR(INT2_vect) { neck_edge(1, 2); }
-ISR(INT3_vect) { neck_edge(1, 3); }
-ISR(INT4_vect) { step(2, channel_state(PINE, 2)); }
-ISR(INT5_vect, ISR_ALIASOF(INT4_vect));
-ISR(INT6_vect) { step(3, channel_state(PINE, 3)); }
-ISR(INT7_vect, ISR_ALIASOF(INT6_vect));
+ISR(INT4_vect) { a_edge(2, PINE); }
+ISR(INT6_vect) { a_edge(3, PINE); }
+
+static uint8_t pins_of(uint8_t j) { return j < 2 ? PIND : PINE; }
 
 void encoders_init(void) {
   DDRD &= (uint8_t)~0x0Fu; /* PD0..3 inputs */
   DDRE &= (uint8_t)~0xF0u; /* PE4..7 inputs */
-  const uint8_t pd = PIND, pe = PINE;
-  state_[0] = channel_state(pd, 0);
-  state_[1] = channel_state(pd, 1);
-  state_[2] = channel_state(pe, 2);
-  state_[3] = channel_state(pe, 3);
-  uint8_t eicra = 0;
-  for (uint8_t pin = 0; pin < 4; ++pin) eicra |= (uint8_t)(((pd & _BV(pin)) ? 2u : 3u) << (2u * pin));
-  EICRA = eicra;
-  EICRB = 0x55u; /* ISC4..7 = 01: any edge */
+  for (uint8_t j = 0; j < 4; ++j) {
+    const uint8_t pins = pins_of(j);
+    a_[j] = A_OF(pins, j);
+    b_[j] = B_OF(pins, j);
+    pairs_[j] = a_[j] ^ b_[j]; /* count 0 */
+  }
+  const uint8_t pd = PIND;
+  EICRA = (uint8_t)(((pd & _BV(0)) ? 2u : 3u) | (((pd & _BV(2)) ? 2u : 3u) << 4));
+  EICRB = 0x11u; /* ISC4 = ISC6 = 01: any edge; INT5/INT7 (B) unused */
   EIFR = 0xFFu;
-  EIMSK = 0xFFu;
+  EIMSK = _BV(INT0) | _BV(INT2) | _BV(INT4) | _BV(INT6);
 }
 
+/* One joint per interrupt lock: each lock delays the A interrupts of all joints. */
 void encoders_read(int32_t counts[4]) {
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    for (uint8_t j = 0; j < 4; ++j) counts[j] = counts_[j];
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      counts[j] = pairs_[j] - (a_[j] ^ B_OF(pins_of(j), j));
+    }
   }
 }
 
 void encoders_set(const int32_t counts[4]) {
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    for (uint8_t j = 0; j < 4; ++j) counts_[j] = counts[j];
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      pairs_[j] = counts[j] + (a_[j] ^ B_OF(pins_of(j), j));
+    }
   }
 }
 

@@ -1,5 +1,6 @@
-/* Quadrature decoding of the four joint encoders on INT0..INT7 (smart_board.h).
- * In: edges on channels A/B. Out: signed counts per joint, an error flag for skipped states. */
+/* x2 quadrature decoding of the four joint encoders, A on INT0/2/4/6 (smart_board.h).
+ * In: edges on channel A, levels of B. Out: signed counts per joint, an error flag for an edge
+ * served too late. */
 #ifndef SMART_FW_ENCODERS_H
 #define SMART_FW_ENCODERS_H
 
@@ -10,7 +11,8 @@ void encoders_init(void);
 void encoders_read(int32_t counts[4]);
 /* Sets the counts the joints are at now (calibration). */
 void encoders_set(const int32_t counts[4]);
-/* 1 when a transition skipped a quadrature state since the last call (then cleared). */
+/* 1 when an A interrupt found A back at its level with B changed (two A edges and motion
+ * between them in one service: the count is ambiguous by 4) since the last call (then cleared). */
 uint8_t encoders_take_error(void);
 
 #endif

@@ -17,7 +17,8 @@
 
 /* Quadrature encoders, channel A and B of each joint on an external interrupt pin.
  * The eyes move fastest: they get INT4..INT7 (PE4..PE7), which fire on any edge; the neck gets
- * INT0..INT3 (PD0..PD3), which on the ATmega128 only fire on one chosen edge. */
+ * INT0..INT3 (PD0..PD3), which on the ATmega128 only fire on one chosen edge. The firmware
+ * decodes x2 (encoders.c): only A's interrupts (INT0/2/4/6) are enabled, B's pins are read. */
 #define SMART_BOARD_ENCODER_PORTS "DDDDEEEE" /* A0 B0 A1 B1 A2 B2 A3 B3 */
 #define SMART_BOARD_ENCODER_PINS {0, 1, 2, 3, 4, 5, 6, 7}
 

@@ -48,7 +48,7 @@ enum smart_status {
 enum smart_fault {
   SMART_FAULT_WATCHDOG = 1u << 0,      /* no valid frame for 250 ms: motors stopped */
   SMART_FAULT_LIMIT_REJECTED = 1u << 1, /* the last SET_TARGETS/CALIBRATE was refused */
-  SMART_FAULT_ENCODER = 1u << 2,       /* a quadrature transition skipped a state */
+  SMART_FAULT_ENCODER = 1u << 2,       /* the decoder saw it was served too late (encoders.c) */
   SMART_FAULT_AT_LIMIT = 1u << 3,      /* a joint is past a limit: drive only back inside */
   SMART_FAULT_RESET_WDT = 1u << 4,     /* the MCU was reset by its hardware watchdog */
   SMART_FAULT_STOPPED = 1u << 5        /* STOP or watchdog: motors off until new targets */

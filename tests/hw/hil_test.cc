@@ -120,7 +120,7 @@ TEST(Hil, WatchdogStopsTheMotorsWithin300msOfACutLink) {
   BenchProcess bench({"--speed", "1"});
   SerialLink link(linkTo(bench));
   link.ping();
-  const CountVector far(20000, 0, 10000, -10000);  // 1.7 s of travel for neck_pan
+  const CountVector far(20000, 0, 10000, -10000);  // 1.1 s of travel for neck_pan
   ASSERT_EQ(link.setTargets(far).status, SMART_STATUS_OK);
   smart_state s{};
   do {

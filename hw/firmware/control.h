@@ -1,5 +1,5 @@
-/* Position control of the four joints in the 1 kHz Timer0 interrupt: velocity-limited setpoint
- * ramp, PID with feed-forward, joint limits, link watchdog, velocity estimate, tilt ADC.
+/* Position control of the four joints in the 1 kHz Timer0 interrupt: trapezoidal setpoint,
+ * PID with feed-forward, joint limits, link watchdog, velocity estimate, tilt ADC.
  * In: targets (encoder counts) from commands. Out: motor duties, the state for READ_STATE. */
 #ifndef SMART_FW_CONTROL_H
 #define SMART_FW_CONTROL_H

@@ -1,13 +1,14 @@
 // smart_hw_steps: step responses of the firmware's position loop on the bench, per joint, and
 // what the interrupts cost meanwhile. Prints a Markdown table (docs/HARDWARE.md quotes it).
-#include <CLI/CLI.hpp>
-
 #include <fcntl.h>
+#include <sim_avr.h>
 #include <unistd.h>
 
+#include <CLI/CLI.hpp>
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <cstdarg>
 #include <cstdio>
 #include <exception>
 #include <string>
@@ -34,7 +35,9 @@ struct StepCase {
   double window_s = 1.0;          // simulated time recorded
 };
 
-int32_t degrees(double deg) { return static_cast<int32_t>(std::lround(deg * M_PI / 180 * kCountsPerRad)); }
+int32_t degrees(double deg) {
+  return static_cast<int32_t>(std::lround(deg * M_PI / 180 * kCountsPerRad));
+}
 
 // The host's end of the bench's pty: frames out, the last state reply in.
 class Host {
@@ -111,7 +114,9 @@ JointFigures figures(const std::vector<int64_t>& counts, const std::vector<doubl
   return f;
 }
 
-std::string milliseconds(double ms) { return std::isnan(ms) ? "never" : std::to_string(std::lround(ms)); }
+std::string milliseconds(double ms) {
+  return std::isnan(ms) ? "never" : std::to_string(std::lround(ms));
+}
 
 void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool print_profile) {
   const double window_s = c.window_s;
@@ -144,12 +149,13 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
   bench.runFor(0.03);
   host.poll();
   const smart_state& s = host.state();
-  smart::require(host.acks() == 1, "steps: the firmware did not accept the targets of '" + c.name + "'");
+  smart::require(host.acks() == 1,
+                 "steps: the firmware did not accept the targets of '" + c.name + "'");
   for (int j = 0; j < 4; ++j) {
     if (c.target[j] == 0) continue;
     const JointFigures f = figures(counts[j], speeds[j], driven[j], c.target[j]);
-    std::printf("| %s | %s | %+.1f deg | %s | %s | %.0f (%.1f %%) | %.2f | %+lld |\n", c.name.c_str(),
-                kJointNames[j], c.target[j] / kCountsPerRad * 180 / M_PI,
+    std::printf("| %s | %s | %+.1f deg | %s | %s | %.0f (%.1f %%) | %.2f | %+lld |\n",
+                c.name.c_str(), kJointNames[j], c.target[j] / kCountsPerRad * 180 / M_PI,
                 milliseconds(f.reach_ms).c_str(), milliseconds(f.settle_ms).c_str(), f.overshoot,
                 100 * f.overshoot / std::abs(c.target[j]), f.peak_speed,
                 static_cast<long long>(s.position[j] - bench.motor(j).count()));
@@ -164,27 +170,35 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
     isr_cycles += static_cast<double>(p.total_cycles);
   }
   const auto& tick = profile.vectors[15];
-  std::printf("|  | cpu busy %.1f %%, encoder isr %.1f %% (longest %llu cycles, longest wait %llu), "
-              "tick mean %.0f / max %llu cycles, encoder fault %s |  |  |  |  |  |\n",
-              100 * profile.busy(), 100 * isr_cycles / (window_s * SMART_BOARD_F_CPU),
-              static_cast<unsigned long long>(isr_max), static_cast<unsigned long long>(latency),
-              tick.runs ? static_cast<double>(tick.total_cycles) / tick.runs : 0.0,
-              static_cast<unsigned long long>(tick.max_cycles),
-              (s.fault_flags & SMART_FAULT_ENCODER) ? "**yes**" : "no");
+  std::printf(
+      "|  | cpu busy %.1f %%, encoder isr %.1f %% (longest %llu cycles, longest wait %llu), "
+      "tick mean %.0f / max %llu cycles, encoder fault %s |  |  |  |  |  |\n",
+      100 * profile.busy(), 100 * isr_cycles / (window_s * SMART_BOARD_F_CPU),
+      static_cast<unsigned long long>(isr_max), static_cast<unsigned long long>(latency),
+      tick.runs ? static_cast<double>(tick.total_cycles) / tick.runs : 0.0,
+      static_cast<unsigned long long>(tick.max_cycles),
+      (s.fault_flags & SMART_FAULT_ENCODER) ? "**yes**" : "no");
   std::fflush(stdout);
+}
+
+// simavr's messages ("Loaded ... .text") go to stderr, off the table.
+void logToStderr(avr_t*, int, const char* format, va_list arguments) {
+  std::vfprintf(stderr, format, arguments);
 }
 
 }  // namespace
 
 int main(int argc, char** argv) {
+  avr_global_logger_set(logToStderr);
   smart::bench::BenchOptions options;
   options.firmware = SMART_FW_ELF_DEFAULT;
   options.speed = 0;
-  CLI::App app{"Step responses of the firmware's position control on the simavr bench: per "
-               "joint, the time to within 2 counts of the target and to stay there, overshoot, "
-               "peak speed, lost counts; and the CPU share of the interrupts meanwhile. The host "
-               "polls READ_STATE every 20 ms as the closed loop does.",
-               "smart_hw_steps"};
+  CLI::App app{
+      "Step responses of the firmware's position control on the simavr bench: per "
+      "joint, the time to within 2 counts of the target and to stay there, overshoot, "
+      "peak speed, lost counts; and the CPU share of the interrupts meanwhile. The host "
+      "polls READ_STATE every 20 ms as the closed loop does.",
+      "smart_hw_steps"};
   app.add_option("--firmware", options.firmware, "Firmware ELF")->capture_default_str();
   bool print_profile = false;
   app.add_flag("--profile", print_profile,
@@ -200,8 +214,9 @@ int main(int argc, char** argv) {
       {"all at full speed", {20000, 8000, 12000, -12000}, 3.0},
   };
   try {
-    std::printf("| step | joint | size | reach ms | settle ms | overshoot counts | peak rad/s | "
-                "lost counts |\n|---|---|---|---|---|---|---|---|\n");
+    std::printf(
+        "| step | joint | size | reach ms | settle ms | overshoot counts | peak rad/s | "
+        "lost counts |\n|---|---|---|---|---|---|---|---|\n");
     for (const StepCase& c : cases) runCase(c, options, print_profile);
   } catch (const std::exception& e) {
     std::fprintf(stderr, "smart_hw_steps: error: %s\n", e.what());

@@ -116,6 +116,46 @@ TEST(Hil, AllFourJointsReachTargetsWithinTwoCountsInUnderOneSecond) {
   EXPECT_EQ(s.fault_flags & (SMART_FAULT_ENCODER | SMART_FAULT_WATCHDOG), 0);
 }
 
+// x2 decoding: only channel A's interrupts run (B's stay masked), yet the firmware counts every
+// shaft count: odd targets are reached and the firmware's counts equal the shafts' exactly.
+TEST(Hil, EncodersCountEveryShaftCountWithInterruptsOnChannelAOnly) {
+  BenchProcess bench({"--speed", "1"});
+  SerialLink link(linkTo(bench));
+  link.ping();
+  bench.command("profile");  // starts the interrupt profile from here
+  ASSERT_TRUE(bench.waitFor([](const std::string& l) { return l.find(" profile ") != std::string::npos; },
+                            milliseconds(2000)));
+  const CountVector target(3001, -2501, 4999, -3);
+  ASSERT_EQ(link.setTargets(target).status, SMART_STATUS_OK);
+  // Counting only A's edges by 2 would never report an odd count: each joint must be seen
+  // exactly at its odd target.
+  bool seen[4] = {false, false, false, false};
+  const uint32_t start_ms = link.readState().uptime_ms;
+  smart_state s{};
+  while (!(seen[0] && seen[1] && seen[2] && seen[3])) {
+    s = link.readState();
+    for (int j = 0; j < 4; ++j) seen[j] = seen[j] || s.position[j] == target[j];
+    ASSERT_LT(s.uptime_ms - start_ms, 3000u)
+        << "seen exactly at the target: " << seen[0] << seen[1] << seen[2] << seen[3];
+  }
+  // The firmware's counts against the shafts' (neck_tilt may dither by a count under gravity
+  // between the two reads).
+  std::this_thread::sleep_for(milliseconds(100));
+  const CountVector physical = physicalCounts(bench);
+  const smart_state after = link.readState();
+  for (int j = 0; j < 4; ++j) EXPECT_NEAR(after.position[j], physical[j], 1) << "joint " << j;
+  EXPECT_EQ(after.fault_flags & SMART_FAULT_ENCODER, 0);
+  bench.command("profile");
+  const auto profile = bench.waitFor(
+      [](const std::string& l) { return l.find(" profile ") != std::string::npos; }, milliseconds(2000));
+  ASSERT_TRUE(profile);
+  RecordProperty("profile", *profile);
+  for (const char* a : {" INT0=", " INT2=", " INT4=", " INT6="})
+    EXPECT_NE(profile->find(a), std::string::npos) << a << " never ran: " << *profile;
+  for (const char* b : {" INT1=", " INT3=", " INT5=", " INT7="})
+    EXPECT_EQ(profile->find(b), std::string::npos) << b << " (channel B) ran: " << *profile;
+}
+
 TEST(Hil, WatchdogStopsTheMotorsWithin300msOfACutLink) {
   BenchProcess bench({"--speed", "1"});
   SerialLink link(linkTo(bench));

@@ -68,7 +68,7 @@ std::array<MotorParams, 4> headMotorParams() {
   // accelerate, but never so fast that the interrupt-driven decoding loses counts.
   MotorParams neck_pan{1.6, 0.030, 0.03, 0.0, -1.62, 1.62};
   MotorParams neck_tilt{1.6, 0.030, 0.03, 0.05, -0.65, 0.85};
-  MotorParams eye{2.667, 0.010, 0.03, 0.0, -0.835, 0.835};
+  MotorParams eye{2.4, 0.010, 0.03, 0.0, -0.835, 0.835};
   return {neck_pan, neck_tilt, eye, eye};
 }
 

@@ -33,6 +33,10 @@ struct StepCase {
   std::string name;
   std::array<int32_t, 4> target;  // counts, from the rest pose 0
   double window_s = 1.0;          // simulated time recorded
+  // When first_ms > 0: `first` is sent at 0 and `target` first_ms later (a target moved while
+  // the joints are under way, as the closed loop does every frame).
+  std::array<int32_t, 4> first{};
+  int first_ms = 0;
 };
 
 int32_t degrees(double deg) {
@@ -127,7 +131,7 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
   bench.runFor(0.02);
   host.poll();
   bench.resetProfile();
-  host.setTargets(c.target);
+  host.setTargets(c.first_ms > 0 ? c.first : c.target);
   const int window_ms = static_cast<int>(std::lround(window_s * 1000));
   std::array<std::vector<int64_t>, 4> counts;
   std::array<std::vector<double>, 4> speeds;
@@ -136,6 +140,7 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
     bench.runFor(0.001);
     host.poll();
     if (ms % kPollMs == kPollMs - 1) host.readState();
+    if (c.first_ms > 0 && ms == c.first_ms) host.setTargets(c.target);
     for (int j = 0; j < 4; ++j) {
       counts[j].push_back(bench.motor(j).count());
       speeds[j].push_back(bench.motor(j).velocity());
@@ -149,7 +154,7 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
   bench.runFor(0.03);
   host.poll();
   const smart_state& s = host.state();
-  smart::require(host.acks() == 1,
+  smart::require(host.acks() == (c.first_ms > 0 ? 2 : 1),
                  "steps: the firmware did not accept the targets of '" + c.name + "'");
   for (int j = 0; j < 4; ++j) {
     if (c.target[j] == 0) continue;
@@ -212,6 +217,11 @@ int main(int argc, char** argv) {
       {"neck pan", {degrees(15), 0, 0, 0}},
       {"hil targets", {4000, 2500, 5000, -5000}},
       {"all at full speed", {20000, 8000, 12000, -12000}, 3.0},
+      // Moved to inside the braking distance while at full speed: passed, then approached back.
+      {"eye 30 deg cut to 5 at 60 ms", {0, 0, degrees(5), degrees(5)}, 1.0,
+       {0, 0, degrees(30), degrees(30)}, 60},
+      {"neck pan 30 deg cut to 8 at 150 ms", {degrees(8), 0, 0, 0}, 1.0,
+       {degrees(30), 0, 0, 0}, 150},
   };
   try {
     std::printf(

@@ -23,6 +23,7 @@ static const int32_t kFF[4] = SMART_FW_KFF_Q8, kP[4] = SMART_FW_KP_Q8;
 static const int32_t kD[4] = SMART_FW_KD_Q8, kI[4] = SMART_FW_KI_Q8;
 static const int32_t kA[4] = SMART_FW_KA_Q8;
 static const int32_t kAccel[4] = SMART_FW_ACCEL_COUNTS_PER_S2;
+static const int32_t kDecel[4] = SMART_FW_DECEL_COUNTS_PER_S2;
 
 /* Written by commands (main loop, interrupts off) and by the tick. */
 static volatile int32_t target_[4];
@@ -33,6 +34,7 @@ static volatile uint16_t since_frame_ms_;
 static int32_t setpoint_q8_[4]; /* ramped setpoint, counts * 256 */
 static int32_t step_q8_[4];     /* setpoint speed limit, counts * 256 per tick */
 static int32_t accel_q8_[4];    /* setpoint acceleration limit, counts * 256 per tick^2 */
+static int32_t decel_q8_[4];    /* setpoint deceleration limit, counts * 256 per tick^2 */
 static int32_t v_ref_q8_[4];    /* setpoint velocity, counts * 256 per tick */
 static int32_t integral_[4];
 static int32_t previous_[4];
@@ -69,6 +71,7 @@ void control_init(uint16_t initial_faults) {
     const int32_t speed = kModelSpeed[j] < kDecoderSpeed[j] ? kModelSpeed[j] : kDecoderSpeed[j];
     step_q8_[j] = speed * 256 / 1000;
     accel_q8_[j] = kAccel[j] * 256 / 1000000;
+    decel_q8_[j] = kDecel[j] * 256 / 1000000;
     previous_[j] = window_start_[j] = pos[j];
   }
   hold_here(pos);
@@ -175,29 +178,36 @@ uint8_t control_take_tick(void) {
 }
 
 /* Trapezoidal setpoint: the velocity moves towards the speed cap (signed towards the target) by
- * at most the acceleration limit per tick, and towards 0 once the target is within braking
- * distance (v^2 >= 2 a d). Near the target a step of at most twice the acceleration lands on it.
- * A target moved inside the braking distance is passed and approached again from the far side,
- * within the acceleration limit: the motor could not follow a sharper stop. Returns the
- * acceleration (counts * 256 per tick^2). */
+ * at most the acceleration limit per tick, and slows down by at most the deceleration limit
+ * (higher: back EMF helps a braking motor), towards 0 once the target is within braking
+ * distance. Near the target, at a speed of at most 2d, a step lands on it. A
+ * target moved inside the braking distance is passed and approached again from the far side,
+ * within the limits: the motor could not follow a sharper stop. Returns the acceleration
+ * (counts * 256 per tick^2). */
 static int32_t ramp_setpoint(uint8_t j) {
   const int32_t e = target_[j] * 256 - setpoint_q8_[j];
-  const int32_t a = accel_q8_[j];
+  const int32_t up = accel_q8_[j], down = decel_q8_[j];
   int32_t v = v_ref_q8_[j];
   const int32_t v_before = v;
   int32_t want = e > 0 ? step_q8_[j] : (e < 0 ? -step_q8_[j] : 0);
   const int32_t distance = (e < 0 ? -e : e) >> 8; /* counts */
   const int32_t speed = v < 0 ? -v : v;
   /* Braking distances at the caps are under 2000 counts: farther, no test (and no overflow). */
-  if (speed && (v > 0) == (e > 0) && distance < 4096 && speed * speed >= 2 * a * distance * 256)
+  /* Braking from the next tick covers about (v^2 + v d) / 2d after this tick's v: brake now
+   * when that would pass the target. */
+  if (speed && (v > 0) == (e > 0) && distance < 4096 &&
+      speed * (speed + 3 * down) >= 2 * down * distance * 256)
     want = 0;
   if (v < want) {
-    v = v + a < want ? v + a : want;
+    const int32_t step = v < 0 ? down : up;
+    v = v + step < want ? v + step : want;
   } else if (v > want) {
-    v = v - a > want ? v - a : want;
+    const int32_t step = v > 0 ? down : up;
+    v = v - step > want ? v - step : want;
   }
-  const int32_t reach = e < 0 ? -e : e;
-  if ((e >= 0) == (v >= 0) && (v < 0 ? -v : v) >= reach && reach <= 2 * a) v = e;
+  /* Landing: only from a speed of at most 2d, so that it stays within the limits. */
+  const int32_t reach = e < 0 ? -e : e, speed_now = v < 0 ? -v : v;
+  if ((e >= 0) == (v >= 0) && speed_now >= reach && speed_now <= 2 * down) v = e;
   v_ref_q8_[j] = v;
   setpoint_q8_[j] += v;
   return v - v_before;

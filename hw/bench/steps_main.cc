@@ -37,6 +37,9 @@ struct StepCase {
   // the joints are under way, as the closed loop does every frame).
   std::array<int32_t, 4> first{};
   int first_ms = 0;
+  // When stop_ms > 0: STOP at stop_ms and CALIBRATE to the shafts' counts 100 ms later, with
+  // the joints still moving; only the interrupt line is printed (the locks of those commands).
+  int stop_ms = 0;
 };
 
 int32_t degrees(double deg) {
@@ -64,6 +67,13 @@ class Host {
     send(SMART_MSG_SET_TARGETS, payload, smart_pack_targets(&t, payload));
   }
   void readState() { send(SMART_MSG_READ_STATE, nullptr, 0); }
+  void stop() { send(SMART_MSG_STOP, nullptr, 0); }
+  void calibrate(const std::array<int32_t, 4>& counts) {
+    smart_targets t;
+    std::copy(counts.begin(), counts.end(), t.counts);
+    uint8_t payload[SMART_TARGETS_SIZE];
+    send(SMART_MSG_CALIBRATE, payload, smart_pack_targets(&t, payload));
+  }
   void poll() {
     uint8_t buffer[256];
     ssize_t n;
@@ -141,6 +151,12 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
     host.poll();
     if (ms % kPollMs == kPollMs - 1) host.readState();
     if (c.first_ms > 0 && ms == c.first_ms) host.setTargets(c.target);
+    if (c.stop_ms > 0 && ms == c.stop_ms) host.stop();
+    if (c.stop_ms > 0 && ms == c.stop_ms + 100) {
+      std::array<int32_t, 4> now;
+      for (int j = 0; j < 4; ++j) now[j] = static_cast<int32_t>(bench.motor(j).count());
+      host.calibrate(now);
+    }
     for (int j = 0; j < 4; ++j) {
       counts[j].push_back(bench.motor(j).count());
       speeds[j].push_back(bench.motor(j).velocity());
@@ -157,7 +173,7 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
   smart::require(host.acks() == (c.first_ms > 0 ? 2 : 1),
                  "steps: the firmware did not accept the targets of '" + c.name + "'");
   for (int j = 0; j < 4; ++j) {
-    if (c.target[j] == 0) continue;
+    if (c.target[j] == 0 || c.stop_ms > 0) continue;
     const JointFigures f = figures(counts[j], speeds[j], driven[j], c.target[j]);
     std::printf("| %s | %s | %+.1f deg | %s | %s | %.0f (%.1f %%) | %.2f | %+lld |\n",
                 c.name.c_str(), kJointNames[j], c.target[j] / kCountsPerRad * 180 / M_PI,
@@ -175,6 +191,12 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
     isr_cycles += static_cast<double>(p.total_cycles);
   }
   const auto& tick = profile.vectors[15];
+  if (c.stop_ms > 0) {
+    std::printf("| %s | all | | | | | |", c.name.c_str());
+    for (int j = 0; j < 4; ++j)
+      std::printf(" %+lld", static_cast<long long>(s.position[j] - bench.motor(j).count()));
+    std::printf(" |\n");
+  }
   std::printf(
       "|  | cpu busy %.1f %%, encoder isr %.1f %% (longest %llu cycles, longest wait %llu), "
       "tick mean %.0f / max %llu cycles, encoder fault %s |  |  |  |  |  |\n",
@@ -222,6 +244,7 @@ int main(int argc, char** argv) {
        {0, 0, degrees(30), degrees(30)}, 60},
       {"neck pan 30 deg cut to 8 at 150 ms", {degrees(8), 0, 0, 0}, 1.0,
        {degrees(30), 0, 0, 0}, 150},
+      {"STOP at full speed, CALIBRATE coasting", {20000, 8000, 12000, -12000}, 0.6, {}, 0, 300},
   };
   try {
     std::printf(

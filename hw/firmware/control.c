@@ -54,14 +54,11 @@ static uint8_t beyond_limits(const int32_t counts[4]) {
   return mask;
 }
 
-/* Targets and setpoints := where the joints are; integrators cleared. Interrupts off. */
+/* Targets and setpoints := where the joints are; integrators cleared. Interrupts off (the
+ * tick's watchdog). */
+static void hold_joint(uint8_t j, int32_t pos);
 static void hold_here(const int32_t pos[4]) {
-  for (uint8_t j = 0; j < 4; ++j) {
-    target_[j] = pos[j];
-    setpoint_q8_[j] = pos[j] * 256;
-    v_ref_q8_[j] = 0;
-    integral_[j] = 0;
-  }
+  for (uint8_t j = 0; j < 4; ++j) hold_joint(j, pos[j]);
 }
 
 void control_init(uint16_t initial_faults) {
@@ -84,51 +81,64 @@ void control_init(uint16_t initial_faults) {
   TIMSK |= _BV(OCIE0);
 }
 
-/* While running, one joint's target per interrupt lock: a lock over all four would hold the
- * encoders' A interrupts for longer than an eye count lasts at the speed cap. */
+/* Commands lock one joint at a time: a lock over all four would hold the encoders' A
+ * interrupts for longer than an eye count lasts at the speed cap (control_gains.h), and joints
+ * may still be moving (coasting after STOP). The tick cannot be preempted by the main loop, so
+ * it sees each joint either before or after its update. */
+static void hold_joint(uint8_t j, int32_t pos) { /* interrupts off */
+  target_[j] = pos;
+  setpoint_q8_[j] = pos * 256;
+  v_ref_q8_[j] = 0;
+  integral_[j] = 0;
+}
+
+static void motors_off_one_by_one(void) {
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { motors_drive(j, 0); } /* OCRn: 16-bit, shared TEMP */
+  }
+}
+
 uint8_t control_set_targets(const int32_t targets[4]) {
   const uint8_t mask = beyond_limits(targets);
-  const uint16_t cleared = SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED;
-  uint8_t restarted = 0;
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    if (mask) {
-      faults_ |= SMART_FAULT_LIMIT_REJECTED;
-    } else if (!running_) { /* restart from where the joints are, not from a stale setpoint */
-      for (uint8_t j = 0; j < 4; ++j) {
+  if (mask) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ |= SMART_FAULT_LIMIT_REJECTED; }
+    return mask;
+  }
+  /* Only the tick's watchdog clears running_, and this frame has just fed it. */
+  const uint8_t restart = !running_;
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      if (restart) { /* from where the joint is, not from a stale setpoint */
         setpoint_q8_[j] = position_[j] * 256;
         v_ref_q8_[j] = 0;
-        target_[j] = targets[j];
       }
-      running_ = 1;
-      faults_ &= (uint16_t)~cleared;
-      restarted = 1;
+      target_[j] = targets[j];
     }
   }
-  if (mask || restarted) return mask;
-  for (uint8_t j = 0; j < 4; ++j) {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { target_[j] = targets[j]; }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    running_ = 1;
+    faults_ &= (uint16_t)~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
   }
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ &= (uint16_t)~cleared; }
   return mask;
 }
 
 uint8_t control_calibrate(const int32_t counts_now[4]) {
   const uint8_t mask = beyond_limits(counts_now);
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    if (mask) {
-      faults_ |= SMART_FAULT_LIMIT_REJECTED;
-    } else {
-      encoders_set(counts_now);
-      for (uint8_t j = 0; j < 4; ++j) {
-        position_[j] = previous_[j] = window_start_[j] = counts_now[j];
-        velocity_[j] = 0;
-      }
-      hold_here(counts_now);
-      running_ = 0;
-      motors_off();
-      faults_ &= (uint16_t)~SMART_FAULT_LIMIT_REJECTED;
+  if (mask) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ |= SMART_FAULT_LIMIT_REJECTED; }
+    return mask;
+  }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { running_ = 0; }
+  motors_off_one_by_one();
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      encoders_set_joint(j, counts_now[j]);
+      position_[j] = previous_[j] = window_start_[j] = counts_now[j];
+      velocity_[j] = 0;
+      hold_joint(j, counts_now[j]);
     }
   }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ &= (uint16_t)~SMART_FAULT_LIMIT_REJECTED; }
   return mask;
 }
 
@@ -139,12 +149,14 @@ void control_home(void) {
 
 void control_stop(void) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    int32_t pos[4];
-    encoders_read(pos);
-    hold_here(pos);
-    running_ = 0;
-    motors_off();
+    running_ = 0; /* from the next tick on, duty 0 */
     faults_ |= SMART_FAULT_STOPPED;
+  }
+  motors_off_one_by_one();
+  int32_t pos[4];
+  encoders_read(pos);
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { hold_joint(j, pos[j]); }
   }
 }
 

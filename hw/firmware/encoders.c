@@ -85,12 +85,8 @@ void encoders_read(int32_t counts[4]) {
   }
 }
 
-void encoders_set(const int32_t counts[4]) {
-  for (uint8_t j = 0; j < 4; ++j) {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-      pairs_[j] = counts[j] + (a_[j] ^ B_OF(pins_of(j), j));
-    }
-  }
+void encoders_set_joint(uint8_t j, int32_t count) {
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { pairs_[j] = count + (a_[j] ^ B_OF(pins_of(j), j)); }
 }
 
 uint8_t encoders_take_error(void) {

@@ -9,8 +9,8 @@
 void encoders_init(void);
 /* Counts of all joints, copied atomically. */
 void encoders_read(int32_t counts[4]);
-/* Sets the counts the joints are at now (calibration). */
-void encoders_set(const int32_t counts[4]);
+/* Sets the count joint j is at now (calibration). */
+void encoders_set_joint(uint8_t j, int32_t count);
 /* 1 when an A interrupt found A back at its level with B changed (two A edges and motion
  * between them in one service: the count is ambiguous by 4) since the last call (then cleared). */
 uint8_t encoders_take_error(void);

@@ -208,9 +208,10 @@ void runCase(const StepCase& c, const smart::bench::BenchOptions& options, bool 
   std::fflush(stdout);
 }
 
-// simavr's messages ("Loaded ... .text") go to stderr, off the table.
-void logToStderr(avr_t*, int, const char* format, va_list arguments) {
-  std::vfprintf(stderr, format, arguments);
+// simavr's messages ("Loaded ... .text") go to stderr, off the table; its own logger's level
+// rule (the core's log level, everything before a core exists).
+void logToStderr(avr_t* avr, int level, const char* format, va_list arguments) {
+  if (!avr || avr->log >= level) std::vfprintf(stderr, format, arguments);
 }
 
 }  // namespace

@@ -21,6 +21,9 @@ static const int32_t kModelSpeed[4] = SMART_HEAD_VELOCITY_LIMIT_COUNTS_PER_S;
 static const int32_t kDecoderSpeed[4] = SMART_FW_DECODER_MAX_COUNTS_PER_S;
 static const int32_t kFF[4] = SMART_FW_KFF_Q8, kP[4] = SMART_FW_KP_Q8;
 static const int32_t kD[4] = SMART_FW_KD_Q8, kI[4] = SMART_FW_KI_Q8;
+static const int32_t kA[4] = SMART_FW_KA_Q8;
+static const int32_t kAccel[4] = SMART_FW_ACCEL_COUNTS_PER_S2;
+static const int32_t kDecel[4] = SMART_FW_DECEL_COUNTS_PER_S2;
 
 /* Written by commands (main loop, interrupts off) and by the tick. */
 static volatile int32_t target_[4];
@@ -30,6 +33,9 @@ static volatile uint16_t since_frame_ms_;
 /* Tick-only state. */
 static int32_t setpoint_q8_[4]; /* ramped setpoint, counts * 256 */
 static int32_t step_q8_[4];     /* setpoint speed limit, counts * 256 per tick */
+static int32_t accel_q8_[4];    /* setpoint acceleration limit, counts * 256 per tick^2 */
+static int32_t decel_q8_[4];    /* setpoint deceleration limit, counts * 256 per tick^2 */
+static int32_t v_ref_q8_[4];    /* setpoint velocity, counts * 256 per tick */
 static int32_t integral_[4];
 static int32_t previous_[4];
 static int32_t window_start_[4];
@@ -48,13 +54,11 @@ static uint8_t beyond_limits(const int32_t counts[4]) {
   return mask;
 }
 
-/* Targets and setpoints := where the joints are; integrators cleared. Interrupts off. */
+/* Targets and setpoints := where the joints are; integrators cleared. Interrupts off (the
+ * tick's watchdog). */
+static void hold_joint(uint8_t j, int32_t pos);
 static void hold_here(const int32_t pos[4]) {
-  for (uint8_t j = 0; j < 4; ++j) {
-    target_[j] = pos[j];
-    setpoint_q8_[j] = pos[j] * 256;
-    integral_[j] = 0;
-  }
+  for (uint8_t j = 0; j < 4; ++j) hold_joint(j, pos[j]);
 }
 
 void control_init(uint16_t initial_faults) {
@@ -63,6 +67,8 @@ void control_init(uint16_t initial_faults) {
   for (uint8_t j = 0; j < 4; ++j) {
     const int32_t speed = kModelSpeed[j] < kDecoderSpeed[j] ? kModelSpeed[j] : kDecoderSpeed[j];
     step_q8_[j] = speed * 256 / 1000;
+    accel_q8_[j] = kAccel[j] * 256 / 1000000;
+    decel_q8_[j] = kDecel[j] * 256 / 1000000;
     previous_[j] = window_start_[j] = pos[j];
   }
   hold_here(pos);
@@ -75,40 +81,64 @@ void control_init(uint16_t initial_faults) {
   TIMSK |= _BV(OCIE0);
 }
 
+/* Commands lock one joint at a time: a lock over all four would hold the encoders' A
+ * interrupts for longer than an eye count lasts at the speed cap (control_gains.h), and joints
+ * may still be moving (coasting after STOP). The tick cannot be preempted by the main loop, so
+ * it sees each joint either before or after its update. */
+static void hold_joint(uint8_t j, int32_t pos) { /* interrupts off */
+  target_[j] = pos;
+  setpoint_q8_[j] = pos * 256;
+  v_ref_q8_[j] = 0;
+  integral_[j] = 0;
+}
+
+static void motors_off_one_by_one(void) {
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { motors_drive(j, 0); } /* OCRn: 16-bit, shared TEMP */
+  }
+}
+
 uint8_t control_set_targets(const int32_t targets[4]) {
   const uint8_t mask = beyond_limits(targets);
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    if (mask) {
-      faults_ |= SMART_FAULT_LIMIT_REJECTED;
-    } else {
-      if (!running_) { /* restart from where the joints are, not from a stale setpoint */
-        for (uint8_t j = 0; j < 4; ++j) setpoint_q8_[j] = position_[j] * 256;
+  if (mask) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ |= SMART_FAULT_LIMIT_REJECTED; }
+    return mask;
+  }
+  /* Only the tick's watchdog clears running_, and this frame has just fed it. */
+  const uint8_t restart = !running_;
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      if (restart) { /* from where the joint is, not from a stale setpoint */
+        setpoint_q8_[j] = position_[j] * 256;
+        v_ref_q8_[j] = 0;
       }
-      for (uint8_t j = 0; j < 4; ++j) target_[j] = targets[j];
-      running_ = 1;
-      faults_ &= (uint16_t)~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
+      target_[j] = targets[j];
     }
+  }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+    running_ = 1;
+    faults_ &= (uint16_t)~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
   }
   return mask;
 }
 
 uint8_t control_calibrate(const int32_t counts_now[4]) {
   const uint8_t mask = beyond_limits(counts_now);
-  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    if (mask) {
-      faults_ |= SMART_FAULT_LIMIT_REJECTED;
-    } else {
-      encoders_set(counts_now);
-      for (uint8_t j = 0; j < 4; ++j) {
-        position_[j] = previous_[j] = window_start_[j] = counts_now[j];
-        velocity_[j] = 0;
-      }
-      hold_here(counts_now);
-      running_ = 0;
-      motors_off();
-      faults_ &= (uint16_t)~SMART_FAULT_LIMIT_REJECTED;
+  if (mask) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ |= SMART_FAULT_LIMIT_REJECTED; }
+    return mask;
+  }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { running_ = 0; }
+  motors_off_one_by_one();
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
+      encoders_set_joint(j, counts_now[j]);
+      position_[j] = previous_[j] = window_start_[j] = counts_now[j];
+      velocity_[j] = 0;
+      hold_joint(j, counts_now[j]);
     }
   }
+  ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { faults_ &= (uint16_t)~SMART_FAULT_LIMIT_REJECTED; }
   return mask;
 }
 
@@ -119,12 +149,14 @@ void control_home(void) {
 
 void control_stop(void) {
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-    int32_t pos[4];
-    encoders_read(pos);
-    hold_here(pos);
-    running_ = 0;
-    motors_off();
+    running_ = 0; /* from the next tick on, duty 0 */
     faults_ |= SMART_FAULT_STOPPED;
+  }
+  motors_off_one_by_one();
+  int32_t pos[4];
+  encoders_read(pos);
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { hold_joint(j, pos[j]); }
   }
 }
 
@@ -157,19 +189,52 @@ uint8_t control_take_tick(void) {
   return t;
 }
 
-/* One joint's PID with velocity feed-forward; returns the duty. */
+/* Trapezoidal setpoint: the velocity moves towards the speed cap (signed towards the target) by
+ * at most the acceleration limit per tick, and slows down by at most the deceleration limit
+ * (higher: back EMF helps a braking motor), towards 0 once the target is within braking
+ * distance. Near the target, at a speed of at most 2d, a step lands on it. A
+ * target moved inside the braking distance is passed and approached again from the far side,
+ * within the limits: the motor could not follow a sharper stop. Returns the acceleration
+ * (counts * 256 per tick^2). */
+static int32_t ramp_setpoint(uint8_t j) {
+  const int32_t e = target_[j] * 256 - setpoint_q8_[j];
+  const int32_t up = accel_q8_[j], down = decel_q8_[j];
+  int32_t v = v_ref_q8_[j];
+  const int32_t v_before = v;
+  int32_t want = e > 0 ? step_q8_[j] : (e < 0 ? -step_q8_[j] : 0);
+  const int32_t distance = (e < 0 ? -e : e) >> 8; /* counts */
+  const int32_t speed = v < 0 ? -v : v;
+  /* Braking distances at the caps are under 2000 counts: farther, no test (and no overflow). */
+  /* Braking from the next tick covers about (v^2 + v d) / 2d after this tick's v: brake now
+   * when that would pass the target. */
+  if (speed && (v > 0) == (e > 0) && distance < 4096 &&
+      speed * (speed + 3 * down) >= 2 * down * distance * 256)
+    want = 0;
+  if (v < want) {
+    const int32_t step = v < 0 ? down : up;
+    v = v + step < want ? v + step : want;
+  } else if (v > want) {
+    const int32_t step = v > 0 ? down : up;
+    v = v - step > want ? v - step : want;
+  }
+  /* Landing: only from a speed of at most 2d, so that it stays within the limits. */
+  const int32_t reach = e < 0 ? -e : e, speed_now = v < 0 ? -v : v;
+  if ((e >= 0) == (v >= 0) && speed_now >= reach && speed_now <= 2 * down) v = e;
+  v_ref_q8_[j] = v;
+  setpoint_q8_[j] += v;
+  return v - v_before;
+}
+
+/* One joint's PID with velocity and acceleration feed-forward; returns the duty. */
 static int16_t control_joint(uint8_t j, int32_t pos) {
-  /* Ramp the setpoint towards the target at the joint's speed limit. */
-  int32_t v_ref_q8 = target_[j] * 256 - setpoint_q8_[j];
-  if (v_ref_q8 > step_q8_[j]) v_ref_q8 = step_q8_[j];
-  if (v_ref_q8 < -step_q8_[j]) v_ref_q8 = -step_q8_[j];
-  setpoint_q8_[j] += v_ref_q8;
+  const int32_t a_ref_q8 = ramp_setpoint(j);
+  const int32_t v_ref_q8 = v_ref_q8_[j];
 
   int32_t error = ((setpoint_q8_[j] + 128) >> 8) - pos;
   if (error > 20000) error = 20000;
   if (error < -20000) error = -20000;
   const int32_t velocity = pos - previous_[j];
-  int32_t u_q8 = (kFF[j] * v_ref_q8 >> 8) + kP[j] * error +
+  int32_t u_q8 = (kFF[j] * v_ref_q8 >> 8) + (kA[j] * a_ref_q8 >> 8) + kP[j] * error +
                  (kD[j] * (v_ref_q8 - velocity * 256) >> 8) + integral_[j];
   int32_t u = u_q8 >> 8;
   /* Integrate only while unsaturated (anti-windup). */

@@ -1,7 +1,6 @@
 #include "controllers/convergence.h"
 
 #include <Eigen/Geometry>
-#include <algorithm>
 #include <cmath>
 
 namespace smart {

@@ -62,7 +62,7 @@ struct VergenceController::Impl {
   LandmarkTracker tracker;
   ZeroDisparityFilter zero_disparity;
   ObjectCentreFinder object_centre;
-  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();  // head-base frame
+  Eigen::Vector3d estimate = Eigen::Vector3d::Zero();      // head-base frame
   Eigen::Vector3d chosen_point = Eigen::Vector3d::Zero();  // the landmark when it was chosen
   Eye master = Eye::Left;
   double start_time = 0;
@@ -78,7 +78,7 @@ struct VergenceController::Impl {
   // aim last moved, newest last (see VergenceParams::hunting_frames).
   std::array<std::vector<double>, 2> error_history;
   double neck_pan_target = 0;     // held while verging on one landmark
-  int frames_since_fixation = 0;  // or since the last turn home
+  int frames_since_fixation = 0;  // or since the last stall turn
   int stalls = 0;                 // stalled searches since the last fixation
 
   int fixation_index = 0;

@@ -53,11 +53,12 @@ struct VergenceParams {
   // A converged point inside a fixated region's disc and within this relative depth of it is a
   // return to that region: given up, not a new fixation.
   double return_depth_ratio = 0.08;
-  // When this many frames passed without a fixation (since the last one or the last turn
-  // home), a search frame without a landmark turns the head back to its home pose (every joint
-  // at 0: straight ahead, eyes parallel). With the neck turned towards fixated objects the
-  // search drifts to the scene's edge (a wall's end, the void beside it), or the objects left to
-  // see are at one eye's border only, outside the other's view, and it stalls on plain floor.
+  // When this many frames passed without a fixation (since the last one or the last turn), a
+  // search frame without a landmark turns the head: the first time back to its home pose (every
+  // joint at 0: straight ahead, eyes parallel), then around (stall_pans_deg). With the neck turned
+  // towards fixated objects the search drifts to the scene's edge (a wall's end, the void beside
+  // it), or the objects left to see are at one eye's border only, outside the other's view, and it
+  // stalls on plain floor.
   int stalled_frames = 60;
   // The neck pan (degrees) of each stall since the last fixation, in turn: the first is home,
   // the next ones look to either side, where objects seen by one eye only, or at one eye's

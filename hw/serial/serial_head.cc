@@ -52,8 +52,11 @@ double tiltAngleFromAdc(uint16_t adc) {
 }
 
 SerialHead::SerialHead(const SerialHeadOptions& options, std::unique_ptr<StereoSource> cameras)
-    : options_(options), link_(options.link), cameras_(std::move(cameras)),
-      encoder_(firmwareEncoder()), limits_(firmwareJointLimits()) {
+    : options_(options),
+      link_(options.link),
+      cameras_(std::move(cameras)),
+      encoder_(firmwareEncoder()),
+      limits_(firmwareJointLimits()) {
   for (int j = 0; j < kHeadJointCount; ++j) {
     lower_counts_[j] = static_cast<int32_t>(kLowerCounts[j]);
     upper_counts_[j] = static_cast<int32_t>(kUpperCounts[j]);
@@ -64,7 +67,8 @@ SerialHead::SerialHead(const SerialHeadOptions& options, std::unique_ptr<StereoS
               std::to_string(pong_.protocol_version) + ", expected " +
               std::to_string(SMART_PROTOCOL_VERSION));
   require(pong_.counts_per_rev == static_cast<uint32_t>(SMART_HEAD_COUNTS_PER_REV),
-          "serial: firmware on " + link_.port() + " counts " + std::to_string(pong_.counts_per_rev) +
+          "serial: firmware on " + link_.port() + " counts " +
+              std::to_string(pong_.counts_per_rev) +
               " per revolution, models/smart_head.xml says " +
               std::to_string(SMART_HEAD_COUNTS_PER_REV));
   if (options.calibrate_from_tilt) {
@@ -109,8 +113,7 @@ HeadState SerialHead::stateOf(uint32_t uptime_ms, const int32_t (&position)[SMAR
 
 HeadState SerialHead::read() {
   HeadState h;
-  if (moved_state_ &&
-      std::chrono::steady_clock::now() - moved_at_ <= options_.reuse_state_within) {
+  if (moved_state_ && std::chrono::steady_clock::now() - moved_at_ <= options_.reuse_state_within) {
     h = *moved_state_;
   } else {
     const smart_state s = link_.readState();
@@ -132,9 +135,9 @@ void SerialHead::write(const JointVector& targets) {
                        "] rad; not sent");
   }
   const smart_motion m = link_.move(counts);
-  require(m.status == SMART_STATUS_OK,
-          "serial: the firmware refused the targets (status " + std::to_string(m.status) +
-              ", joint mask 0x" + std::to_string(m.rejected_mask) + ")");
+  require(m.status == SMART_STATUS_OK, "serial: the firmware refused the targets (status " +
+                                           std::to_string(m.status) + ", joint mask 0x" +
+                                           std::to_string(m.rejected_mask) + ")");
   moved_state_ = stateOf(m.uptime_ms, m.position, m.velocity, m.fault_flags, m.tilt_adc);
   moved_at_ = std::chrono::steady_clock::now();
 }

@@ -4,8 +4,8 @@
 #pragma once
 
 #include <chrono>
-#include <optional>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include "head/head_backend.h"
@@ -17,7 +17,7 @@ namespace smart {
 struct SerialHeadOptions {
   SerialLinkOptions link;
   StereoSourceOptions cameras;
-  double baseline = 0.12;          // m, measured on the head
+  double baseline = 0.12;           // m, measured on the head
   bool calibrate_from_tilt = true;  // set neck_tilt's encoder offset from the tilt sensor at start
   // A frame's read() takes the state that came back with the previous frame's command when no
   // longer ago than this (no READ_STATE round trip); else it asks for the state.

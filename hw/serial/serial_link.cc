@@ -34,14 +34,22 @@ smart_targets targetsOf(const CountVector& counts) {
 
 const char* messageName(uint8_t type) {
   switch (type & ~SMART_REPLY) {
-    case SMART_MSG_PING: return "PING";
-    case SMART_MSG_SET_TARGETS: return "SET_TARGETS";
-    case SMART_MSG_READ_STATE: return "READ_STATE";
-    case SMART_MSG_HOME: return "HOME";
-    case SMART_MSG_CALIBRATE: return "CALIBRATE";
-    case SMART_MSG_STOP: return "STOP";
-    case SMART_MSG_MOVE: return "MOVE";
-    default: return "UNKNOWN";
+    case SMART_MSG_PING:
+      return "PING";
+    case SMART_MSG_SET_TARGETS:
+      return "SET_TARGETS";
+    case SMART_MSG_READ_STATE:
+      return "READ_STATE";
+    case SMART_MSG_HOME:
+      return "HOME";
+    case SMART_MSG_CALIBRATE:
+      return "CALIBRATE";
+    case SMART_MSG_STOP:
+      return "STOP";
+    case SMART_MSG_MOVE:
+      return "MOVE";
+    default:
+      return "UNKNOWN";
   }
 }
 
@@ -81,9 +89,8 @@ const smart_frame& SerialLink::request(uint8_t type, const uint8_t* payload, uin
 smart_pong SerialLink::ping() {
   const smart_frame& f = request(SMART_MSG_PING, nullptr, 0);
   smart_pong pong{};
-  require(smart_unpack_pong(&f, &pong), "serial: PING reply from " + port_.device() +
-                                            " has " + std::to_string(f.length) +
-                                            " payload bytes, expected " +
+  require(smart_unpack_pong(&f, &pong), "serial: PING reply from " + port_.device() + " has " +
+                                            std::to_string(f.length) + " payload bytes, expected " +
                                             std::to_string(SMART_PONG_SIZE));
   return pong;
 }
@@ -91,18 +98,17 @@ smart_pong SerialLink::ping() {
 smart_state SerialLink::readState() {
   const smart_frame& f = request(SMART_MSG_READ_STATE, nullptr, 0);
   smart_state state{};
-  require(smart_unpack_state(&f, &state), "serial: READ_STATE reply from " + port_.device() +
-                                              " has " + std::to_string(f.length) +
-                                              " payload bytes, expected " +
-                                              std::to_string(SMART_STATE_SIZE));
+  require(smart_unpack_state(&f, &state),
+          "serial: READ_STATE reply from " + port_.device() + " has " + std::to_string(f.length) +
+              " payload bytes, expected " + std::to_string(SMART_STATE_SIZE));
   return state;
 }
 
 smart_ack SerialLink::requestAck(uint8_t type, const uint8_t* payload, uint8_t length) {
   const smart_frame& f = request(type, payload, length);
   smart_ack ack{};
-  require(smart_unpack_ack(&f, &ack), std::string("serial: ") + messageName(type) +
-                                          " reply from " + port_.device() + " is malformed");
+  require(smart_unpack_ack(&f, &ack), std::string("serial: ") + messageName(type) + " reply from " +
+                                          port_.device() + " is malformed");
   return ack;
 }
 
@@ -117,10 +123,9 @@ smart_motion SerialLink::move(const CountVector& counts) {
   uint8_t payload[SMART_TARGETS_SIZE];
   const smart_frame& f = request(SMART_MSG_MOVE, payload, smart_pack_targets(&t, payload));
   smart_motion motion{};
-  require(smart_unpack_motion(&f, &motion), "serial: MOVE reply from " + port_.device() + " has " +
-                                                std::to_string(f.length) +
-                                                " payload bytes, expected " +
-                                                std::to_string(SMART_MOTION_SIZE));
+  require(smart_unpack_motion(&f, &motion),
+          "serial: MOVE reply from " + port_.device() + " has " + std::to_string(f.length) +
+              " payload bytes, expected " + std::to_string(SMART_MOTION_SIZE));
   return motion;
 }
 

@@ -13,10 +13,10 @@
 #include "core/image_io.h"
 #include "eval/gnuplot.h"
 #include "saliency/saliency_params.h"
+#include "serial_head.h"  // hw/serial
 #include "sim/ground_truth.h"
 #include "sim/scene_generator.h"
 #include "sim/sim_head.h"
-#include "serial_head.h"  // hw/serial
 
 namespace smart {
 namespace {
@@ -46,8 +46,7 @@ void moveToRest(HeadBackend& head) {
   head.write(rest);
   for (int k = 0; k < 300; ++k) {
     const HeadState s = head.read();
-    if ((s.angles - rest).cwiseAbs().maxCoeff() < 1e-3 &&
-        s.velocities.cwiseAbs().maxCoeff() < 1e-2)
+    if ((s.angles - rest).cwiseAbs().maxCoeff() < 1e-3 && s.velocities.cwiseAbs().maxCoeff() < 1e-2)
       return;
     head.wait(0.01);
   }
@@ -332,9 +331,8 @@ std::string VergenceEvalResult::markdown() const {
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
      << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
      << "| scenes whose first 5 fixations are on 5 different objects (" << m.scenes_short_of_5
-     << " scenes made fewer than 5) | "
-     << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
-     << verdict(m.first5_distinct_share >= 1.0) << " |\n"
+     << " scenes made fewer than 5) | " << cell(100 * m.first5_distinct_share, "%.0f %%")
+     << " | all | " << verdict(m.first5_distinct_share >= 1.0) << " |\n"
      << "| control frames per wall second (one thread, rendering included) | "
      << cell(m.frames_per_wall_s, "%.1f") << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30)
      << " |\n\n"

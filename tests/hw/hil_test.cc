@@ -4,9 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <cstring>
-#include <chrono>
 #include <random>
 #include <sstream>
 #include <thread>
@@ -33,8 +33,9 @@ SerialLinkOptions linkTo(const BenchProcess& bench, int retries = 3) {
 // Counts the bench reports for the physical joints ("status ... counts=a,b,c,d ...").
 CountVector physicalCounts(BenchProcess& bench) {
   bench.command("status");
-  const auto line = bench.waitFor(
-      [](const std::string& l) { return l.find(" status ") != std::string::npos; }, milliseconds(2000));
+  const auto line =
+      bench.waitFor([](const std::string& l) { return l.find(" status ") != std::string::npos; },
+                    milliseconds(2000));
   if (!line) throw SmartError("bench gave no status");
   const size_t at = line->find("counts=") + 7;
   std::istringstream in(line->substr(at, line->find(' ', at) - at));
@@ -81,8 +82,9 @@ TEST(Hil, StateRoundTripTakesTheTimeOfItsBytesAtTheBaudRate) {
                          (SMART_HEADER_SIZE + SMART_CRC_SIZE +                      // request
                           SMART_HEADER_SIZE + SMART_STATE_SIZE + SMART_CRC_SIZE) /  // reply
                          57600;
-  std::printf("READ_STATE round trip: median %.1f ms on the firmware's clock, %.1f ms on the wire\n",
-              median_ms, wire_ms);
+  std::printf(
+      "READ_STATE round trip: median %.1f ms on the firmware's clock, %.1f ms on the wire\n",
+      median_ms, wire_ms);
   EXPECT_GE(median_ms, wire_ms - 1);
   EXPECT_LE(median_ms, 1.5 * wire_ms) << "the link is slower than its baud rate";
 }
@@ -141,8 +143,8 @@ TEST(Hil, MoveSetsTheTargetsAndRepliesWithTheStateOfThatMoment) {
     const int64_t dt_ms = static_cast<int64_t>(s.uptime_ms) - m.uptime_ms;
     ASSERT_GE(dt_ms, 0);
     for (int j = 0; j < 4; ++j) {
-      const int64_t travel =
-          (std::abs(int64_t{s.velocity[j]}) + std::abs(int64_t{m.velocity[j]})) * (dt_ms + 10) / 1000;
+      const int64_t travel = (std::abs(int64_t{s.velocity[j]}) + std::abs(int64_t{m.velocity[j]})) *
+                             (dt_ms + 10) / 1000;
       EXPECT_LE(std::abs(int64_t{s.position[j]} - m.position[j]), travel + 4) << "joint " << j;
     }
   }
@@ -161,8 +163,9 @@ TEST(Hil, EncodersCountEveryShaftCountWithInterruptsOnChannelAOnly) {
   SerialLink link(linkTo(bench));
   link.ping();
   bench.command("profile");  // starts the interrupt profile from here
-  ASSERT_TRUE(bench.waitFor([](const std::string& l) { return l.find(" profile ") != std::string::npos; },
-                            milliseconds(2000)));
+  ASSERT_TRUE(
+      bench.waitFor([](const std::string& l) { return l.find(" profile ") != std::string::npos; },
+                    milliseconds(2000)));
   const CountVector target(3001, -2501, 4999, -3);
   ASSERT_EQ(link.setTargets(target).status, SMART_STATUS_OK);
   // Counting only A's edges by 2 would never report an odd count: each joint must be seen
@@ -184,8 +187,9 @@ TEST(Hil, EncodersCountEveryShaftCountWithInterruptsOnChannelAOnly) {
   for (int j = 0; j < 4; ++j) EXPECT_NEAR(after.position[j], physical[j], 1) << "joint " << j;
   EXPECT_EQ(after.fault_flags & SMART_FAULT_ENCODER, 0);
   bench.command("profile");
-  const auto profile = bench.waitFor(
-      [](const std::string& l) { return l.find(" profile ") != std::string::npos; }, milliseconds(2000));
+  const auto profile =
+      bench.waitFor([](const std::string& l) { return l.find(" profile ") != std::string::npos; },
+                    milliseconds(2000));
   ASSERT_TRUE(profile);
   RecordProperty("profile", *profile);
   for (const char* a : {" INT0=", " INT2=", " INT4=", " INT6="})
@@ -205,11 +209,13 @@ TEST(Hil, WatchdogStopsTheMotorsWithin300msOfACutLink) {
     s = link.readState();
   } while (s.velocity[0] < 5000);
   bench.command("cut");
-  const auto cut = bench.waitFor([](const std::string& l) { return l.find("link cut") != std::string::npos; },
-                                 milliseconds(2000));
+  const auto cut =
+      bench.waitFor([](const std::string& l) { return l.find("link cut") != std::string::npos; },
+                    milliseconds(2000));
   ASSERT_TRUE(cut);
-  const auto idle = bench.waitFor(
-      [](const std::string& l) { return l.find("motors idle") != std::string::npos; }, milliseconds(3000));
+  const auto idle =
+      bench.waitFor([](const std::string& l) { return l.find("motors idle") != std::string::npos; },
+                    milliseconds(3000));
   ASSERT_TRUE(idle) << "the motors never stopped";
   const double delay = BenchProcess::timeOf(*idle) - BenchProcess::timeOf(*cut);
   RecordProperty("stop_delay_s", std::to_string(delay));
@@ -277,8 +283,9 @@ TEST(Hil, BitFlipsAtOnePerThousandNeverExecuteAWrongTarget) {
   RecordProperty("watchdog_stops", std::to_string(watchdog_stops));
   // Faults really happened, and both parsers dropped frames.
   bench.command("stats");
-  const auto stats = bench.waitFor([](const std::string& l) { return l.find(" stats ") != std::string::npos; },
-                                   milliseconds(2000));
+  const auto stats =
+      bench.waitFor([](const std::string& l) { return l.find(" stats ") != std::string::npos; },
+                    milliseconds(2000));
   ASSERT_TRUE(stats);
   const SerialLinkStats link_stats = link.stats();
   RecordProperty("bench_stats", *stats);

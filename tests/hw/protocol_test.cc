@@ -14,8 +14,8 @@ using Bytes = std::vector<uint8_t>;
 
 Bytes encode(uint8_t type, uint8_t seq, const Bytes& payload) {
   Bytes out(SMART_MAX_FRAME);
-  const size_t n = smart_encode_frame(type, seq, payload.data(), static_cast<uint8_t>(payload.size()),
-                                      out.data());
+  const size_t n = smart_encode_frame(type, seq, payload.data(),
+                                      static_cast<uint8_t>(payload.size()), out.data());
   out.resize(n);
   return out;
 }
@@ -207,7 +207,8 @@ TEST(Parser, DropsAFrameWithAFlippedBitAndKeepsTheNext) {
     const Collected c = parse(p, stream);
     ASSERT_GE(c.frames.size(), 1u) << "bit " << bit;
     EXPECT_EQ(c.frames.back().seq, 4) << "bit " << bit;
-    for (const smart_frame& f : c.frames) EXPECT_NE(f.seq, 3) << "corrupt frame accepted, bit " << bit;
+    for (const smart_frame& f : c.frames)
+      EXPECT_NE(f.seq, 3) << "corrupt frame accepted, bit " << bit;
     EXPECT_EQ(p.bytes_in, p.bytes_framed + p.bytes_dropped + smart_parser_pending(&p));
   }
 }

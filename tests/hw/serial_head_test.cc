@@ -1,6 +1,8 @@
 // SerialHead through the simavr bench: the tilt sensor calibrates neck_tilt at start, targets
-// beyond a limit are refused before anything is sent, a dead link ends in a clear SmartError,
-// and `--cameras sim` renders the scene at the angles the firmware reports.
+// beyond a limit are refused before anything is sent, a frame costs one exchange (MOVE), a dead
+// link ends in a clear SmartError, and `--cameras sim` renders at the reported angles.
+#include "serial_head.h"
+
 #include <gtest/gtest.h>
 
 #include <chrono>
@@ -10,7 +12,6 @@
 #include "bench_process.h"
 #include "core/error.h"
 #include "core/image_io.h"
-#include "serial_head.h"
 
 namespace smart {
 namespace {
@@ -65,6 +66,27 @@ TEST(SerialHeadHil, TargetsBeyondLimitsAreNeverSent) {
   EXPECT_NEAR(l.lower[1], -0.6, 1e-4);
 }
 
+TEST(SerialHeadHil, AFrameThatGoesStraightOnCostsOneExchange) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  auto head = makeSerialHead(o);
+  auto* serial = dynamic_cast<SerialHead*>(head.get());
+  ASSERT_NE(serial, nullptr);
+  const HeadState before = head->read();
+  const uint64_t requests = serial->link().stats().requests;
+  head->write(JointVector(0.1, 0, 0.1, -0.1));
+  const HeadState next = head->read();  // at once: MOVE's state, no READ_STATE
+  EXPECT_EQ(serial->link().stats().requests, requests + 1);
+  EXPECT_GE(next.time, before.time);
+  // After a pause longer than reuse_state_within the state is asked for afresh, and it is newer.
+  head->write(JointVector(0.1, 0, 0.1, -0.1));
+  std::this_thread::sleep_for(o.reuse_state_within + milliseconds(20));
+  const HeadState fresh = head->read();
+  EXPECT_EQ(serial->link().stats().requests, requests + 3);
+  EXPECT_GT(fresh.time, next.time);
+}
+
 TEST(SerialHeadHil, ADeadLinkEndsInAClearError) {
   BenchProcess bench({"--speed", "1"});
   SerialHeadOptions o = optionsFor(bench);
@@ -72,8 +94,9 @@ TEST(SerialHeadHil, ADeadLinkEndsInAClearError) {
   o.link.retries = 2;
   auto head = makeSerialHead(o);
   bench.command("cut");
-  ASSERT_TRUE(bench.waitFor([](const std::string& l) { return l.find("link cut") != std::string::npos; },
-                            milliseconds(2000)));
+  ASSERT_TRUE(
+      bench.waitFor([](const std::string& l) { return l.find("link cut") != std::string::npos; },
+                    milliseconds(2000)));
   try {
     head->read();
     FAIL() << "read() on a cut link returned";

@@ -92,12 +92,6 @@ static void hold_joint(uint8_t j, int32_t pos) { /* interrupts off */
   integral_[j] = 0;
 }
 
-static void motors_off_one_by_one(void) {
-  for (uint8_t j = 0; j < 4; ++j) {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { motors_drive(j, 0); } /* OCRn: 16-bit, shared TEMP */
-  }
-}
-
 uint8_t control_set_targets(const int32_t targets[4]) {
   const uint8_t mask = beyond_limits(targets);
   if (mask) {
@@ -129,7 +123,7 @@ uint8_t control_calibrate(const int32_t counts_now[4]) {
     return mask;
   }
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { running_ = 0; }
-  motors_off_one_by_one();
+  motors_off();
   for (uint8_t j = 0; j < 4; ++j) {
     ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
       encoders_set_joint(j, counts_now[j]);
@@ -152,7 +146,7 @@ void control_stop(void) {
     running_ = 0; /* from the next tick on, duty 0 */
     faults_ |= SMART_FAULT_STOPPED;
   }
-  motors_off_one_by_one();
+  motors_off();
   int32_t pos[4];
   encoders_read(pos);
   for (uint8_t j = 0; j < 4; ++j) {

@@ -3,6 +3,7 @@
 #include "motors.h"
 
 #include <avr/io.h>
+#include <util/atomic.h>
 
 #include "smart_board.h"
 
@@ -37,6 +38,10 @@ void motors_drive(uint8_t joint, int16_t duty) {
   }
 }
 
+/* One joint at a time with interrupts off: the 16-bit OCRn writes share the TEMP register with
+ * the control tick's, and a lock over all four would hold the encoders' interrupts too long. */
 void motors_off(void) {
-  for (uint8_t j = 0; j < 4; ++j) motors_drive(j, 0);
+  for (uint8_t j = 0; j < 4; ++j) {
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { motors_drive(j, 0); }
+  }
 }

@@ -8,6 +8,7 @@
 void motors_init(void);
 /* Positive duty drives towards positive counts. */
 void motors_drive(uint8_t joint, int16_t duty);
+/* Every motor off, one joint at a time (callable from the main loop while the tick runs). */
 void motors_off(void);
 
 #endif

@@ -9,9 +9,10 @@ namespace smart {
 namespace {
 
 // The simulator's ground truth of each fixation: world is posed at the frame's joint angles.
-void addGroundTruth(Backend& b, const MujocoHead& world) {
+void addGroundTruth(Backend& b, const MujocoHead& world, const BackendOptions& o) {
   b.truth = simulatorTruth(world);
   b.right_object = simulatorRightObject(world);
+  b.region_object = simulatorRegionObject(world, o.width, o.height);
 }
 
 }  // namespace
@@ -44,7 +45,7 @@ Backend makeBackend(const BackendOptions& o) {
     auto sim = std::make_unique<SimHead>(so);
     b.sim = sim.get();
     b.kinematics = HeadKinematics(sim->mujoco().geometry());
-    addGroundTruth(b, sim->mujoco());
+    addGroundTruth(b, sim->mujoco(), o);
     b.head = std::move(sim);
     return b;
   }
@@ -64,7 +65,7 @@ Backend makeBackend(const BackendOptions& o) {
       // --cameras sim: the rendered head's exact geometry, and the simulator's ground truth at
       // the angles the firmware reported.
       b.kinematics = HeadKinematics(world->geometry());
-      addGroundTruth(b, *world);
+      addGroundTruth(b, *world, o);
     } else {
       HeadGeometry g;
       g.left_eye_offset.y() = 0.5 * o.baseline;

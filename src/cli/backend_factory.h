@@ -33,6 +33,7 @@ struct Backend {
   HeadKinematics kinematics;
   TruthProvider truth;                // empty without a simulator
   RightObjectProvider right_object;   // empty without a simulator
+  RegionObjectProvider region_object; // empty without a simulator
   SimHead* sim = nullptr;             // the simulator backend when --backend sim
 };
 

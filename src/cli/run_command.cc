@@ -66,6 +66,7 @@ void runClosedLoop(const RunArgs& a) {
   VergenceController controller(*backend.head, backend.kinematics, params, saliency,
                                 modulator ? &*modulator : nullptr);
   RunLog log(a.log, backend.truth, backend.right_object, a.backend.scene);
+  log.setRegionObject(backend.region_object);
   ProgressPrinter progress(a.fixations);
   std::optional<FrameRecorder> recorder;
   if (!a.record.empty())

@@ -83,6 +83,7 @@ void RunLog::onRejection(const RejectionEvent& r) {
                       {"saliency", r.region.saliency},
                       {"reason", r.reason},
                       {"ncc", numberOrNull(r.best_ncc)}};
+  if (region_object_) j["gt"] = {{"object", region_object_(r.master, r.region.x, r.region.y)}};
   if (!scene_.empty()) j["scene"] = scene_;
   writeLine(j);
 }
@@ -125,6 +126,13 @@ TruthProvider simulatorTruth(const MujocoHead& world) {
 RightObjectProvider simulatorRightObject(const MujocoHead& world) {
   return [w = &world] {
     const AxisHit hit = castOpticalAxis(*w, Eye::Right);
+    return hit.object ? hit.object->name : std::string();
+  };
+}
+
+RegionObjectProvider simulatorRegionObject(const MujocoHead& world, int width, int height) {
+  return [w = &world, width, height](Eye eye, double x, double y) {
+    const AxisHit hit = castPixelRay(*w, eye, width, height, x, y);
     return hit.object ? hit.object->name : std::string();
   };
 }

@@ -24,11 +24,15 @@ struct FixationRecord {
 
 using TruthProvider = std::function<std::optional<FixationTruth>()>;
 using RightObjectProvider = std::function<std::string()>;
+// The object (ground truth) seen at pixel (x, y) of an eye's image; "" for none.
+using RegionObjectProvider = std::function<std::string(Eye, double x, double y)>;
 
 // The simulator's ground truth at each fixation, from `world` posed at the frame's joint angles
 // (it must outlive the providers): fixationTruth(), and the object under the right eye's axis.
 TruthProvider simulatorTruth(const MujocoHead& world);
 RightObjectProvider simulatorRightObject(const MujocoHead& world);
+// What the master eye saw at a rejected candidate's centre, in images of width x height.
+RegionObjectProvider simulatorRegionObject(const MujocoHead& world, int width, int height);
 
 class RunLog : public VergenceObserver {
  public:
@@ -39,6 +43,8 @@ class RunLog : public VergenceObserver {
 
   void onFixation(const FixationEvent& f) override;
   void onRejection(const RejectionEvent& r) override;
+  // With a provider, each rejected line says which object the candidate was on ("gt").
+  void setRegionObject(RegionObjectProvider provider) { region_object_ = std::move(provider); }
   // Writes the summary line and renames the log into place.
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
@@ -55,6 +61,7 @@ class RunLog : public VergenceObserver {
   std::ofstream out_;
   TruthProvider truth_;
   RightObjectProvider right_object_;
+  RegionObjectProvider region_object_;
   std::string scene_;
   std::vector<FixationRecord> fixations_;
   std::vector<RejectionEvent> rejections_;

@@ -19,11 +19,7 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-}  // namespace
-
-AxisHit castOpticalAxis(const MujocoHead& head, Eye eye) {
-  const Eigen::Isometry3d pose = head.cameraPose(eye);
-  const Eigen::Vector3d origin = pose.translation(), axis = pose.linear().col(2);
+AxisHit castRay(const MujocoHead& head, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis) {
   mjtNum pnt[3] = {origin.x(), origin.y(), origin.z()}, vec[3] = {axis.x(), axis.y(), axis.z()};
   int geom = -1;
   // The head's own geoms lie behind the optical centres; exclude the head base's tree anyway.
@@ -34,6 +30,20 @@ AxisHit castOpticalAxis(const MujocoHead& head, Eye eye) {
   hit.point = origin + distance * axis;
   hit.object = head.objectOfBody(head.model()->geom_bodyid[geom]);
   return hit;
+}
+
+}  // namespace
+
+AxisHit castOpticalAxis(const MujocoHead& head, Eye eye) {
+  const Eigen::Isometry3d pose = head.cameraPose(eye);
+  return castRay(head, pose.translation(), pose.linear().col(2));
+}
+
+AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, double x, double y) {
+  const Eigen::Isometry3d pose = head.cameraPose(eye);
+  const PinholeCamera camera = head.cameraIntrinsics(eye, width, height);
+  const Eigen::Vector3d direction = (pose.linear() * camera.ray(x + 0.5, y + 0.5)).normalized();
+  return castRay(head, pose.translation(), direction);
 }
 
 FixationTruth fixationTruth(const MujocoHead& head) {

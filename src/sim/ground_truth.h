@@ -29,6 +29,10 @@ struct AxisHit {
   bool hit = false;
 };
 AxisHit castOpticalAxis(const MujocoHead& head, Eye eye);
+// The first surface along the ray of one pixel (integer pixel centre convention of the SM:
+// pixel (x, y) is the ray through continuous coordinates (x + 0.5, y + 0.5)) of an image of
+// width x height: what a rejected candidate's master region was on.
+AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, double x, double y);
 
 FixationTruth fixationTruth(const MujocoHead& head);
 

@@ -199,7 +199,11 @@ Table2Result evaluatePreference(const Table2Options& o,
   constexpr int kVisibleTargetPixels = 16;
   for (int j = 0; j < o.test; ++j) {
     RenderedView view = render(o.seed + o.train + j);
-    result.test_target_visible += targetPixels(view) >= kVisibleTargetPixels;
+    const int target_pixels = targetPixels(view);
+    result.test_target_visible += target_pixels >= kVisibleTargetPixels;
+    if (target_pixels < kVisibleTargetPixels)
+      spdlog::debug("table2 test {} (scene seed {}): the target shows {} pixels", j,
+                    o.seed + o.train + j, target_pixels);
     builder.compute(view.frame.left.color, maps);
     const bool bu = firstAreaOnTarget(view, computeScanPath(maps, 1, params.scan_path));
     logged.setView(&view, j);

@@ -15,6 +15,9 @@ namespace {
 constexpr double kEyeHeight = 1.20;   // models/smart_head.xml: eyes at z = 1.20 m
 constexpr double kEyeForward = 0.03;  // and x = 0.03 m at zero neck pan
 constexpr double kBaseline = 0.12;    // default eye separation
+constexpr double kHalfHfovRad = 25.0 * M_PI / 180;    // half of each eye's 50-degree hfov
+constexpr double kHalfVfovRad = 19.275 * M_PI / 180;  // half of its fovy 38.55 degrees
+constexpr double kFovMarginRad = 1.0 * M_PI / 180;
 
 // Deterministic across standard libraries: mt19937_64 is specified bit for bit, and the
 // mapping to [0,1) is ours rather than std::uniform_real_distribution's.
@@ -86,6 +89,17 @@ std::string generateScene(const SceneGeneratorOptions& o) {
       const double range = std::hypot(x - kEyeForward, y - ey);
       candidate[e] = {std::atan2(y - ey, x - kEyeForward), std::atan2(z - kEyeHeight, range),
                       angular_radius * depth / range};
+    }
+    // The Table 2 target must show in both eyes whole: its half-width is 1.5 r (the wide
+    // ellipsoid below), and it must lie inside each eye's 50 x 38.6 degree field of view at rest.
+    if (o.one_target && index == 0) {
+      bool inside = true;
+      for (auto& c : candidate) {
+        c.angular_radius *= 1.5;
+        inside &= std::abs(c.azimuth) + c.angular_radius < kHalfHfovRad - kFovMarginRad &&
+                  std::abs(c.elevation) + c.angular_radius < kHalfVfovRad - kFovMarginRad;
+      }
+      if (!inside) continue;
     }
     bool free = true;
     for (const auto& p : placed)

@@ -75,6 +75,49 @@ TEST(SceneGenerator, OneTargetSceneHasExactlyOneTargetAmongDistractors) {
   std::filesystem::remove_all(dir);
 }
 
+// Table 2 counts test images whose first area is the target: an image that does not show it
+// would be a miss by construction. Seeds 101, 126 and 166 once put the target outside the left
+// eye's field of view (near and to the side: the eye sees it at a larger angle than the head).
+TEST(SceneGenerator, OneTargetSceneShowsTheWholeTargetToBothEyesAtRest) {
+  const std::filesystem::path dir = test::makeTempDir("scene-gen-visible");
+  for (uint64_t seed = 97; seed <= 186; ++seed) {
+    SceneGeneratorOptions o;
+    o.seed = seed;
+    o.one_target = true;
+    const std::filesystem::path file = dir / "t.xml";
+    o.head_include = headIncludePathFor(file, headModelFile());
+    std::ofstream(file) << generateScene(o);
+    MujocoHead head(file);
+    const mjModel* m = head.model();
+    const mjData* d = head.data();
+    for (const SceneObject& obj : head.objects()) {
+      if (obj.object_class != kTargetClass) continue;
+      const int g = m->body_geomadr[obj.id];
+      const Eigen::Vector3d centre(d->geom_xpos[3 * g], d->geom_xpos[3 * g + 1],
+                                   d->geom_xpos[3 * g + 2]);
+      const Eigen::Matrix3d rot =
+          Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g);
+      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      for (Eye eye : {Eye::Left, Eye::Right}) {
+        const Eigen::Isometry3d camera_T_world = head.cameraPose(eye).inverse();
+        const PinholeCamera camera = head.cameraIntrinsics(eye, 320, 240);
+        // Every corner of the ellipsoid's bounding box projects inside the image.
+        for (int c = 0; c < 8; ++c) {
+          const Eigen::Vector3d corner(c & 1 ? half.x() : -half.x(), c & 2 ? half.y() : -half.y(),
+                                       c & 4 ? half.z() : -half.z());
+          const Eigen::Vector3d p = camera_T_world * (centre + rot * corner);
+          ASSERT_GT(p.z(), 0) << "seed " << seed;
+          const Eigen::Vector2d px = camera.project(p);
+          EXPECT_TRUE(px.x() >= 0 && px.x() <= 320 && px.y() >= 0 && px.y() <= 240)
+              << "seed " << seed << " eye " << static_cast<int>(eye) << ": corner at (" << px.x()
+              << ", " << px.y() << ")";
+        }
+      }
+    }
+  }
+  std::filesystem::remove_all(dir);
+}
+
 TEST(SceneGenerator, RejectsImpossibleRequests) {
   SceneGeneratorOptions o;
   o.objects = 0;

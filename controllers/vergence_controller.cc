@@ -375,9 +375,26 @@ struct VergenceController::Impl {
       const ObjectCentre c = objectAround(master, position, params.reaim_window_ior_radii);
       const cv::Point2d d = c.valid ? c.master - position[mi] : cv::Point2d();
       const double moved = std::hypot(d.x, d.y);
-      if (moved > 1.0 && moved < iorRadiusPx()) {
-        spdlog::debug("re-aimed by ({:.1f}, {:.1f}) px onto the object's middle", d.x, d.y);
-        aim_offset += d;
+      bool changed = false;
+      if (c.valid && moved < iorRadiusPx()) {
+        // The track moves inside the object when its middle has texture: a template within
+        // half the silhouette's radius holds no background (LandmarkTracker::reanchorInside).
+        const std::array<cv::Point2d, 2> middle = {position[0] + d, position[1] + d};
+        const int inside_half = static_cast<int>(params.reanchor_inside_radius * c.radius_px);
+        if (params.reanchor_inside && tracker.reanchorInside(color, master, middle, inside_half)) {
+          spdlog::debug(
+              "re-anchored inside the object, template half {} px, moved ({:.1f}, "
+              "{:.1f}) px",
+              inside_half, d.x, d.y);
+          aim_offset = {0, 0};
+          changed = true;
+        } else if (moved > 1.0) {
+          spdlog::debug("re-aimed by ({:.1f}, {:.1f}) px onto the object's middle", d.x, d.y);
+          aim_offset += d;
+          changed = true;
+        }
+      }
+      if (changed) {
         for (auto& h : error_history) h.clear();
         updatePositions();
         t0 = Clock::now();

@@ -74,6 +74,10 @@ struct VergenceParams {
   bool reaim_near_convergence = true;
   double reaim_within_deg = 1.0;
   double reaim_window_ior_radii = 0.8;
+  // ...and a template track moves inside the object there, its template within this fraction
+  // of the silhouette's radius (no background in it: LandmarkTracker::reanchorInside).
+  bool reanchor_inside = true;
+  double reanchor_inside_radius = 0.5;
   LandmarkParams landmark;
   TrackerParams tracker;
 };

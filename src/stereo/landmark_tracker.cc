@@ -44,6 +44,43 @@ bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLa
   return true;
 }
 
+bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,
+                                     const std::array<cv::Point2d, 2>& at, int max_half) {
+  if (mode_ != Mode::Template) return false;
+  const int mi = static_cast<int>(master), si = 1 - mi;
+  const int half_min = static_cast<int>(std::lround(scaled(params_.template_half_min)));
+  cv::Mat patch;
+  for (int half = half_min; half <= max_half; half += 2) {
+    patch = centeredPatch(images[mi], at[mi], half);
+    if (patch.empty() || patchContrast(patch) >= params_.template_min_contrast) break;
+  }
+  if (patch.empty() || patchContrast(patch) < params_.template_min_contrast) {
+    // A plain inside: the object's face is a blob, tracked by its centroid in each eye.
+    const Blob master_blob = blobs_.find(images[mi], at[mi]);
+    const Blob slave_blob = blobs_.find(images[si], at[si]);
+    if (!blobsAgree(master_blob, slave_blob)) return false;
+    mode_ = Mode::Blob;
+    reference_blob_ = master_blob;
+    position_[mi] = master_blob.centroid;
+    position_[si] = slave_blob.centroid;
+    score_[0] = score_[1] = 1;
+    extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+    return true;
+  }
+  const int sx = static_cast<int>(std::lround(scaled(params_.search_x)));
+  const int sy = static_cast<int>(std::lround(scaled(params_.search_y)));
+  const TemplateMatch in_master = matchTemplateNear(images[mi], patch, at[mi], 1, 1, scratch_);
+  const TemplateMatch in_slave = matchTemplateNear(images[si], patch, at[si], sx, sy, scratch_);
+  if (!in_master.found || !in_slave.found || in_slave.score < params_.min_ncc) return false;
+  patch.copyTo(template_);
+  position_[mi] = in_master.center;
+  position_[si] = in_slave.center;
+  score_[mi] = in_master.score;
+  score_[si] = in_slave.score;
+  extent_px_ = M_SQRT2 * (template_.cols / 2);
+  return true;
+}
+
 bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images,
                              const std::array<cv::Point2d, 2>& predicted) {
   return mode_ == Mode::Blob ? updateBlob(images, predicted) : updateTemplate(images, predicted);

@@ -37,6 +37,16 @@ class LandmarkTracker {
   // false when it is lost in either eye; positions are updated where found.
   bool update(const std::array<cv::Mat, 2>& images, const std::array<cv::Point2d, 2>& predicted);
 
+  // Re-anchors a template track inside the object, once the eyes are close: a new template of
+  // half-size at most max_half, cut from the master image at at[master] (the object's middle,
+  // where no background of another disparity is in it), found in the slave near at[slave]; when
+  // the inside is plain, the face's blob in each eye (blob mode from then on). False, the track
+  // unchanged, in blob mode, or when neither is found. A template on a near object's silhouette is
+  // half background: its match in the slave is a compromise between the two disparities, pixels off
+  // the object's.
+  bool reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,
+                      const std::array<cv::Point2d, 2>& at, int max_half);
+
   Mode mode() const { return mode_; }
   cv::Point2d position(int eye) const { return position_[eye]; }
   // How well each eye's view agrees with the reference: NCC (template) or 1 for an agreeing blob.

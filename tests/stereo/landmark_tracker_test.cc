@@ -1,0 +1,138 @@
+// LandmarkTracker::reanchorInside on rendered stereo pairs: a track started on a near card's
+// edge, whose template holds the busy wall behind it, moves inside the card and then gives the
+// card's own disparity (segmentation truth) to half a pixel, textured (template) or plain (blob).
+#include "stereo/landmark_tracker.h"
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "sim/egl_context.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
+
+namespace smart {
+namespace {
+
+struct Silhouette {
+  cv::Point2d centroid;   // pixel centres at integers
+  cv::Point2d left_edge;  // the leftmost pixel on the centroid's row
+  int pixels = 0;
+};
+
+Silhouette silhouetteOf(const cv::Mat& segmentation, int id) {
+  Silhouette s;
+  double sx = 0, sy = 0;
+  for (int y = 0; y < segmentation.rows; ++y)
+    for (int x = 0; x < segmentation.cols; ++x)
+      if (segmentation.at<uint16_t>(y, x) == id) sx += x, sy += y, ++s.pixels;
+  if (s.pixels == 0) return s;
+  s.centroid = {sx / s.pixels, sy / s.pixels};
+  const int row = static_cast<int>(std::lround(s.centroid.y));
+  for (int x = segmentation.cols - 1; x >= 0; --x)
+    if (segmentation.at<uint16_t>(row, x) == id) s.left_edge = {double(x), double(row)};
+  return s;
+}
+
+class LandmarkTrackerTest : public ::testing::Test {
+ protected:
+  static void SetUpTestSuite() {
+    dir_ = test::makeTempDir("landmark-tracker-test");
+    // Two cards 0.45 m in front of the eyes (about 90 px of disparity) and a wall of coarse
+    // random marks 3 m behind them (about 14 px): a template on a card's edge holds both.
+    scene_ = test::writeSceneWithHead(
+        dir_, "near_cards.xml",
+        "<geom name='wall' type='box' pos='3.5 0 1.2' size='0.05 4 2' material='wall_mat'/>\n"
+        "<body name='card_textured' pos='0.48 0.07 1.2'><geom type='box' "
+        "size='0.002 0.03 0.022' material='card_mat'/></body>\n"
+        "<body name='card_plain' pos='0.48 -0.08 1.2'><geom type='box' "
+        "size='0.002 0.03 0.022' rgba='0.85 0.55 0.1 1'/></body>",
+        "<texture name='wall_tex' type='2d' builtin='flat' rgb1='0.6 0.62 0.66' width='32' "
+        "height='32' mark='random' random='0.3' markrgb='0.2 0.22 0.25'/>\n"
+        "<material name='wall_mat' texture='wall_tex' texrepeat='8 8'/>\n"
+        "<texture name='card_tex' type='cube' builtin='flat' rgb1='0.2 0.5 0.9' width='12' "
+        "height='12' mark='random' random='0.4' markrgb='0.95 0.95 0.95'/>\n"
+        "<material name='card_mat' texture='card_tex'/>");
+    sharedEglContext();
+    head_ = new MujocoHead(scene_);
+    StereoRenderer renderer(*head_, 320, 240);
+    renderer.render(frame_, kRenderAll);
+  }
+  static void TearDownTestSuite() {
+    delete head_;
+    std::filesystem::remove_all(dir_);
+  }
+  static int idOf(const std::string& name) {
+    for (const SceneObject& o : head_->objects())
+      if (o.name == name) return o.id;
+    return -1;
+  }
+  // Starts on the card's left edge (the landmark a saliency map picks) and re-anchors at the
+  // card's middle, 0.5 of its half-height as the template's largest half-size.
+  static void expectInsideDisparity(const std::string& name, LandmarkTracker::Mode mode) {
+    const int id = idOf(name);
+    ASSERT_GE(id, 0);
+    const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
+                     r = silhouetteOf(frame_.right.segmentation, id);
+    ASSERT_GT(l.pixels, 200) << name;
+    ASSERT_GT(r.pixels, 200) << name;
+    const std::array<cv::Mat, 2> images = {frame_.left.color, frame_.right.color};
+    StereoLandmark landmark;
+    landmark.master = Eye::Left;
+    // Two pixels outside the edge, on the wall: where a saliency peak on a silhouette lies.
+    landmark.position[0] = l.left_edge - cv::Point2d(2, 0);
+    landmark.position[1] = r.left_edge - cv::Point2d(2, 0);
+    landmark.ncc = 1;
+    LandmarkTracker tracker;
+    std::string reason;
+    ASSERT_TRUE(tracker.start(images, landmark, &reason)) << reason;
+    ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Template) << name << ": starts on the edge";
+    // The middle as the controller estimates it: roughly (a pixel or two off is what the object
+    // centre finder leaves).
+    const std::array<cv::Point2d, 2> middle = {l.centroid + cv::Point2d(1.2, -0.8),
+                                               r.centroid + cv::Point2d(-1.0, 0.6)};
+    ASSERT_TRUE(tracker.reanchorInside(images, Eye::Left, middle, 7)) << name;
+    EXPECT_EQ(tracker.mode(), mode) << name;
+    const double disparity = tracker.position(0).x - tracker.position(1).x;
+    const double true_disparity = l.centroid.x - r.centroid.x;
+    EXPECT_NEAR(disparity, true_disparity, 0.5) << name;
+    EXPECT_NEAR(tracker.position(0).y - tracker.position(1).y, l.centroid.y - r.centroid.y, 0.5)
+        << name;
+    // Tracking on from there keeps the card's disparity.
+    ASSERT_TRUE(tracker.update(images, {tracker.position(0), tracker.position(1)})) << name;
+    EXPECT_NEAR(tracker.position(0).x - tracker.position(1).x, true_disparity, 0.5) << name;
+  }
+  static inline std::filesystem::path dir_, scene_;
+  static inline MujocoHead* head_ = nullptr;
+  static inline StereoFrame frame_;
+};
+
+TEST_F(LandmarkTrackerTest, TexturedNearCardIsTrackedInsideByTemplate) {
+  expectInsideDisparity("card_textured", LandmarkTracker::Mode::Template);
+}
+
+TEST_F(LandmarkTrackerTest, PlainNearCardIsTrackedInsideByItsBlob) {
+  expectInsideDisparity("card_plain", LandmarkTracker::Mode::Blob);
+}
+
+// In blob mode there is no template to move: the call changes nothing.
+TEST_F(LandmarkTrackerTest, ABlobTrackIsNotReanchored) {
+  const int id = idOf("card_plain");
+  const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
+                   r = silhouetteOf(frame_.right.segmentation, id);
+  const std::array<cv::Mat, 2> images = {frame_.left.color, frame_.right.color};
+  StereoLandmark landmark;
+  landmark.position[0] = l.centroid;
+  landmark.position[1] = r.centroid;
+  LandmarkTracker tracker;
+  ASSERT_TRUE(tracker.start(images, landmark, nullptr));
+  ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Blob);
+  const cv::Point2d before = tracker.position(1);
+  EXPECT_FALSE(tracker.reanchorInside(images, Eye::Left, {l.centroid, r.centroid}, 7));
+  EXPECT_EQ(tracker.position(1), before);
+}
+
+}  // namespace
+}  // namespace smart

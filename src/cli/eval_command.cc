@@ -91,7 +91,7 @@ void registerPopout(CLI::App* eval) {
   cmd->add_option("--objects", o->objects, "Objects per scene")->default_val(8);
   cmd->add_option("--fixations", o->fixations, "Fixations per scene and condition")->default_val(5);
   cmd->add_option("--tau", o->tau_m, "Depth constant tau of S*exp(-z/tau), metres")
-      ->default_val(1.5);
+      ->default_val(o->tau_m);
   cmd->add_option("--master-regions", o->master_regions,
                   "Master-eye regions the depth term chooses among")
       ->default_val(o->master_regions);

@@ -21,7 +21,7 @@ struct PopoutOptions {
   int objects = 8;
   int fixations = 5;  // per scene and condition
   int max_frames = 500;
-  double tau_m = 1.5;  // the depth term's constant (LandmarkParams::tau_m) in "with"
+  double tau_m = LandmarkParams{}.tau_m;  // the depth term's constant in "with"
   // Master-eye regions the depth term chooses among (LandmarkParams::master_regions; the
   // controller's default unless changed).
   int master_regions = LandmarkParams{}.master_regions;

@@ -19,7 +19,10 @@
 namespace smart {
 
 struct LandmarkParams {
-  int master_regions = 3;              // master regions considered per selection
+  // Master regions considered per selection: all of the scan path's search regions, so that
+  // the depth term chooses among every verified one (with 3, the nearest object was first in
+  // 10 of 40 scenes, with all 8 in 13; without the term in 4: docs/STEREO.md).
+  int master_regions = 8;
   int slave_regions = 8;               // successive slave regions compared with each
   double y_threshold_fraction = 0.05;  // |y_master - y_slave| limit, fraction of image height
   // Verification: the central part of the master's IOR region (half the IOR radius on a side)
@@ -34,7 +37,9 @@ struct LandmarkParams {
   // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
   // each region's peak (area within a factor, mean colour close, centroids within the y band).
   BlobParams blob;
-  double tau_m = 1.5;  // stereo SM time constant (section 2.4), metres
+  // Stereo SM time constant (section 2.4), metres: S * exp(-z / tau). The paper gives no value;
+  // 0.5 m makes an object at 0.5 m e times as salient as one at 1 m, so near things pop out.
+  double tau_m = 0.5;
 };
 
 // One eye's attended regions for this frame, rank order.

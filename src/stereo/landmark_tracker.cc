@@ -6,6 +6,15 @@ namespace smart {
 
 double LandmarkTracker::scaled(int px) const { return px * width_ / 320.0; }
 
+void LandmarkTracker::startBlob(const Blob& master_blob, const Blob& slave_blob, int mi) {
+  mode_ = Mode::Blob;
+  reference_blob_ = master_blob;
+  position_[mi] = master_blob.centroid;
+  position_[1 - mi] = slave_blob.centroid;
+  score_[0] = score_[1] = 1;
+  extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+}
+
 bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLandmark& l,
                             std::string* reason) {
   width_ = images[0].cols;
@@ -16,12 +25,7 @@ bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLa
   const Blob master_blob = blobs_.find(images[mi], l.position[mi]);
   const Blob slave_blob = blobs_.find(images[si], l.position[si]);
   if (blobsAgree(master_blob, slave_blob)) {
-    mode_ = Mode::Blob;
-    reference_blob_ = master_blob;
-    position_[mi] = master_blob.centroid;
-    position_[si] = slave_blob.centroid;
-    score_[0] = score_[1] = 1;
-    extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+    startBlob(master_blob, slave_blob, mi);
     return true;
   }
   // Otherwise texture: the smallest template with enough contrast (small keeps the background,
@@ -59,12 +63,7 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
     const Blob master_blob = blobs_.find(images[mi], at[mi]);
     const Blob slave_blob = blobs_.find(images[si], at[si]);
     if (!blobsAgree(master_blob, slave_blob)) return false;
-    mode_ = Mode::Blob;
-    reference_blob_ = master_blob;
-    position_[mi] = master_blob.centroid;
-    position_[si] = slave_blob.centroid;
-    score_[0] = score_[1] = 1;
-    extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+    startBlob(master_blob, slave_blob, mi);
     return true;
   }
   const int sx = static_cast<int>(std::lround(scaled(params_.search_x)));

@@ -56,6 +56,8 @@ class LandmarkTracker {
 
  private:
   double scaled(int px) const;
+  // Blob mode from two agreeing blobs (mi: the master's index).
+  void startBlob(const Blob& master_blob, const Blob& slave_blob, int mi);
   bool updateBlob(const std::array<cv::Mat, 2>& images,
                   const std::array<cv::Point2d, 2>& predicted);
   bool updateTemplate(const std::array<cv::Mat, 2>& images,

@@ -16,25 +16,8 @@
 namespace smart {
 namespace {
 
-struct Silhouette {
-  cv::Point2d centroid;   // pixel centres at integers
-  cv::Point2d left_edge;  // the leftmost pixel on the centroid's row
-  int pixels = 0;
-};
-
-Silhouette silhouetteOf(const cv::Mat& segmentation, int id) {
-  Silhouette s;
-  double sx = 0, sy = 0;
-  for (int y = 0; y < segmentation.rows; ++y)
-    for (int x = 0; x < segmentation.cols; ++x)
-      if (segmentation.at<uint16_t>(y, x) == id) sx += x, sy += y, ++s.pixels;
-  if (s.pixels == 0) return s;
-  s.centroid = {sx / s.pixels, sy / s.pixels};
-  const int row = static_cast<int>(std::lround(s.centroid.y));
-  for (int x = segmentation.cols - 1; x >= 0; --x)
-    if (segmentation.at<uint16_t>(row, x) == id) s.left_edge = {double(x), double(row)};
-  return s;
-}
+using test::Silhouette;
+using test::silhouetteOf;
 
 class LandmarkTrackerTest : public ::testing::Test {
  protected:

@@ -16,25 +16,8 @@
 namespace smart {
 namespace {
 
-struct Silhouette {
-  cv::Point2d centroid;  // pixel centres at integers
-  cv::Point2d rim;       // the rightmost pixel on the centroid's row
-  int pixels = 0;
-};
-
-Silhouette silhouetteOf(const cv::Mat& segmentation, int id) {
-  Silhouette s;
-  double sx = 0, sy = 0;
-  for (int y = 0; y < segmentation.rows; ++y)
-    for (int x = 0; x < segmentation.cols; ++x)
-      if (segmentation.at<uint16_t>(y, x) == id) sx += x, sy += y, ++s.pixels;
-  if (s.pixels == 0) return s;
-  s.centroid = {sx / s.pixels, sy / s.pixels};
-  const int row = static_cast<int>(std::lround(s.centroid.y));
-  for (int x = 0; x < segmentation.cols; ++x)
-    if (segmentation.at<uint16_t>(row, x) == id) s.rim = {double(x), double(row)};
-  return s;
-}
+using test::Silhouette;
+using test::silhouetteOf;
 
 class ObjectCentreTest : public ::testing::Test {
  protected:
@@ -83,10 +66,11 @@ class ObjectCentreTest : public ::testing::Test {
                      r = silhouetteOf(frame_.right.segmentation, id);
     ASSERT_GT(l.pixels, 50);
     ASSERT_GT(r.pixels, 50);
-    ASSERT_GT(l.rim.x - l.centroid.x, 5) << "the rim must be away from the middle";
-    const cv::Point2d at_slave = l.rim + (r.centroid - l.centroid);
+    ASSERT_GT(l.right_edge.x - l.centroid.x, 5) << "the rim must be away from the middle";
+    const cv::Point2d at_slave = l.right_edge + (r.centroid - l.centroid);
     ObjectCentreFinder finder;
-    const ObjectCentre c = finder.find(frame_.left.color, frame_.right.color, l.rim, at_slave, 40);
+    const ObjectCentre c =
+        finder.find(frame_.left.color, frame_.right.color, l.right_edge, at_slave, 40);
     ASSERT_TRUE(c.valid) << name;
     EXPECT_NEAR(c.master.x, l.centroid.x, 1.5) << name;
     EXPECT_NEAR(c.master.y, l.centroid.y, 1.5) << name;
@@ -120,7 +104,7 @@ TEST_F(ObjectCentreTest, APointBesideTheBallIsNotOnItsSilhouette) {
   ASSERT_GE(id, 0);
   const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
                    r = silhouetteOf(frame_.right.segmentation, id);
-  const cv::Point2d beside = l.rim + cv::Point2d(6, 0);
+  const cv::Point2d beside = l.right_edge + cv::Point2d(6, 0);
   ASSERT_EQ(frame_.left.segmentation.at<uint16_t>(cv::Point(beside)), 0) << "on the wall";
   ObjectCentreFinder finder;
   const ObjectCentre c = finder.find(frame_.left.color, frame_.right.color, beside,

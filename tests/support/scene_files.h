@@ -2,8 +2,8 @@
 #pragma once
 
 #include <filesystem>
+#include <opencv2/core.hpp>
 #include <string>
-
 
 namespace smart::test {
 
@@ -11,5 +11,14 @@ namespace smart::test {
 // <asset>) into dir/name and returns its path.
 std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const std::string& name,
                                          const std::string& body, const std::string& assets = "");
+
+// An object's silhouette in a rendered segmentation image (CV_16UC1 ids): its centroid and, on the
+// centroid's row, its leftmost and rightmost pixels (pixel centres at integers).
+struct Silhouette {
+  cv::Point2d centroid;
+  cv::Point2d left_edge, right_edge;
+  int pixels = 0;
+};
+Silhouette silhouetteOf(const cv::Mat& segmentation, int id);
 
 }  // namespace smart::test

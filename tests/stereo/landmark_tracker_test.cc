@@ -47,11 +47,7 @@ class LandmarkTrackerTest : public ::testing::Test {
     delete head_;
     std::filesystem::remove_all(dir_);
   }
-  static int idOf(const std::string& name) {
-    for (const SceneObject& o : head_->objects())
-      if (o.name == name) return o.id;
-    return -1;
-  }
+  static int idOf(const std::string& name) { return test::objectIdOf(*head_, name); }
   // Starts on the card's left edge (the landmark a saliency map picks) and re-anchors at the
   // card's middle, 0.5 of its half-height as the template's largest half-size.
   static void expectInsideDisparity(const std::string& name, LandmarkTracker::Mode mode) {

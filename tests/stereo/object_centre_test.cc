@@ -53,11 +53,7 @@ class ObjectCentreTest : public ::testing::Test {
     delete head_;
     std::filesystem::remove_all(dir_);
   }
-  static int idOf(const std::string& name) {
-    for (const SceneObject& o : head_->objects())
-      if (o.name == name) return o.id;
-    return -1;
-  }
+  static int idOf(const std::string& name) { return test::objectIdOf(*head_, name); }
   // From the rim of the object in the left image, with the true disparity of its centroid.
   static void expectCentreFoundFromTheRim(const std::string& name) {
     const int id = idOf(name);

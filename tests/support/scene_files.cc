@@ -37,4 +37,10 @@ Silhouette silhouetteOf(const cv::Mat& segmentation, int id) {
   return s;
 }
 
+int objectIdOf(const MujocoHead& head, const std::string& name) {
+  for (const SceneObject& o : head.objects())
+    if (o.name == name) return o.id;
+  return -1;
+}
+
 }  // namespace smart::test

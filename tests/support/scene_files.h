@@ -5,6 +5,8 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "sim/mujoco_head.h"
+
 namespace smart::test {
 
 // Writes <mujoco><include head/> BODY </mujoco> (BODY goes inside <worldbody>; ASSETS inside
@@ -20,5 +22,8 @@ struct Silhouette {
   int pixels = 0;
 };
 Silhouette silhouetteOf(const cv::Mat& segmentation, int id);
+
+// The segmentation id of the scene object called name, -1 when there is none.
+int objectIdOf(const MujocoHead& head, const std::string& name);
 
 }  // namespace smart::test

@@ -8,6 +8,8 @@
 #include <set>
 #include <sstream>
 
+#include <spdlog/fmt/fmt.h>
+
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -126,6 +128,35 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   return out;
 }
 
+std::string firstFiveShortfall(const std::vector<std::string>& objects) {
+  const size_t n = std::min<size_t>(objects.size(), 5);
+  for (size_t i = 0; i < n; ++i)
+    if (objects[i].empty()) return fmt::format("fixation {} on the background", i + 1);
+  for (size_t i = 0; i < n; ++i)
+    for (size_t j = 0; j < i; ++j)
+      if (objects[i] == objects[j])
+        return fmt::format("fixation {} returns to {}", i + 1, objects[i]);
+  if (objects.size() < 5) return fmt::format("{} fixations in the frame budget", objects.size());
+  return "";
+}
+
+std::vector<SceneOutcome> sceneOutcomes(const std::vector<std::string>& scene_names,
+                                        const std::vector<ScoredFixation>& fixations) {
+  std::vector<SceneOutcome> out;
+  for (const std::string& name : scene_names) {
+    SceneOutcome o;
+    o.scene = name;
+    for (const ScoredFixation& f : fixations) {
+      if (f.scene != name) continue;
+      o.objects.push_back(f.record.truth ? f.record.truth->object : "");
+      o.same_object.push_back(f.same_object);
+    }
+    o.first5_shortfall = firstFiveShortfall(o.objects);
+    out.push_back(std::move(o));
+  }
+  return out;
+}
+
 VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all, int scenes) {
   VergenceMetrics m;
   m.scenes = scenes;
@@ -159,15 +190,15 @@ VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all, int scene
   m.card_vergence_p95_deg = quantile(card_verg, 0.95);
   m.card_depth_error_median = quantile(card_depth, 0.5);
   m.round_pointing_median_deg = quantile(round_point, 0.5);
+  m.round_pointing_p25_deg = quantile(round_point, 0.25);
+  m.round_pointing_p75_deg = quantile(round_point, 0.75);
   m.convergence_median_ms = quantile(conv, 0.5);
   // Every scene counts: one that made fewer than 5 fixations within its frame budget has not
   // shown 5 different objects.
   int scenes_with_5 = 0, distinct5 = 0;
   for (const auto& [scene, objects] : objects_by_scene) {
-    if (objects.size() < 5) continue;
-    ++scenes_with_5;
-    std::set<std::string> first(objects.begin(), objects.begin() + 5);
-    distinct5 += first.size() == 5 && !first.count("");
+    scenes_with_5 += objects.size() >= 5;
+    distinct5 += firstFiveShortfall(objects).empty();
   }
   m.scenes_short_of_5 = scenes - scenes_with_5;
   m.first5_distinct_share = scenes > 0 ? double(distinct5) / scenes : NAN;
@@ -198,6 +229,8 @@ VergenceEvalResult evaluateVergence(
     scenes.push_back(file);
   }
   VergenceEvalResult result;
+  std::vector<std::string> names;
+  for (const fs::path& scene : scenes) names.push_back(stem(scene));
   std::vector<double> grab, sal, sel, track, cmd, total;
   for (size_t i = 0; i < scenes.size(); ++i) {
     RunSummary s;
@@ -217,6 +250,7 @@ VergenceEvalResult evaluateVergence(
     if (progress)
       progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
   }
+  result.scenes = sceneOutcomes(names, result.fixations);
   const VergenceMetrics totals = result.metrics;
   result.metrics = scoreFixations(result.fixations, static_cast<int>(scenes.size()));
   result.metrics.frames = totals.frames;
@@ -273,7 +307,9 @@ nlohmann::json VergenceEvalResult::json() const {
                         {"depth_error_median", num(m.card_depth_error_median)}}},
                       {"round",
                        {{"fixations", m.round_fixations},
-                        {"pointing_error_median_deg", num(m.round_pointing_median_deg)}}},
+                        {"pointing_error_median_deg", num(m.round_pointing_median_deg)},
+                        {"pointing_error_quartiles_deg",
+                         {num(m.round_pointing_p25_deg), num(m.round_pointing_p75_deg)}}}},
                       {"convergence_median_ms", num(m.convergence_median_ms)},
                       {"first5_distinct_share", num(m.first5_distinct_share)},
                       {"scenes_short_of_5_fixations", m.scenes_short_of_5},
@@ -294,6 +330,13 @@ nlohmann::json VergenceEvalResult::json() const {
     list.push_back(e);
   }
   j["fixation_list"] = list;
+  nlohmann::json per_scene = nlohmann::json::array();
+  for (const SceneOutcome& o : scenes)
+    per_scene.push_back({{"scene", o.scene},
+                         {"objects", o.objects},
+                         {"same_object", o.same_object},
+                         {"first5_shortfall", o.first5_shortfall}});
+  j["per_scene"] = per_scene;
   return j;
 }
 
@@ -325,7 +368,9 @@ std::string VergenceEvalResult::markdown() const {
      << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
      << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | "
      << verdict(m.card_depth_error_median <= 0.02) << " |\n"
-     << "| round objects: pointing error median (" << m.round_fixations << " fixations) | "
+     << "| round objects: pointing error median (" << m.round_fixations
+     << " fixations; quartiles " << cell(m.round_pointing_p25_deg, "%.2f") << " and "
+     << cell(m.round_pointing_p75_deg, "%.2f") << ") | "
      << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | "
      << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
@@ -345,6 +390,21 @@ std::string VergenceEvalResult::markdown() const {
      << cell(m.stage_median.total_ms, "%.2f") << ".\n\n"
      << "Plots: `vergence_error_cards.png`, `depth_estimated_vs_true.png`, "
         "`convergence_time.png`.\n";
+  if (scenes.empty()) return md.str();
+  // Per scene: what was fixated, in order, and why the first-5 row fails there.
+  md << "\n## Per scene\n\nThe object under the left eye's axis at each fixation (`-`: wall, floor "
+        "or sky; `*`: the right eye's axis is on something else).\n\n"
+     << "| scene | fixations | first 5 on 5 objects |\n|---|---|---|\n";
+  for (const SceneOutcome& o : scenes) {
+    std::string list;
+    for (size_t i = 0; i < o.objects.size(); ++i) {
+      if (i) list += ", ";
+      list += o.objects[i].empty() ? "-" : o.objects[i];
+      if (!o.same_object[i]) list += "*";
+    }
+    md << "| " << o.scene << " | " << (list.empty() ? "none" : list) << " | "
+       << (o.first5_shortfall.empty() ? "yes" : "**no**: " + o.first5_shortfall) << " |\n";
+  }
   return md.str();
 }
 

@@ -50,6 +50,7 @@ struct VergenceMetrics {
   double card_vergence_median_deg = NAN, card_vergence_p95_deg = NAN;
   double card_depth_error_median = NAN;  // relative, cards at 0.4-2.5 m
   double round_pointing_median_deg = NAN;
+  double round_pointing_p25_deg = NAN, round_pointing_p75_deg = NAN;  // the spread around it
   double convergence_median_ms = NAN;
   double first5_distinct_share = NAN;  // scenes whose first 5 fixations are on 5 objects
   int scenes_short_of_5 = 0;           // scenes that made fewer than 5 fixations (not among them)
@@ -57,9 +58,27 @@ struct VergenceMetrics {
   StageTimes stage_median;  // over all frames of all scenes
 };
 
+// One scene's fixations in order and whether its first five were on five different objects.
+struct SceneOutcome {
+  std::string scene;
+  std::vector<std::string> objects;  // per fixation, the object under the left eye's axis
+  std::vector<bool> same_object;     // per fixation, both axes on it
+  std::string first5_shortfall;      // why not ("" when they were)
+};
+
+// Why the first five of a scene's fixated objects ("" for the background) are not five different
+// objects: "" when they are; else the first background fixation, the first repeat, or how few
+// fixations there were, in that order.
+std::string firstFiveShortfall(const std::vector<std::string>& objects);
+
+// Per scene, in the order of scene_names (stems; a scene without fixations is listed too).
+std::vector<SceneOutcome> sceneOutcomes(const std::vector<std::string>& scene_names,
+                                        const std::vector<ScoredFixation>& fixations);
+
 struct VergenceEvalResult {
   VergenceMetrics metrics;
   std::vector<ScoredFixation> fixations;
+  std::vector<SceneOutcome> scenes;
   nlohmann::json json() const;
   std::string markdown() const;  // the table with the bars and pass/fail
 };

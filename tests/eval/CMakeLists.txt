@@ -1,3 +1,3 @@
 # The paper's experiments (section 4.2) on small inputs: scoring, schemas, determinism, errors.
 smart_add_test(paper_eval_test paper attention_eval_test.cc preference_eval_test.cc
-               popout_eval_test.cc eval_command_test.cc LIBS smart_eval smart_test_support)
+               popout_eval_test.cc eval_command_test.cc vergence_score_test.cc LIBS smart_eval smart_test_support)

@@ -1,5 +1,7 @@
 #include "eval/vergence_eval.h"
 
+#include <spdlog/fmt/fmt.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -7,8 +9,6 @@
 #include <map>
 #include <set>
 #include <sstream>
-
-#include <spdlog/fmt/fmt.h>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -368,10 +368,9 @@ std::string VergenceEvalResult::markdown() const {
      << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
      << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | "
      << verdict(m.card_depth_error_median <= 0.02) << " |\n"
-     << "| round objects: pointing error median (" << m.round_fixations
-     << " fixations; quartiles " << cell(m.round_pointing_p25_deg, "%.2f") << " and "
-     << cell(m.round_pointing_p75_deg, "%.2f") << ") | "
-     << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | "
+     << "| round objects: pointing error median (" << m.round_fixations << " fixations; quartiles "
+     << cell(m.round_pointing_p25_deg, "%.2f") << " and " << cell(m.round_pointing_p75_deg, "%.2f")
+     << ") | " << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | "
      << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
      << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"

@@ -35,9 +35,9 @@ TEST(FirstFiveShortfall, SaysWhyNot) {
 }
 
 TEST(SceneOutcomes, ListEverySceneInOrderWithItsFixations) {
-  const std::vector<ScoredFixation> all = {
-      fixation("s1", "a"), fixation("s2", "x"), fixation("s1", "b", false), fixation("s1", "c"),
-      fixation("s1", "d"), fixation("s1", "e")};
+  const std::vector<ScoredFixation> all = {fixation("s1", "a"),        fixation("s2", "x"),
+                                           fixation("s1", "b", false), fixation("s1", "c"),
+                                           fixation("s1", "d"),        fixation("s1", "e")};
   const auto outcomes = sceneOutcomes({"s1", "s2", "s3"}, all);
   ASSERT_EQ(outcomes.size(), 3u);
   EXPECT_EQ(outcomes[0].objects, (std::vector<std::string>{"a", "b", "c", "d", "e"}));
@@ -53,8 +53,7 @@ TEST(SceneOutcomes, ListEverySceneInOrderWithItsFixations) {
 
 TEST(VergenceMarkdown, HasAPerSceneTableWithTheReasons) {
   VergenceEvalResult r;
-  r.fixations = {fixation("near", "a"), fixation("near", "", false),
-                 fixation("near", "b", false)};
+  r.fixations = {fixation("near", "a"), fixation("near", "", false), fixation("near", "b", false)};
   r.scenes = sceneOutcomes({"near", "empty"}, r.fixations);
   r.metrics = scoreFixations(r.fixations, 2);
   const std::string md = r.markdown();

@@ -20,6 +20,113 @@ void channelMaxAbsDiff(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Ma
 
 }  // namespace
 
+// An object of several colours (a ball with a cap of another colour, a checkered card, a box's
+// faces in different light) is several smooth regions: the first grown silhouette is one of them.
+// A region of the blurred image that comes within merge_reach_px of the silhouette, ends inside the
+// window and is at most max_merge_ratio times its area joins it when the region's outer edge (its
+// boundary farther than that from the silhouette) lies at the landmark's depth: enough of its
+// pixels are disparity-specific at the landmark's disparity (the same test as the specific
+// pixels'). A stretch of wall beside the object ends at edges of the wall's depth, and stays out.
+// master_mean / slave_mean: the whole images' 3x3 means; disparity: slave minus master position.
+// Returns the grown silhouette's bounding box (box: the first region's, frect coordinates).
+cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Point disparity,
+                                                   int fill_step, int area, cv::Rect box) {
+  const int s = params_.shift_px;
+  const int reach = params_.merge_reach_px;
+  // Specific at the landmark's disparity, for a master pixel p (image coordinates).
+  const cv::Rect slave_inner(s, 0, slave_mean_.cols - 2 * s, slave_mean_.rows);
+  const auto specificAt = [&](cv::Point p) {
+    const cv::Point q = p + disparity;
+    if (!slave_inner.contains(q)) return false;
+    const cv::Vec3b m = master_mean_.at<cv::Vec3b>(p);
+    const auto maxDiff = [&](cv::Point at) {
+      const cv::Vec3b v = slave_mean_.at<cv::Vec3b>(at);
+      return std::max({std::abs(m[0] - v[0]), std::abs(m[1] - v[1]), std::abs(m[2] - v[2])});
+    };
+    return maxDiff(q) <= params_.max_difference &&
+           std::max(maxDiff(q - cv::Point(s, 0)), maxDiff(q + cv::Point(s, 0))) >=
+               params_.min_contrast;
+  };
+  // grown_: 255 the silhouette, 2..254 candidate regions of this round, 0 the rest.
+  fill_.copyTo(grown_);
+  const cv::Scalar step = cv::Scalar::all(fill_step);
+  const cv::Rect interior(1, 1, frect.width, frect.height);
+  const auto near255 = [&](cv::Point g, int reach) {
+    const cv::Rect r = cv::Rect(g.x - reach, g.y - reach, 2 * reach + 1, 2 * reach + 1) & interior;
+    for (int y = r.y; y < r.y + r.height; ++y) {
+      const uint8_t* row = grown_.ptr<uint8_t>(y);
+      for (int x = r.x; x < r.x + r.width; ++x)
+        if (row[x] == 255) return true;
+    }
+    return false;
+  };
+  for (int round = 0; round < params_.merge_rounds; ++round) {
+    // The regions within reach of the silhouette, each grown from its first such pixel.
+    struct Segment {
+      int label, area;
+      cv::Rect box;  // frect coordinates
+    };
+    std::vector<Segment> segments;
+    int next_label = 2;  // floodFill sets the mask's border to 1
+    const cv::Rect ring = cv::Rect(box.x + 1 - reach, box.y + 1 - reach, box.width + 2 * reach,
+                                   box.height + 2 * reach) &
+                          interior;
+    for (int y = ring.y; y < ring.y + ring.height && next_label < 255; ++y)
+      for (int x = ring.x; x < ring.x + ring.width && next_label < 255; ++x) {
+        const cv::Point g(x, y);
+        if (grown_.at<uint8_t>(g) || !near255(g, reach)) continue;
+        cv::Rect seg_box;
+        const int label = next_label;
+        const int seg_area =
+            cv::floodFill(smooth_, grown_, g - cv::Point(1, 1), cv::Scalar(), &seg_box, step, step,
+                          4 | cv::FLOODFILL_MASK_ONLY | (label << 8));
+        const bool inside = seg_box.x > 0 && seg_box.y > 0 &&
+                            seg_box.x + seg_box.width < frect.width &&
+                            seg_box.y + seg_box.height < frect.height;
+        if (inside && seg_area >= params_.min_pixels &&
+            seg_area <= params_.max_merge_ratio * area) {
+          segments.push_back({label, seg_area, seg_box});
+          ++next_label;
+        } else {
+          // Not a candidate (the blurred band along an edge, the background): marked visited
+          // (1), its label free again.
+          cv::Mat roi = grown_(seg_box + cv::Point(1, 1));
+          roi.setTo(1, roi == label);
+        }
+      }
+    bool merged = false;
+    for (const Segment& seg : segments) {
+      int edge = 0, specific = 0;
+      for (int y = seg.box.y + 1; y < seg.box.y + 1 + seg.box.height; ++y) {
+        const uint8_t* row = grown_.ptr<uint8_t>(y);
+        for (int x = seg.box.x + 1; x < seg.box.x + 1 + seg.box.width; ++x) {
+          if (row[x] != seg.label) continue;
+          const uint8_t n[4] = {row[x - 1], row[x + 1], grown_.at<uint8_t>(y - 1, x),
+                                grown_.at<uint8_t>(y + 1, x)};
+          bool outer = false;
+          for (const uint8_t v : n) outer |= v != seg.label && v != 255;
+          if (!outer || near255({x, y}, reach)) continue;
+          ++edge;
+          specific += specificAt(frect.tl() + cv::Point(x - 1, y - 1));
+        }
+      }
+      if (specific < params_.min_own_edge_pixels || specific < params_.min_own_edge_share * edge)
+        continue;
+      cv::Mat roi = grown_(seg.box + cv::Point(1, 1));
+      roi.setTo(255, roi == seg.label);
+      area += seg.area;
+      box |= seg.box;
+      merged = true;
+    }
+    if (!merged) break;
+    // Candidates that did not join, and the rest, are unvisited again for the next round
+    // (floodFill sets the border again).
+    grown_.setTo(0, grown_ != 255);
+  }
+  cv::compare(grown_, 255, fill_, cv::CMP_EQ);
+  return box;
+}
+
 ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slave,
                                       cv::Point2d at_master, cv::Point2d at_slave, int half_window,
                                       int fill_half_window) {
@@ -82,7 +189,7 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
     // window. A soft or low-contrast stretch of the silhouette lets a generous step leak into
     // the background; a small one breaks a textured object into pieces.
     cv::Rect box;
-    int area = 0;
+    int area = 0, step_used = params_.fill_step;
     bool bounded = false;
     for (const int fill_step :
          {params_.fill_step, params_.fill_step * 2 / 3, params_.fill_step / 2}) {
@@ -93,7 +200,13 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
                            4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
       bounded = box.x > 0 && box.y > 0 && box.x + box.width < frect.width &&
                 box.y + box.height < frect.height;
+      step_used = fill_step;
       if (bounded) break;
+    }
+    if (bounded && area >= params_.min_pixels && params_.merge_segments) {
+      cv::blur(master, master_mean_, {3, 3});
+      cv::blur(slave, slave_mean_, {3, 3});
+      box = mergeAdjacentSegments(frect, cs - cm, step_used, area, box);
     }
     if (bounded && area >= params_.min_pixels) {
       const cv::Moments m = cv::moments(fill_(cv::Rect(1, 1, frect.width, frect.height)), true);

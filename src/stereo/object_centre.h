@@ -15,6 +15,14 @@ struct ObjectCentreParams {
   int min_pixels = 12;           // fewer specific pixels: no estimate
   double smooth_sigma_px = 1.5;  // the image is blurred this much before the silhouette is grown
   int fill_step = 10;  // colour step between neighbours within one silhouette, per channel
+  // The silhouette takes in the adjacent smooth regions that have an edge of their own at the
+  // landmark's depth (an object of several colours; see mergeAdjacentSegments).
+  bool merge_segments = true;
+  int min_own_edge_pixels = 4;       // specific pixels on a region's outer edge, at least...
+  double min_own_edge_share = 0.25;  // ...and this share of it
+  double max_merge_ratio = 4;        // a region at most this many times the silhouette's area
+  int merge_rounds = 4;
+  int merge_reach_px = 4;  // a region within this of the silhouette is adjacent (blurred edges)
 };
 
 struct ObjectCentre {
@@ -37,9 +45,11 @@ class ObjectCentreFinder {
                     cv::Point2d at_slave, int half_window, int fill_half_window = 0);
 
  private:
+  cv::Rect mergeAdjacentSegments(const cv::Rect& frect, cv::Point disparity, int fill_step,
+                                 int area, cv::Rect box);
   ObjectCentreParams params_;
   cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_, smooth_, fill_,
-      grown_;
+      grown_, master_mean_, slave_mean_;
 };
 
 }  // namespace smart

@@ -136,7 +136,9 @@ std::string firstFiveShortfall(const std::vector<std::string>& objects) {
     for (size_t j = 0; j < i; ++j)
       if (objects[i] == objects[j])
         return fmt::format("fixation {} returns to {}", i + 1, objects[i]);
-  if (objects.size() < 5) return fmt::format("{} fixations in the frame budget", objects.size());
+  if (objects.size() < 5)
+    return fmt::format("{} fixation{} in the frame budget", objects.size(),
+                       objects.size() == 1 ? "" : "s");
   return "";
 }
 

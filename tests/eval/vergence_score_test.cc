@@ -43,7 +43,7 @@ TEST(SceneOutcomes, ListEverySceneInOrderWithItsFixations) {
   EXPECT_EQ(outcomes[0].objects, (std::vector<std::string>{"a", "b", "c", "d", "e"}));
   EXPECT_EQ(outcomes[0].same_object, (std::vector<bool>{true, false, true, true, true}));
   EXPECT_EQ(outcomes[0].first5_shortfall, "");
-  EXPECT_EQ(outcomes[1].first5_shortfall, "1 fixations in the frame budget");
+  EXPECT_EQ(outcomes[1].first5_shortfall, "1 fixation in the frame budget");
   EXPECT_TRUE(outcomes[2].objects.empty()) << "a scene without fixations is listed too";
 
   const VergenceMetrics m = scoreFixations(all, 3);

@@ -18,6 +18,21 @@ void channelMaxAbsDiff(const cv::Mat& a, const cv::Mat& b, cv::Mat& diff, cv::Ma
   }
 }
 
+// Whether no 4-neighbour of p is within `step` of it in every channel: a flood fill from p (the
+// floating range) would take p alone.
+bool isolatedPixel(const cv::Mat& image, cv::Point p, int step) {
+  const cv::Vec3b c = image.at<cv::Vec3b>(p);
+  const cv::Point neighbours[4] = {{p.x - 1, p.y}, {p.x + 1, p.y}, {p.x, p.y - 1}, {p.x, p.y + 1}};
+  for (const cv::Point& q : neighbours) {
+    if (q.x < 0 || q.y < 0 || q.x >= image.cols || q.y >= image.rows) continue;
+    const cv::Vec3b v = image.at<cv::Vec3b>(q);
+    if (std::abs(c[0] - v[0]) <= step && std::abs(c[1] - v[1]) <= step &&
+        std::abs(c[2] - v[2]) <= step)
+      return false;
+  }
+  return true;
+}
+
 }  // namespace
 
 // An object of several colours (a ball with a cap of another colour, a checkered card, a box's
@@ -51,15 +66,14 @@ cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Po
   fill_.copyTo(grown_);
   const cv::Scalar step = cv::Scalar::all(fill_step);
   const cv::Rect interior(1, 1, frect.width, frect.height);
-  const auto near255 = [&](cv::Point g, int reach) {
-    const cv::Rect r = cv::Rect(g.x - reach, g.y - reach, 2 * reach + 1, 2 * reach + 1) & interior;
-    for (int y = r.y; y < r.y + r.height; ++y) {
-      const uint8_t* row = grown_.ptr<uint8_t>(y);
-      for (int x = r.x; x < r.x + r.width; ++x)
-        if (row[x] == 255) return true;
-    }
-    return false;
+  // near_: within `reach` (Chebyshev) of the silhouette, updated after every merge.
+  const cv::Mat kernel = cv::getStructuringElement(cv::MORPH_RECT, {2 * reach + 1, 2 * reach + 1});
+  const auto updateNear = [&] {
+    cv::compare(grown_, 255, silhouette_, cv::CMP_EQ);
+    cv::dilate(silhouette_, near_, kernel);
   };
+  const auto near255 = [&](cv::Point g) { return interior.contains(g) && near_.at<uint8_t>(g); };
+  updateNear();
   for (int round = 0; round < params_.merge_rounds; ++round) {
     // The regions within reach of the silhouette, each grown from its first such pixel.
     struct Segment {
@@ -74,7 +88,11 @@ cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Po
     for (int y = ring.y; y < ring.y + ring.height && next_label < 255; ++y)
       for (int x = ring.x; x < ring.x + ring.width && next_label < 255; ++x) {
         const cv::Point g(x, y);
-        if (grown_.at<uint8_t>(g) || !near255(g, reach)) continue;
+        if (grown_.at<uint8_t>(g) || !near255(g)) continue;
+        if (isolatedPixel(smooth_, g - cv::Point(1, 1), fill_step)) {
+          grown_.at<uint8_t>(g) = 1;  // a one-pixel region (a blurred edge): no flood needed
+          continue;
+        }
         cv::Rect seg_box;
         const int label = next_label;
         const int seg_area =
@@ -105,7 +123,7 @@ cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Po
                                 grown_.at<uint8_t>(y + 1, x)};
           bool outer = false;
           for (const uint8_t v : n) outer |= v != seg.label && v != 255;
-          if (!outer || near255({x, y}, reach)) continue;
+          if (!outer || near255({x, y})) continue;
           ++edge;
           specific += specificAt(frect.tl() + cv::Point(x - 1, y - 1));
         }
@@ -117,11 +135,12 @@ cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Po
       area += seg.area;
       box |= seg.box;
       merged = true;
+      updateNear();
     }
     if (!merged) break;
     // Candidates that did not join, and the rest, are unvisited again for the next round
     // (floodFill sets the border again).
-    grown_.setTo(0, grown_ != 255);
+    grown_.setTo(0, ~silhouette_);
   }
   cv::compare(grown_, 255, fill_, cv::CMP_EQ);
   return box;

@@ -49,7 +49,7 @@ class ObjectCentreFinder {
                                  int area, cv::Rect box);
   ObjectCentreParams params_;
   cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_, smooth_, fill_,
-      grown_, master_mean_, slave_mean_;
+      grown_, master_mean_, slave_mean_, silhouette_, near_;
 };
 
 }  // namespace smart

@@ -1,6 +1,6 @@
-// ObjectCentreFinder's cost on table_top at rest: from the rim of the red mug and of the plain
-// card, the fixation-time call (window 32 px, silhouette grown over the whole image), with and
-// without merging an object's adjacent colour regions (Arg 1 / 0).
+// ObjectCentreFinder's cost from an object's rim at rest, the fixation-time call
+// (window 32 px, silhouette grown over the whole image), with and without merging an object's
+// adjacent colour regions (Arg 1 / 0).
 #include <benchmark/benchmark.h>
 
 #include <cmath>
@@ -9,8 +9,10 @@
 #include <string>
 
 #include "core/image_io.h"
+#include "eval/paper_scenes.h"
 #include "sim/egl_context.h"
 #include "sim/mujoco_head.h"
+#include "sim/scene_generator.h"
 #include "sim/stereo_renderer.h"
 #include "stereo/object_centre.h"
 
@@ -40,9 +42,16 @@ Rim rimOf(const MujocoHead& head, const StereoFrame& frame, const std::string& n
   return {{double(x), double(y)}, cv::Point2d(x, y) + (cr - cl)};
 }
 
-void BM_ObjectCentre(benchmark::State& state, const char* object) {
+void BM_ObjectCentre(benchmark::State& state, const char* scene, const char* object) {
   sharedEglContext();
-  MujocoHead head(projectDataDir() / "scenes" / "table_top.xml");
+  ScratchDir dir("object-centre-bench");
+  SceneGeneratorOptions g;
+  g.seed = 1;
+  g.objects = 8;
+  const std::filesystem::path file = std::string(scene) == "generated_1"
+                                         ? writeGeneratedScene(dir.path(), "scene.xml", g)
+                                         : projectDataDir() / "scenes" / scene;
+  MujocoHead head(file);
   StereoRenderer renderer(head, 320, 240);
   StereoFrame frame;
   renderer.render(frame, kRenderAll);
@@ -55,13 +64,25 @@ void BM_ObjectCentre(benchmark::State& state, const char* object) {
         finder.find(frame.left.color, frame.right.color, rim.left, rim.right, 32, 320);
     benchmark::DoNotOptimize(c.master);
   }
+  const ObjectCentre c =
+      finder.find(frame.left.color, frame.right.color, rim.left, rim.right, 32, 320);
+  state.counters["radius_px"] = c.radius_px;  // the silhouette found: merged or not
 }
 
-BENCHMARK_CAPTURE(BM_ObjectCentre, mug_red, "mug_red")
+BENCHMARK_CAPTURE(BM_ObjectCentre, mug_red, "table_top.xml", "mug_red")
     ->Arg(0)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ObjectCentre, card_plain, "card_plain")
+BENCHMARK_CAPTURE(BM_ObjectCentre, box_cereal, "table_top.xml", "box_cereal")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ObjectCentre, book_1, "table_top.xml", "book_1")
+    ->Arg(0)
+    ->Arg(1)
+    ->Unit(benchmark::kMicrosecond);
+
+BENCHMARK_CAPTURE(BM_ObjectCentre, checkered_card, "generated_1", "card_7")
     ->Arg(0)
     ->Arg(1)
     ->Unit(benchmark::kMicrosecond);

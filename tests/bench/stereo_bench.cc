@@ -69,23 +69,15 @@ void BM_ObjectCentre(benchmark::State& state, const char* scene, const char* obj
   state.counters["radius_px"] = c.radius_px;  // the silhouette found: merged or not
 }
 
-BENCHMARK_CAPTURE(BM_ObjectCentre, mug_red, "table_top.xml", "mug_red")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ObjectCentre, box_cereal, "table_top.xml", "box_cereal")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMicrosecond);
-BENCHMARK_CAPTURE(BM_ObjectCentre, book_1, "table_top.xml", "book_1")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMicrosecond);
+// Without and with the merge, in microseconds.
+void mergeOffAndOn(benchmark::internal::Benchmark* b) {
+  b->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
+}
 
-BENCHMARK_CAPTURE(BM_ObjectCentre, checkered_card, "generated_1", "card_7")
-    ->Arg(0)
-    ->Arg(1)
-    ->Unit(benchmark::kMicrosecond);
+BENCHMARK_CAPTURE(BM_ObjectCentre, mug_red, "table_top.xml", "mug_red")->Apply(mergeOffAndOn);
+BENCHMARK_CAPTURE(BM_ObjectCentre, box_cereal, "table_top.xml", "box_cereal")->Apply(mergeOffAndOn);
+BENCHMARK_CAPTURE(BM_ObjectCentre, book_1, "table_top.xml", "book_1")->Apply(mergeOffAndOn);
+BENCHMARK_CAPTURE(BM_ObjectCentre, checkered_card, "generated_1", "card_7")->Apply(mergeOffAndOn);
 
 }  // namespace
 }  // namespace smart

@@ -25,6 +25,21 @@ TEST(SceneGenerator, SameSeedSameTextOtherSeedOtherText) {
   EXPECT_NE(a, generateScene(o));
 }
 
+// Writes generateScene(o) to file, the head included; returns file.
+std::filesystem::path writeScene(const std::filesystem::path& file, SceneGeneratorOptions o) {
+  o.head_include = headIncludePathFor(file, headModelFile());
+  std::ofstream(file) << generateScene(o);
+  return file;
+}
+
+// The one-target scene (Table 2) of `seed`.
+SceneGeneratorOptions oneTarget(uint64_t seed) {
+  SceneGeneratorOptions o;
+  o.seed = seed;
+  o.one_target = true;
+  return o;
+}
+
 TEST(SceneGenerator, WritesLoadableScenesWithObjectsAtTheRequestedDepths) {
   const std::filesystem::path dir = test::makeTempDir("scene-gen");
   std::set<std::string> classes;
@@ -32,10 +47,7 @@ TEST(SceneGenerator, WritesLoadableScenesWithObjectsAtTheRequestedDepths) {
     SceneGeneratorOptions o;
     o.seed = seed;
     o.objects = 12;
-    const std::filesystem::path file = dir / ("s" + std::to_string(seed) + ".xml");
-    o.head_include = headIncludePathFor(file, headModelFile());
-    std::ofstream(file) << generateScene(o);
-    MujocoHead head(file);
+    MujocoHead head(writeScene(dir / ("s" + std::to_string(seed) + ".xml"), o));
     ASSERT_EQ(head.objects().size(), 12u);
     const Eigen::Vector3d eyes = 0.5 * (head.cameraPose(Eye::Left).translation() +
                                         head.cameraPose(Eye::Right).translation());
@@ -57,13 +69,7 @@ TEST(SceneGenerator, WritesLoadableScenesWithObjectsAtTheRequestedDepths) {
 TEST(SceneGenerator, OneTargetSceneHasExactlyOneTargetAmongDistractors) {
   const std::filesystem::path dir = test::makeTempDir("scene-gen-target");
   for (uint64_t seed = 1; seed <= 4; ++seed) {
-    SceneGeneratorOptions o;
-    o.seed = seed;
-    o.one_target = true;
-    const std::filesystem::path file = dir / ("t" + std::to_string(seed) + ".xml");
-    o.head_include = headIncludePathFor(file, headModelFile());
-    std::ofstream(file) << generateScene(o);
-    MujocoHead head(file);
+    MujocoHead head(writeScene(dir / ("t" + std::to_string(seed) + ".xml"), oneTarget(seed)));
     ASSERT_EQ(head.objects().size(), 8u);
     int targets = 0;
     for (const SceneObject& obj : head.objects()) targets += obj.object_class == kTargetClass;
@@ -81,13 +87,7 @@ TEST(SceneGenerator, OneTargetSceneHasExactlyOneTargetAmongDistractors) {
 TEST(SceneGenerator, OneTargetSceneShowsTheWholeTargetToBothEyesAtRest) {
   const std::filesystem::path dir = test::makeTempDir("scene-gen-visible");
   for (uint64_t seed = 97; seed <= 186; ++seed) {
-    SceneGeneratorOptions o;
-    o.seed = seed;
-    o.one_target = true;
-    const std::filesystem::path file = dir / "t.xml";
-    o.head_include = headIncludePathFor(file, headModelFile());
-    std::ofstream(file) << generateScene(o);
-    MujocoHead head(file);
+    MujocoHead head(writeScene(dir / "t.xml", oneTarget(seed)));
     const mjModel* m = head.model();
     const mjData* d = head.data();
     for (const SceneObject& obj : head.objects()) {

@@ -33,6 +33,12 @@ bool isolatedPixel(const cv::Mat& image, cv::Point p, int step) {
   return true;
 }
 
+// Whether a region's bounding box (from floodFill) stays off the edge of its window.
+bool endsInside(const cv::Rect& box, cv::Size window) {
+  return box.x > 0 && box.y > 0 && box.x + box.width < window.width &&
+         box.y + box.height < window.height;
+}
+
 }  // namespace
 
 // An object of several colours (a ball with a cap of another colour, a checkered card, a box's
@@ -98,10 +104,7 @@ cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Po
         const int seg_area =
             cv::floodFill(smooth_, grown_, g - cv::Point(1, 1), cv::Scalar(), &seg_box, step, step,
                           4 | cv::FLOODFILL_MASK_ONLY | (label << 8));
-        const bool inside = seg_box.x > 0 && seg_box.y > 0 &&
-                            seg_box.x + seg_box.width < frect.width &&
-                            seg_box.y + seg_box.height < frect.height;
-        if (inside && seg_area >= params_.min_pixels &&
+        if (endsInside(seg_box, frect.size()) && seg_area >= params_.min_pixels &&
             seg_area <= params_.max_merge_ratio * area) {
           segments.push_back({label, seg_area, seg_box});
           ++next_label;
@@ -217,8 +220,7 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
       const cv::Scalar step = cv::Scalar::all(fill_step);
       area = cv::floodFill(smooth_, fill_, local, cv::Scalar(), &box, step, step,
                            4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
-      bounded = box.x > 0 && box.y > 0 && box.x + box.width < frect.width &&
-                box.y + box.height < frect.height;
+      bounded = endsInside(box, frect.size());
       step_used = fill_step;
       if (bounded) break;
     }

@@ -35,14 +35,16 @@
  * longest interrupt lock while joints are driven (the UART's RX interrupt, 63 cycles; the
  * longer locks of STOP, CALIBRATE and a restart run with the motors off), then INT0, INT2 and
  * INT4 (318), then 33 cycles to its pin read: 414 cycles, about 500 if both neck interrupts go
- * round twice. At 1.8 rad/s an eye count lasts 558 cycles (530 at the 1.9 rad/s the eyes
- * reach); 2.0 rad/s (503) passed every test but left no margin for the worst case, 2.4 (419)
- * none even without the second rounds. The longest wait measured in the closed loop (63 s of
- * `smart eval vergence` at 2.0 rad/s) was 396 + 33 cycles. The neck waits at most 63 + 150 +
- * 33 = 246 cycles against 838 at 1.2 rad/s: its cap is set by CPU load. All four at their
- * caps: 2 x 14324 x 87 + 9549 x (106 + 125) = 4.7 M cycles/s of A interrupts, 29 % of the CPU,
+ * round twice. That worst case happens: at a 1.8 rad/s cap (an eye count 558 cycles, 530 at
+ * the 1.9 rad/s the eyes reached) the right eye waited 502 + 33 cycles once in 300 runs of the
+ * HIL reach test and lost 4 counts. At 1.5 rad/s a count lasts 670 cycles (about 635 at the
+ * 1.58 the eyes reach): 100 cycles to spare over the worst case. 2.0 rad/s (503) passed every
+ * test of its session, 2.4 (419) has no margin even without the second rounds. The neck waits
+ * at most 63 + 150 + 33 = 246 cycles against 838 at 1.2 rad/s: its cap is set by CPU load. All
+ * four at their caps: 2 x 11937 x 87 + 9549 x (106 + 125) = 4.3 M cycles/s of A interrupts,
+ * 27 % of the CPU,
  * and the 1 kHz tick about 6700 cycles (42 %): more than a quarter is left for the main loop.
  * The model's smart_velocity_limit is capped to these (docs/HARDWARE.md). */
-#define SMART_FW_DECODER_MAX_COUNTS_PER_S {19099L, 19099L, 28648L, 28648L}
+#define SMART_FW_DECODER_MAX_COUNTS_PER_S {19099L, 19099L, 23873L, 23873L}
 
 #endif

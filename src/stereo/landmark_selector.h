@@ -35,7 +35,8 @@ struct LandmarkParams {
   double min_contrast = 8.0;     // grey-level std dev the master patch needs to be compared
   double min_depth_m = 0.15, max_depth_m = 30.0;  // plausible triangulated depths
   // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
-  // each region's peak (area within a factor, mean colour close, centroids within the y band).
+  // each region's peak (area within a factor, mean colour close, centroids within the y band);
+  // so are patches whose NCC is too low (on a rim, the background behind moves differently).
   BlobParams blob;
   // Stereo SM time constant (section 2.4), metres: S * exp(-z / tau). The paper gives no value;
   // 0.5 m makes an object at 0.5 m e times as salient as one at 1 m, so near things pop out.

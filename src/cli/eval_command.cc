@@ -68,7 +68,7 @@ void registerTable2(CLI::App* eval) {
                   "How much closer (relative mismatch) the preferred memory must be, [0, 1)")
       ->default_val(o->preference_margin);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
-      ->default_val("icos-ica");
+      ->default_val(o->model);
   cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")
       ->required();
   cmd->callback([o, out] {

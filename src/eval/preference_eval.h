@@ -23,14 +23,18 @@ struct Table2Options {
   int objects = 8;        // per scene, the target included
   int train_regions = 8;  // bottom-up scan-path regions the supervisor judges per training image
   int width = 320, height = 240;
-  std::string model = "icos-ica";
+  // icos, not icos-ica: the ICA filters spread the SM, so the target is less often among the
+  // judged and the asked regions (81 against 91 of 96 training images on seed 1). With icos the
+  // closer memory decides (margin 0; the memory's default 0.15 was chosen for icos-ica). Chosen
+  // on the scene sets of seeds 1, 500, 1000, 2000 and checked on 3000, 4000 (docs/RESULTS.md).
+  std::string model = "icos";
   // Top-down settings (the project's defaults unless changed): winner-take-all re-choices per
   // attended region (ScanPathParams::max_modulation_retries), candidates asked before each
-  // choice (modulation_candidates), the memory's recognition vigilance and preference margin.
+  // choice (modulation_candidates), the memory's recognition vigilance.
   int modulation_retries = ScanPathParams{}.max_modulation_retries;
   int modulation_candidates = ScanPathParams{}.modulation_candidates;
   double recognition_vigilance = PreferenceGainParams{}.recognition_vigilance;
-  double preference_margin = PreferenceGainParams{}.preference_margin;
+  double preference_margin = 0.0;
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
 };

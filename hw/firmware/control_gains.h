@@ -37,8 +37,8 @@
  * INT4 (318), then 33 cycles to its pin read: 414 cycles, about 500 if both neck interrupts go
  * round twice. That worst case happens: at a 1.8 rad/s cap (an eye count 558 cycles, 530 at
  * the 1.9 rad/s the eyes reached) the right eye waited 502 + 33 cycles once in 300 runs of the
- * HIL reach test and lost 4 counts. At 1.5 rad/s a count lasts 670 cycles (about 635 at the
- * 1.58 the eyes reach): 100 cycles to spare over the worst case. 2.0 rad/s (503) passed every
+ * HIL reach test and lost 4 counts. At 1.5 rad/s a count lasts 670 cycles (620 at the 1.62
+ * the eyes reach): 85 cycles to spare over the worst case. 2.0 rad/s (503) passed every
  * test of its session, 2.4 (419) has no margin even without the second rounds. The neck waits
  * at most 63 + 150 + 33 = 246 cycles against 838 at 1.2 rad/s: its cap is set by CPU load. All
  * four at their caps: 2 x 11937 x 87 + 9549 x (106 + 125) = 4.3 M cycles/s of A interrupts,

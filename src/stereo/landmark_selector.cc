@@ -166,24 +166,20 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
       bool ambiguous = false;
       verified = verifyByTemplate(images, regions, master, m, templ, n_slave, y_threshold,
                                   kinematics, q, camera, candidate, rejected, ambiguous);
-      // NCC too low: on an object's rim half the patch is the background behind it, which
-      // moves by another disparity; a plain face may still match by its blob.
-      if (!verified && !ambiguous && rejected.best_ncc < params_.verify_min_ncc &&
-          rejected.best_ncc > -1) {
-        if (const auto by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold)) {
-          candidate = *by_blob;
-          verified = true;
-        }
-        break;
-      }
-      if (verified || !ambiguous) break;
-      // Ambiguous: a smoothly shaded face (a ball) fits its neighbourhood everywhere; compared
-      // as a plain face, by its blob, its silhouette settles it.
+      if (verified) break;
+      // Compared as a plain face, by its blob, where the patches settle nothing: an ambiguous
+      // patch (a smoothly shaded ball fits its neighbourhood everywhere), or one that does not
+      // correlate (on an object's rim half the patch is the background behind it, which moves
+      // by another disparity).
+      const bool uncorrelated = !ambiguous && rejected.best_ncc > -1 &&
+                                rejected.best_ncc < params_.verify_min_ncc;
+      if (!ambiguous && !uncorrelated) break;
       if (const auto by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold)) {
         candidate = *by_blob;
         verified = true;
         break;
       }
+      if (uncorrelated) break;  // a larger patch holds more of the same background
     }
     if (!verified) {
       out.rejected.push_back(rejected);

@@ -22,8 +22,15 @@ function(smart_add_test name label)
   target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest_main GTest::gmock)
   target_include_directories(${name} PRIVATE ${SMART_SOURCE_DIR}/tests)
   add_dependencies(${name} smart)
+  # ctest runs two tests at a time (scripts/test); the bench paces the firmware at real time and
+  # the viewer's tests wait on X events, so those run alone, with no other test sharing the cores.
+  set(serial FALSE)
+  if(label MATCHES "^(hil|hil_nosan|viewer)$")
+    set(serial TRUE)
+  endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60
-                       PROPERTIES LABELS ${label} ENVIRONMENT "${SMART_TEST_ENV}")
+                       PROPERTIES LABELS ${label} ENVIRONMENT "${SMART_TEST_ENV}"
+                                  RUN_SERIAL ${serial})
 endfunction()
 
 foreach(area core head sim saliency attention stereo controllers eval hw cli viewer)

@@ -10,7 +10,6 @@
 namespace smart {
 namespace {
 
-constexpr double kDeg = M_PI / 180.0;
 constexpr int kWidth = 320, kHeight = 240;
 
 // A high-contrast random texture (the far background), the same in both eyes up to a shift.
@@ -64,7 +63,7 @@ Pair occludingContourPair(cv::Scalar right_eye_colour) {
 LandmarkSelection selectIn(Pair& p) {
   LandmarkSelector selector{LandmarkParams{}};
   const HeadKinematics kinematics;
-  const PinholeCamera camera = PinholeCamera::fromHorizontalFov(50 * kDeg, kWidth, kHeight);
+  const PinholeCamera camera = PinholeCamera::fromHorizontalFov(50 * M_PI / 180.0, kWidth, kHeight);
   return selector.select(p.images, p.regions, kinematics, JointVector::Zero(), camera);
 }
 

@@ -275,10 +275,25 @@ struct VergenceController::Impl {
     }
   }
 
+  // The fixation's figure-and-ground test (see track), made when a landmark is chosen: a landmark
+  // with no bounded silhouette around it (a floor's checkers, a wall's edge) is not worth the
+  // frames of verging on it.
+  bool boundedAround(const StereoLandmark& l) {
+    const ObjectCentre c = objectAround(l.master, l.position, params.reaim_window_ior_radii,
+                                        std::max(camera().width, camera().height));
+    return c.valid && c.filled;
+  }
+
   void startTracking(const StereoLandmark& l, const HeadState& state, VergenceObserver* obs) {
     std::string reason;
     if (!tracker.start(color, l, &reason)) {
       emitRejection(obs, state, l.master, l.master_region, reason, l.ncc);
+      addTemporaryIor(l.point.base_point, state.time);
+      return;
+    }
+    if (params.require_silhouette && params.silhouette_before_verging && !boundedAround(l)) {
+      emitRejection(obs, state, l.master, l.master_region, "no bounded object around the candidate",
+                    l.ncc);
       addTemporaryIor(l.point.base_point, state.time);
       return;
     }

@@ -44,6 +44,8 @@ struct VergenceParams {
   // silhouette is found (ObjectCentre::filled) lies on the background (a wall, the floor) or on
   // something larger than the window.
   bool require_silhouette = true;
+  // ...tested when the landmark is chosen too, at the point the eyes will verge on.
+  bool silhouette_before_verging = true;
   // The neck turns when the eyes' mean pan would exceed this, so the landmark stays near the
   // centre of the field (degrees).
   double neck_recenter_deg = 12.0;

@@ -291,7 +291,8 @@ struct VergenceController::Impl {
       addTemporaryIor(l.point.base_point, state.time);
       return;
     }
-    if (params.require_silhouette && params.silhouette_before_verging && !boundedAround(l)) {
+    if (params.require_silhouette && params.silhouette_before_verging &&
+        l.point.depth_m > params.silhouette_before_verging_beyond_m && !boundedAround(l)) {
       emitRejection(obs, state, l.master, l.master_region, "no bounded object around the candidate",
                     l.ncc);
       addTemporaryIor(l.point.base_point, state.time);

@@ -275,12 +275,18 @@ struct VergenceController::Impl {
     }
   }
 
+  // The figure-and-ground test's object: looked for in the re-aim window around `at`, its
+  // silhouette grown in the whole image (a near object is large).
+  ObjectCentre silhouetteAround(Eye m, const cv::Point2d (&at)[2]) {
+    return objectAround(m, at, params.reaim_window_ior_radii,
+                        std::max(camera().width, camera().height));
+  }
+
   // The fixation's figure-and-ground test (see track), made when a landmark is chosen: a landmark
   // with no bounded silhouette around it (a floor's checkers, a wall's edge) is not worth the
   // frames of verging on it.
   bool boundedAround(const StereoLandmark& l) {
-    const ObjectCentre c = objectAround(l.master, l.position, params.reaim_window_ior_radii,
-                                        std::max(camera().width, camera().height));
+    const ObjectCentre c = silhouetteAround(l.master, l.position);
     return c.valid && c.filled;
   }
 
@@ -291,8 +297,8 @@ struct VergenceController::Impl {
       addTemporaryIor(l.point.base_point, state.time);
       return;
     }
-    if (params.require_silhouette && params.silhouette_before_verging &&
-        l.point.depth_m > params.silhouette_before_verging_beyond_m && !boundedAround(l)) {
+    if (params.require_silhouette && l.point.depth_m > params.silhouette_at_choice_beyond_m &&
+        !boundedAround(l)) {
       emitRejection(obs, state, l.master, l.master_region, "no bounded object around the candidate",
                     l.ncc);
       addTemporaryIor(l.point.base_point, state.time);
@@ -430,9 +436,7 @@ struct VergenceController::Impl {
       // the object's depth); the aim moves onto the silhouette's middle once, else the landmark
       // is given up.
       const int mi = eyeIndex(master);
-      // The silhouette may take the whole image: a near object is large.
-      const ObjectCentre here = objectAround(master, position, params.reaim_window_ior_radii,
-                                             std::max(camera().width, camera().height));
+      const ObjectCentre here = silhouetteAround(master, position);
       if (params.require_silhouette && !(here.valid && here.filled)) {
         abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
         return;
@@ -463,8 +467,7 @@ struct VergenceController::Impl {
       }
       // The same in the slave eye: both axes must meet the object.
       const Eye slave = master == Eye::Left ? Eye::Right : Eye::Left;
-      const ObjectCentre there = objectAround(slave, position, params.reaim_window_ior_radii,
-                                              std::max(camera().width, camera().height));
+      const ObjectCentre there = silhouetteAround(slave, position);
       if (there.valid && there.filled && !there.landmark_on_silhouette) {
         abandon(state, obs, "the slave eye's axis passes beside the object",
                 std::min(ncc[0], ncc[1]));

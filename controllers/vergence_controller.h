@@ -44,12 +44,11 @@ struct VergenceParams {
   // silhouette is found (ObjectCentre::filled) lies on the background (a wall, the floor) or on
   // something larger than the window.
   bool require_silhouette = true;
-  // ...tested too when a landmark farther than silhouette_before_verging_beyond_m is chosen,
-  // around the landmark: one with no bounded silhouette is rejected that frame, not after frames
-  // of verging on it. A nearer object is large in the view and often cut by the image's edge
-  // until the eyes turn to it: it is tested at fixation only.
-  bool silhouette_before_verging = true;
-  double silhouette_before_verging_beyond_m = 1.0;
+  // ...tested too when a landmark farther than this is chosen (metres; infinity: never), around
+  // the landmark: one with no bounded silhouette is rejected that frame, not after frames of
+  // verging on it. A nearer object is large in the view and often cut by the image's edge until
+  // the eyes turn to it: it is tested at fixation only.
+  double silhouette_at_choice_beyond_m = 1.0;
   // The neck turns when the eyes' mean pan would exceed this, so the landmark stays near the
   // centre of the field (degrees).
   double neck_recenter_deg = 12.0;

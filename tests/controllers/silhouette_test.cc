@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -29,7 +30,7 @@ class Rejections : public VergenceObserver {
 
 // A plain grey wall 2 m ahead that ends 0.3 m left of straight ahead, against the empty black
 // beyond: its end is the one salient, well-localised thing in view, and it bounds nothing.
-Rejections runOnTheEndOfAWall(bool silhouette_before_verging) {
+Rejections runOnTheEndOfAWall(bool test_at_choice) {
   const std::string dir = test::makeTempDir("silhouette-test");
   const auto scene = test::writeSceneWithHead(
       dir, "wall_end.xml",
@@ -38,7 +39,7 @@ Rejections runOnTheEndOfAWall(bool silhouette_before_verging) {
       "rgba=\"0.6 0.6 0.62 1\"/>");
   SimHead head(SimHeadOptions{.scene = scene});
   VergenceParams params;
-  params.silhouette_before_verging = silhouette_before_verging;
+  if (!test_at_choice) params.silhouette_at_choice_beyond_m = INFINITY;
   VergenceController controller(head, HeadKinematics(head.mujoco().geometry()), params,
                                 SaliencyParams{});
   Rejections seen;

@@ -62,6 +62,13 @@ struct VergenceController::Impl {
   LandmarkTracker tracker;
   ZeroDisparityFilter zero_disparity;
   ObjectCentreFinder object_centre;
+  // The figure-and-ground test's: an edge's blurred band is not a silhouette (the object, if
+  // any, is on one side of it).
+  ObjectCentreFinder silhouette_finder{[] {
+    ObjectCentreParams p;
+    p.resolve_edge_bands = true;
+    return p;
+  }()};
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();      // head-base frame
   Eigen::Vector3d chosen_point = Eigen::Vector3d::Zero();  // the landmark when it was chosen
   Eye master = Eye::Left;
@@ -260,11 +267,11 @@ struct VergenceController::Impl {
   // window of `window_ior_radii` IOR radii around it (ObjectCentreFinder), its silhouette grown
   // in a window of fill_half_px (0: twice as large).
   ObjectCentre objectAround(Eye m, const cv::Point2d (&at)[2], double window_ior_radii,
-                            int fill_half_px = 0) {
+                            int fill_half_px = 0, ObjectCentreFinder* finder = nullptr) {
     const int mi = eyeIndex(m), si = 1 - mi;
-    return object_centre.find(color[mi], color[si], at[mi], at[si],
-                              static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())),
-                              fill_half_px);
+    return (finder ? *finder : object_centre)
+        .find(color[mi], color[si], at[mi], at[si],
+              static_cast<int>(std::lround(window_ior_radii * iorRadiusPx())), fill_half_px);
   }
 
   // The tracked landmark (feature[]) and the aimed point (position[] = feature + aim_offset).
@@ -279,7 +286,7 @@ struct VergenceController::Impl {
   // silhouette grown in the whole image (a near object is large).
   ObjectCentre silhouetteAround(Eye m, const cv::Point2d (&at)[2]) {
     return objectAround(m, at, params.reaim_window_ior_radii,
-                        std::max(camera().width, camera().height));
+                        std::max(camera().width, camera().height), &silhouette_finder);
   }
 
   // The fixation's figure-and-ground test (see track), made when a landmark is chosen: a landmark

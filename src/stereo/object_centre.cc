@@ -41,6 +41,41 @@ bool endsInside(const cv::Rect& box, cv::Size window) {
 
 }  // namespace
 
+// Specific at the landmark's disparity, for a master pixel p (image coordinates), on the whole
+// images' 3x3 means (the test of the specific pixels).
+bool ObjectCentreFinder::specificAtDisparity(cv::Point p, cv::Point disparity) const {
+  const int s = params_.shift_px;
+  const cv::Point q = p + disparity;
+  if (q.x < s || q.y < 0 || q.x >= slave_mean_.cols - s || q.y >= slave_mean_.rows) return false;
+  const cv::Vec3b m = master_mean_.at<cv::Vec3b>(p);
+  const auto maxDiff = [&](cv::Point at) {
+    const cv::Vec3b v = slave_mean_.at<cv::Vec3b>(at);
+    return std::max({std::abs(m[0] - v[0]), std::abs(m[1] - v[1]), std::abs(m[2] - v[2])});
+  };
+  return maxDiff(q) <= params_.max_difference &&
+         std::max(maxDiff(q - cv::Point(s, 0)), maxDiff(q + cv::Point(s, 0))) >=
+             params_.min_contrast;
+}
+
+// The share of the grown silhouette's (fill_, 255) outer edge that is specific at the landmark's
+// disparity: high all round an object, low on a stretch of background bounded by its texture.
+double ObjectCentreFinder::edgeSpecificShare(const cv::Rect& frect, cv::Point disparity,
+                                             const cv::Rect& box) const {
+  int edge = 0, specific = 0;
+  for (int y = box.y + 1; y < box.y + 1 + box.height; ++y) {
+    const uint8_t* row = fill_.ptr<uint8_t>(y);
+    for (int x = box.x + 1; x < box.x + 1 + box.width; ++x) {
+      if (row[x] != 255) continue;
+      if (row[x - 1] == 255 && row[x + 1] == 255 && fill_.at<uint8_t>(y - 1, x) == 255 &&
+          fill_.at<uint8_t>(y + 1, x) == 255)
+        continue;
+      ++edge;
+      specific += specificAtDisparity(frect.tl() + cv::Point(x - 1, y - 1), disparity);
+    }
+  }
+  return edge > 0 ? static_cast<double>(specific) / edge : 0.0;
+}
+
 // An object of several colours (a ball with a cap of another colour, a checkered card, a box's
 // faces in different light) is several smooth regions: the first grown silhouette is one of them.
 // A region of the blurred image that comes within merge_reach_px of the silhouette, ends inside the
@@ -52,22 +87,8 @@ bool endsInside(const cv::Rect& box, cv::Size window) {
 // Returns the grown silhouette's bounding box (box: the first region's, frect coordinates).
 cv::Rect ObjectCentreFinder::mergeAdjacentSegments(const cv::Rect& frect, cv::Point disparity,
                                                    int fill_step, int area, cv::Rect box) {
-  const int s = params_.shift_px;
   const int reach = params_.merge_reach_px;
-  // Specific at the landmark's disparity, for a master pixel p (image coordinates).
-  const cv::Rect slave_inner(s, 0, slave_mean_.cols - 2 * s, slave_mean_.rows);
-  const auto specificAt = [&](cv::Point p) {
-    const cv::Point q = p + disparity;
-    if (!slave_inner.contains(q)) return false;
-    const cv::Vec3b m = master_mean_.at<cv::Vec3b>(p);
-    const auto maxDiff = [&](cv::Point at) {
-      const cv::Vec3b v = slave_mean_.at<cv::Vec3b>(at);
-      return std::max({std::abs(m[0] - v[0]), std::abs(m[1] - v[1]), std::abs(m[2] - v[2])});
-    };
-    return maxDiff(q) <= params_.max_difference &&
-           std::max(maxDiff(q - cv::Point(s, 0)), maxDiff(q + cv::Point(s, 0))) >=
-               params_.min_contrast;
-  };
+  const auto specificAt = [&](cv::Point p) { return specificAtDisparity(p, disparity); };
   // grown_: 255 the silhouette, 2..254 candidate regions of this round, 0 the rest.
   fill_.copyTo(grown_);
   const cv::Scalar step = cv::Scalar::all(fill_step);
@@ -212,21 +233,73 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
     // the background; a small one breaks a textured object into pieces.
     cv::Rect box;
     int area = 0, step_used = params_.fill_step;
-    bool bounded = false;
-    for (const int fill_step :
-         {params_.fill_step, params_.fill_step * 2 / 3, params_.fill_step / 2}) {
-      fill_.create(frect.height + 2, frect.width + 2, CV_8UC1);
-      fill_.setTo(0);
-      const cv::Scalar step = cv::Scalar::all(fill_step);
-      area = cv::floodFill(smooth_, fill_, local, cv::Scalar(), &box, step, step,
-                           4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
-      bounded = endsInside(box, frect.size());
-      step_used = fill_step;
-      if (bounded) break;
-    }
-    if (bounded && area >= params_.min_pixels && params_.merge_segments) {
+    // A region thinner than min_silhouette_side_px is the blurred band along an edge (its
+    // pixels differ little along the edge and much across it), not an object (with
+    // resolve_edge_bands); `band` keeps the first such region.
+    const auto grow = [&](cv::Point from, cv::Rect* band) {
+      for (const int fill_step :
+           {params_.fill_step, params_.fill_step * 2 / 3, params_.fill_step / 2}) {
+        fill_.create(frect.height + 2, frect.width + 2, CV_8UC1);
+        fill_.setTo(0);
+        const cv::Scalar step = cv::Scalar::all(fill_step);
+        area = cv::floodFill(smooth_, fill_, from, cv::Scalar(), &box, step, step,
+                             4 | cv::FLOODFILL_MASK_ONLY | (255 << 8));
+        step_used = fill_step;
+        if (!endsInside(box, frect.size())) continue;
+        if (!params_.resolve_edge_bands ||
+            std::min(box.width, box.height) >= params_.min_silhouette_side_px)
+          return true;
+        if (band && band->area() == 0) *band = box;
+      }
+      return false;
+    };
+    cv::Rect band;
+    bool bounded = grow(local, &band);
+    bool means_ready = false;
+    if (!bounded && band.area() > 0) {
+      // The seed lay on an edge's band: the silhouette is the region on one side of it, the one
+      // whose outer edge is at the landmark's depth rather than the background beside it.
       cv::blur(master, master_mean_, {3, 3});
       cv::blur(slave, slave_mean_, {3, 3});
+      means_ready = true;
+      // Each side is walked outwards from the band past the edge's blur (a thin region again)
+      // until a region grows, or the fill leaks there.
+      const bool vertical = band.width < band.height;
+      const cv::Rect inside(0, 0, frect.width, frect.height);
+      double best_share = -1;
+      cv::Rect best_box;
+      int best_area = 0, best_step = step_used;
+      for (const int dir : {-1, 1}) {
+        for (int d = 2; d <= params_.band_search_px; ++d) {
+          const cv::Point side =
+              vertical ? cv::Point(dir < 0 ? band.x - d : band.x + band.width - 1 + d, local.y)
+                       : cv::Point(local.x, dir < 0 ? band.y - d : band.y + band.height - 1 + d);
+          if (!inside.contains(side)) break;
+          cv::Rect thin;
+          if (!grow(side, &thin)) {
+            if (thin.area() == 0) break;  // leaked: the background's side
+            continue;
+          }
+          const double share = edgeSpecificShare(frect, cs - cm, box);
+          if (share > best_share) {
+            best_share = share;
+            fill_.copyTo(side_fill_);
+            best_box = box, best_area = area, best_step = step_used;
+          }
+          break;
+        }
+      }
+      if (best_share >= 0) {
+        side_fill_.copyTo(fill_);
+        box = best_box, area = best_area, step_used = best_step;
+        bounded = true;
+      }
+    }
+    if (bounded && area >= params_.min_pixels && params_.merge_segments) {
+      if (!means_ready) {
+        cv::blur(master, master_mean_, {3, 3});
+        cv::blur(slave, slave_mean_, {3, 3});
+      }
       box = mergeAdjacentSegments(frect, cs - cm, step_used, area, box);
     }
     if (bounded && area >= params_.min_pixels) {

@@ -15,6 +15,13 @@ struct ObjectCentreParams {
   int min_pixels = 12;           // fewer specific pixels: no estimate
   double smooth_sigma_px = 1.5;  // the image is blurred this much before the silhouette is grown
   int fill_step = 10;  // colour step between neighbours within one silhouette, per channel
+  // A grown region thinner than min_silhouette_side_px is the blurred band along an edge: with
+  // resolve_edge_bands the silhouette is looked for up to band_search_px on either side of it
+  // (the side whose outline is at the landmark's depth), and there is none when neither side
+  // ends inside the window; without, the band is taken as the silhouette.
+  bool resolve_edge_bands = false;
+  int min_silhouette_side_px = 3;
+  int band_search_px = 6;
   // The silhouette takes in the adjacent smooth regions that have an edge of their own at the
   // landmark's depth (an object of several colours; see mergeAdjacentSegments).
   bool merge_segments = true;
@@ -45,11 +52,13 @@ class ObjectCentreFinder {
                     cv::Point2d at_slave, int half_window, int fill_half_window = 0);
 
  private:
+  bool specificAtDisparity(cv::Point p, cv::Point disparity) const;
+  double edgeSpecificShare(const cv::Rect& frect, cv::Point disparity, const cv::Rect& box) const;
   cv::Rect mergeAdjacentSegments(const cv::Rect& frect, cv::Point disparity, int fill_step,
                                  int area, cv::Rect box);
   ObjectCentreParams params_;
   cv::Mat mean_m_, mean_s_, diff_, d0_, dshift_, dshift2_, agree_, specific_, smooth_, fill_,
-      grown_, master_mean_, slave_mean_, silhouette_, near_;
+      side_fill_, grown_, master_mean_, slave_mean_, silhouette_, near_;
 };
 
 }  // namespace smart

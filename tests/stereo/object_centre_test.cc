@@ -31,7 +31,9 @@ class ObjectCentreTest : public ::testing::Test {
         "<body name='card_noise' pos='1.4 -0.15 1.15' euler='0 0 -0.1'><geom type='box' "
         "size='0.003 0.07 0.05' material='card_mat'/></body>\n"
         "<body name='ball_speckled' pos='1.8 0.36 1.04'><geom type='sphere' size='0.1' "
-        "material='speckle_mat'/></body>",
+        "material='speckle_mat'/></body>\n"
+        "<body name='card_plain' pos='1.1 -0.22 1.40' euler='0 0 -0.2'><geom type='box' "
+        "size='0.003 0.05 0.035' rgba='0.1 0.8 0.8 1'/></body>",
         "<texture name='wall_tex' type='2d' builtin='flat' rgb1='0.7 0.72 0.75' width='64' "
         "height='64' mark='random' random='0.04' markrgb='0.6 0.62 0.65'/>\n"
         "<material name='wall_mat' texture='wall_tex' texrepeat='6 6'/>\n"
@@ -108,6 +110,31 @@ TEST_F(ObjectCentreTest, APointBesideTheBallIsNotOnItsSilhouette) {
   ASSERT_TRUE(c.valid);
   ASSERT_TRUE(c.filled);
   EXPECT_NEAR(c.master.x, l.centroid.x, 1.5);
+  EXPECT_FALSE(c.landmark_on_silhouette);
+}
+
+// A landmark a pixel beside a plain card wider than the window: the disparity-specific pixels
+// are its one vertical edge, so the fill starts on the edge's blurred band. The silhouette is
+// the card beside the band (whose outline is at the landmark's depth), not the band itself, and
+// the landmark is not on it (the axes would pass beside the card).
+TEST_F(ObjectCentreTest, ALandmarkBesideAPlainCardFindsTheCard) {
+  const int id = idOf("card_plain");
+  ASSERT_GE(id, 0);
+  const Silhouette l = silhouetteOf(frame_.left.segmentation, id),
+                   r = silhouetteOf(frame_.right.segmentation, id);
+  // The window (half 24 px) holds the card's middle and right edge, not its left edge.
+  ASSERT_GT(l.right_edge.x - l.left_edge.x, 26);
+  const cv::Point2d at = l.right_edge + cv::Point2d(1, 0);
+  ObjectCentreParams params;
+  params.resolve_edge_bands = true;
+  ObjectCentreFinder finder(params);
+  const ObjectCentre c = finder.find(frame_.left.color, frame_.right.color, at,
+                                     at + (r.centroid - l.centroid), 24, 320);
+  ASSERT_TRUE(c.valid);
+  ASSERT_TRUE(c.filled);
+  EXPECT_NEAR(c.master.x, l.centroid.x, 1.5);
+  EXPECT_NEAR(c.master.y, l.centroid.y, 1.5);
+  EXPECT_GT(c.radius_px, 0.4 * (l.right_edge.x - l.left_edge.x));
   EXPECT_FALSE(c.landmark_on_silhouette);
 }
 

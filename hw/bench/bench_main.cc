@@ -1,7 +1,6 @@
 // smart_hw_bench: the SMART head controller in simavr on a pseudo-terminal, for hardware-in-the-
 // loop tests and for running `smart` against simulated hardware. Prints "pty PATH" first.
 #include <CLI/CLI.hpp>
-
 #include <chrono>
 #include <cstdio>
 #include <exception>
@@ -12,9 +11,10 @@
 int main(int argc, char** argv) {
   smart::bench::BenchOptions options;
   options.firmware = SMART_FW_ELF_DEFAULT;
-  CLI::App app{"SMART head controller (ATmega128 firmware in simavr) on a pseudo-terminal. "
-               "Commands on stdin: cut, restore, ber RATE, drop RATE, status, stats, profile, quit.",
-               "smart_hw_bench"};
+  CLI::App app{
+      "SMART head controller (ATmega128 firmware in simavr) on a pseudo-terminal. "
+      "Commands on stdin: cut, restore, ber RATE, drop RATE, status, stats, profile, quit.",
+      "smart_hw_bench"};
   app.add_option("--firmware", options.firmware, "Firmware ELF")->capture_default_str();
   app.add_option("--speed", options.speed,
                  "Simulated seconds per wall second (1 = real time, 0 = as fast as possible)")
@@ -35,7 +35,8 @@ int main(int argc, char** argv) {
     std::fflush(stdout);
     const auto start = std::chrono::steady_clock::now();
     bench.run(0, stdout);
-    const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+    const double wall =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     std::fprintf(stderr, "smart_hw_bench: %.3f s simulated in %.3f s wall (%.2fx real time)\n",
                  bench.simulatedTime(), wall, bench.simulatedTime() / wall);
   } catch (const std::exception& e) {

@@ -1,8 +1,17 @@
 #include "head_bench.h"
 
+#include <avr_adc.h>
+#include <avr_extint.h>
+#include <avr_ioport.h>
+#include <avr_uart.h>
 #include <fcntl.h>
-#include <sys/stat.h>
 #include <pty.h>
+#include <sim_avr.h>
+#include <sim_elf.h>
+#include <sim_interrupts.h>
+#include <sim_io.h>
+#include <sim_irq.h>
+#include <sys/stat.h>
 #include <termios.h>
 #include <unistd.h>
 
@@ -14,16 +23,6 @@
 #include <sstream>
 #include <thread>
 #include <utility>
-
-#include <avr_adc.h>
-#include <avr_extint.h>
-#include <avr_ioport.h>
-#include <avr_uart.h>
-#include <sim_avr.h>
-#include <sim_elf.h>
-#include <sim_interrupts.h>
-#include <sim_io.h>
-#include <sim_irq.h>
 
 #include "core/error.h"
 #include "smart_board.h"
@@ -90,9 +89,9 @@ HeadBench::HeadBench(const BenchOptions& options)
   require(std::string(firmware.mmcu) == "atmega128",
           "bench: " + elf + " declares MCU '" + std::string(firmware.mmcu) +
               "' in its AVR_MCU section, expected atmega128");
-  require(firmware.frequency == SMART_BOARD_F_CPU,
-          "bench: " + elf + " declares " + std::to_string(firmware.frequency) +
-              " Hz, expected 16000000");
+  require(firmware.frequency == SMART_BOARD_F_CPU, "bench: " + elf + " declares " +
+                                                       std::to_string(firmware.frequency) +
+                                                       " Hz, expected 16000000");
   avr_ = avr_make_mcu_by_name(firmware.mmcu);
   require(avr_ != nullptr, "bench: simavr has no atmega128 core");
   avr_init(avr_);
@@ -169,7 +168,8 @@ double HeadBench::simulatedTime() const {
 
 void HeadBench::onUartOutput(avr_irq_t*, uint32_t value, void* self) {
   auto* bench = static_cast<HeadBench*>(self);
-  if (auto byte = bench->downlink_.pass(static_cast<uint8_t>(value))) bench->to_host_.push_back(*byte);
+  if (auto byte = bench->downlink_.pass(static_cast<uint8_t>(value)))
+    bench->to_host_.push_back(*byte);
 }
 
 void HeadBench::onUartXon(avr_irq_t*, uint32_t, void* self) {
@@ -194,8 +194,10 @@ void HeadBench::onAdcTrigger(avr_irq_t*, uint32_t, void* self) {
 void HeadBench::onVectorPending(avr_irq_t*, uint32_t value, void* hook) {
   const auto* h = static_cast<VectorHook*>(hook);
   VectorProfile& p = h->bench->profile_.vectors[h->vector];
-  if (!value) p.pending_since = 0;
-  else if (!p.pending_since) p.pending_since = h->bench->avr_->cycle;
+  if (!value)
+    p.pending_since = 0;
+  else if (!p.pending_since)
+    p.pending_since = h->bench->avr_->cycle;
 }
 
 // The vector was taken (1) or returned from (0, RETI).
@@ -204,7 +206,8 @@ void HeadBench::onVectorRunning(avr_irq_t*, uint32_t value, void* hook) {
   VectorProfile& p = h->bench->profile_.vectors[h->vector];
   const uint64_t now = h->bench->avr_->cycle;
   if (value) {
-    if (p.pending_since) p.max_latency_cycles = std::max(p.max_latency_cycles, now - p.pending_since);
+    if (p.pending_since)
+      p.max_latency_cycles = std::max(p.max_latency_cycles, now - p.pending_since);
     p.pending_since = 0;
     p.running_since = now;
     ++p.runs;
@@ -230,8 +233,9 @@ void HeadBench::printProfile(std::FILE* events) const {
   std::fprintf(events, "t=%.6f profile busy=%.4f", simulatedTime(), profile_.busy());
   // INT0..7 (the encoders), TIMER0_COMP (the tick), USART0 RX, UDRE.
   static constexpr std::pair<int, const char*> kShown[] = {
-      {1, "INT0"}, {2, "INT1"}, {3, "INT2"}, {4, "INT3"}, {5, "INT4"}, {6, "INT5"},
-      {7, "INT6"}, {8, "INT7"}, {15, "TIMER0_COMP"}, {18, "USART0_RX"}, {19, "USART0_UDRE"}};
+      {1, "INT0"},         {2, "INT1"},       {3, "INT2"},        {4, "INT3"},
+      {5, "INT4"},         {6, "INT5"},       {7, "INT6"},        {8, "INT7"},
+      {15, "TIMER0_COMP"}, {18, "USART0_RX"}, {19, "USART0_UDRE"}};
   for (const auto& [v, name] : kShown) {
     const VectorProfile& p = profile_.vectors[v];
     if (!p.runs) continue;
@@ -339,8 +343,10 @@ void HeadBench::handleCommand(const std::string& line, std::FILE* events) {
       return;
     }
     try {
-      if (word == "ber") uplink_.setBitErrorRate(rate), downlink_.setBitErrorRate(rate);
-      else uplink_.setDropRate(rate), downlink_.setDropRate(rate);
+      if (word == "ber")
+        uplink_.setBitErrorRate(rate), downlink_.setBitErrorRate(rate);
+      else
+        uplink_.setDropRate(rate), downlink_.setDropRate(rate);
       std::fprintf(events, "t=%.6f %s %g\n", t, word.c_str(), rate);
     } catch (const SmartError& e) {
       std::fprintf(events, "t=%.6f error %s\n", t, e.what());
@@ -363,8 +369,10 @@ void HeadBench::handleCommand(const std::string& line, std::FILE* events) {
   } else if (word == "quit") {
     quit_ = true;
   } else if (!word.empty()) {
-    std::fprintf(events, "t=%.6f error unknown command '%s' (cut, restore, ber R, drop R, "
-                 "status, stats, profile, quit)\n", t, word.c_str());
+    std::fprintf(events,
+                 "t=%.6f error unknown command '%s' (cut, restore, ber R, drop R, "
+                 "status, stats, profile, quit)\n",
+                 t, word.c_str());
   }
   std::fflush(events);
 }
@@ -374,9 +382,15 @@ void HeadBench::runMillisecond(std::FILE* events) {
   while (avr_->cycle < until) {
     const int state = avr_run(avr_);
     if (state == cpu_Done || state == cpu_Crashed)
-      throw SmartError("bench: the firmware " + std::string(state == cpu_Done ? "stopped" : "crashed") +
+      throw SmartError("bench: the firmware " +
+                       std::string(state == cpu_Done ? "stopped" : "crashed") +
                        " at t=" + std::to_string(simulatedTime()) + " s (pc 0x" +
-                       [this] { std::ostringstream s; s << std::hex << avr_->pc; return s.str(); }() + ")");
+                       [this] {
+                         std::ostringstream s;
+                         s << std::hex << avr_->pc;
+                         return s.str();
+                       }() +
+                       ")");
   }
   // A reset of the MCU (its watchdog) clears simavr's cycle timers: re-arm the motors.
   if (avr_->cycle > last_motor_tick_ + 4 * kMotorTickCycles) {

@@ -45,8 +45,8 @@ struct BenchOptions {
   double bit_error_rate = 0;       // per bit, both directions
   double drop_rate = 0;            // per byte, both directions
   uint64_t seed = 1;
-  double initial_tilt = 0;         // rad: neck_tilt at power-up (the encoders count 0 there)
-  double duration = 0;             // simulated seconds to run; 0 = until "quit"
+  double initial_tilt = 0;  // rad: neck_tilt at power-up (the encoders count 0 there)
+  double duration = 0;      // simulated seconds to run; 0 = until "quit"
 };
 
 // Motor parameters of the SMART-v1.0 head as simulated, HeadJoint order.
@@ -63,10 +63,10 @@ class HeadBench {
   const std::string& ptyPath() const { return pty_path_; }
   double simulatedTime() const;
 
-  // Runs until "quit" on commands, the end of a command pipe, or the duration. Commands, one a line: cut | restore |
-  // ber RATE | drop RATE | status | stats | profile (since the last one) | quit. Events go to `events`, one a line, each
-  // starting with t=SECONDS (simulated): "link cut", "link restored", "motors active",
-  // "motors idle", "mcu reset", "status ...", "stats ...",
+  // Runs until "quit" on commands, the end of a command pipe, or the duration. Commands, one a
+  // line: cut | restore | ber RATE | drop RATE | status | stats | profile (since the last one) |
+  // quit. Events go to `events`, one a line, each starting with t=SECONDS (simulated): "link cut",
+  // "link restored", "motors active", "motors idle", "mcu reset", "status ...", "stats ...",
   // "profile ...".
   void run(int command_fd, std::FILE* events);
   // Runs `seconds` of simulated time as fast as it can, serving the pty every simulated ms

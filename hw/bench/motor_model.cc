@@ -8,8 +8,10 @@
 namespace smart::bench {
 
 MotorModel::MotorModel(const MotorParams& params, double counts_per_rev, double initial_angle)
-    : params_(params), counts_per_rad_(counts_per_rev / (2 * M_PI)),
-      initial_angle_(initial_angle), angle_(initial_angle) {
+    : params_(params),
+      counts_per_rad_(counts_per_rev / (2 * M_PI)),
+      initial_angle_(initial_angle),
+      angle_(initial_angle) {
   require(params.no_load_speed > 0 && params.time_constant > 0,
           "motor: no_load_speed and time_constant must be positive");
   require(counts_per_rev > 0, "motor: counts_per_rev must be positive");
@@ -21,13 +23,14 @@ MotorModel::MotorModel(const MotorParams& params, double counts_per_rev, double 
 // J/stall chosen so that the unloaded speed has the given time constant.
 void MotorModel::step(double duty, double dt) {
   duty = std::clamp(duty, -1.0, 1.0);
-  const double drive = duty - velocity_ / params_.no_load_speed -
-                       params_.gravity * std::cos(angle_);
+  const double drive =
+      duty - velocity_ / params_.no_load_speed - params_.gravity * std::cos(angle_);
   const double gain = params_.no_load_speed / params_.time_constant;  // rad/s^2 per unit torque
   if (velocity_ == 0 && std::abs(drive) <= params_.friction) {
     // Static friction holds the joint.
   } else {
-    const double direction = velocity_ != 0 ? (velocity_ > 0 ? 1.0 : -1.0) : (drive > 0 ? 1.0 : -1.0);
+    const double direction =
+        velocity_ != 0 ? (velocity_ > 0 ? 1.0 : -1.0) : (drive > 0 ? 1.0 : -1.0);
     const double next = velocity_ + gain * (drive - params_.friction * direction) * dt;
     // Friction stops the joint rather than reversing it.
     velocity_ = (velocity_ != 0 && next * velocity_ < 0) ? 0 : next;

@@ -24,7 +24,7 @@ class MotorModel {
   // Advances by dt seconds at the given duty (clamped to -1..1).
   void step(double duty, double dt);
 
-  double angle() const { return angle_; }     // rad, output shaft
+  double angle() const { return angle_; }        // rad, output shaft
   double velocity() const { return velocity_; }  // rad/s
   // Encoder count: floor of the travel since power-up in counts.
   int64_t count() const;

@@ -241,10 +241,16 @@ int main(int argc, char** argv) {
       {"hil targets", {4000, 2500, 5000, -5000}},
       {"all at full speed", {20000, 8000, 12000, -12000}, 3.0},
       // Moved to inside the braking distance while at full speed: passed, then approached back.
-      {"eye 30 deg cut to 5 at 60 ms", {0, 0, degrees(5), degrees(5)}, 1.0,
-       {0, 0, degrees(30), degrees(30)}, 60},
-      {"neck pan 30 deg cut to 8 at 150 ms", {degrees(8), 0, 0, 0}, 1.0,
-       {degrees(30), 0, 0, 0}, 150},
+      {"eye 30 deg cut to 5 at 60 ms",
+       {0, 0, degrees(5), degrees(5)},
+       1.0,
+       {0, 0, degrees(30), degrees(30)},
+       60},
+      {"neck pan 30 deg cut to 8 at 150 ms",
+       {degrees(8), 0, 0, 0},
+       1.0,
+       {degrees(30), 0, 0, 0},
+       150},
       {"STOP at full speed, CALIBRATE coasting", {20000, 8000, 12000, -12000}, 0.6, {}, 0, 300},
   };
   try {

@@ -74,7 +74,7 @@ void control_init(uint16_t initial_faults) {
   hold_here(pos);
   running_ = 0; /* nothing moves before the host sends targets */
   faults_ = initial_faults;
-  ADMUX = _BV(REFS0);                                         /* AVCC reference, ADC0 */
+  ADMUX = _BV(REFS0);                                                    /* AVCC reference, ADC0 */
   ADCSRA = _BV(ADEN) | _BV(ADSC) | _BV(ADPS2) | _BV(ADPS1) | _BV(ADPS0); /* 125 kHz */
   OCR0 = 249;
   TCCR0 = _BV(WGM01) | _BV(CS02); /* CTC, clk/64 */
@@ -111,7 +111,8 @@ uint8_t control_set_targets(const int32_t targets[4]) {
   }
   ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
     running_ = 1;
-    faults_ &= (uint16_t)~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
+    faults_ &=
+        (uint16_t) ~(SMART_FAULT_LIMIT_REJECTED | SMART_FAULT_WATCHDOG | SMART_FAULT_STOPPED);
   }
   return mask;
 }

@@ -8,24 +8,31 @@
  * KI*sum(e), where e is in counts, velocities in counts per 1 ms tick, accelerations in counts
  * per tick^2. KFF = 256 x 800 / (the motor's no-load speed in counts per tick): 1.6 rad/s neck,
  * 2.4 rad/s eyes. */
-#define SMART_FW_KFF_Q8 {8043L, 8043L, 5362L, 5362L}
-#define SMART_FW_KP_Q8 {3072L, 3072L, 1024L, 1024L}
-#define SMART_FW_KD_Q8 {5120L, 5120L, 2560L, 2560L}
-#define SMART_FW_KI_Q8 {64L, 64L, 16L, 16L}
+#define SMART_FW_KFF_Q8 \
+  { 8043L, 8043L, 5362L, 5362L }
+#define SMART_FW_KP_Q8 \
+  { 3072L, 3072L, 1024L, 1024L }
+#define SMART_FW_KD_Q8 \
+  { 5120L, 5120L, 2560L, 2560L }
+#define SMART_FW_KI_Q8 \
+  { 64L, 64L, 16L, 16L }
 /* Acceleration feed-forward, duty per count/tick^2, times 256: KFF times the motor's time
  * constant in ticks. */
-#define SMART_FW_KA_Q8 {241290L, 241290L, 53620L, 53620L}
+#define SMART_FW_KA_Q8 \
+  { 241290L, 241290L, 53620L, 53620L }
 
 /* Acceleration limit of the setpoint, counts/s^2: 12 rad/s^2 neck, 50 rad/s^2 eyes. At its cap
  * the motor's back EMF leaves it a quarter of its torque (no-load speed a third above the cap),
  * less friction and, on neck_tilt, gravity: the neck could reach 53 x 0.17 = 9 rad/s^2 there,
  * the eyes 240 x 0.22 = 53 (no-load speed / time constant x the torque left). */
-#define SMART_FW_ACCEL_COUNTS_PER_S2 {190986L, 190986L, 795775L, 795775L}
+#define SMART_FW_ACCEL_COUNTS_PER_S2 \
+  { 190986L, 190986L, 795775L, 795775L }
 /* Deceleration limit, counts/s^2: 20 rad/s^2 neck, 50 rad/s^2 eyes. Braking, the back EMF
  * helps (full reverse duty gives at least 53 and 240 rad/s^2): 20 for the neck took a 13-degree
  * tilt from 306 to 274 ms (smart_hw_steps); 100 for the eyes left them 8-11 counts past the
  * target, to settle 50-70 ms later, so they brake as they accelerate. */
-#define SMART_FW_DECEL_COUNTS_PER_S2 {318310L, 318310L, 795775L, 795775L}
+#define SMART_FW_DECEL_COUNTS_PER_S2 \
+  { 318310L, 318310L, 795775L, 795775L }
 
 /* Speed caps of the interrupt-driven x2 decoding (encoders.c), from cycles measured in simavr
  * (smart_hw_steps --profile, the bench's "profile"). An A edge must be served before B's next
@@ -45,6 +52,7 @@
  * 27 % of the CPU,
  * and the 1 kHz tick about 6700 cycles (42 %): more than a quarter is left for the main loop.
  * The model's smart_velocity_limit is capped to these (docs/HARDWARE.md). */
-#define SMART_FW_DECODER_MAX_COUNTS_PER_S {19099L, 19099L, 23873L, 23873L}
+#define SMART_FW_DECODER_MAX_COUNTS_PER_S \
+  { 19099L, 19099L, 23873L, 23873L }
 
 #endif

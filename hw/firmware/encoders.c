@@ -79,9 +79,7 @@ void encoders_init(void) {
 /* One joint per interrupt lock: each lock delays the A interrupts of all joints. */
 void encoders_read(int32_t counts[4]) {
   for (uint8_t j = 0; j < 4; ++j) {
-    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) {
-      counts[j] = pairs_[j] - (a_[j] ^ B_OF(pins_of(j), j));
-    }
+    ATOMIC_BLOCK(ATOMIC_RESTORESTATE) { counts[j] = pairs_[j] - (a_[j] ^ B_OF(pins_of(j), j)); }
   }
 }
 

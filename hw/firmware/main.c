@@ -18,7 +18,8 @@
 #define SMART_FW_BAUD 57600UL
 #endif
 
-/* The ELF names its MCU, clock and supplies, so simavr needs no flags (not flashed: own section). */
+/* The ELF names its MCU, clock and supplies, so simavr needs no flags (not flashed: own section).
+ */
 AVR_MCU(SMART_BOARD_F_CPU, "atmega128");
 AVR_MCU_VOLTAGES(5000, 5000, SMART_BOARD_ADC_REF_MV);
 
@@ -47,8 +48,8 @@ static void on_frame(const smart_frame* f, void* context) {
   switch (f->type) {
     case SMART_MSG_PING: {
       if (f->length != 0) break;
-      const smart_pong pong = {SMART_STATUS_OK, SMART_PROTOCOL_VERSION, SMART_FIRMWARE_VERSION,
-                               SMART_JOINTS, SMART_HEAD_COUNTS_PER_REV, SMART_FW_BAUD};
+      const smart_pong pong = {SMART_STATUS_OK, SMART_PROTOCOL_VERSION,    SMART_FIRMWARE_VERSION,
+                               SMART_JOINTS,    SMART_HEAD_COUNTS_PER_REV, SMART_FW_BAUD};
       reply(f, payload, smart_pack_pong(&pong, payload));
       return;
     }

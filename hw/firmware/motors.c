@@ -31,10 +31,18 @@ void motors_drive(uint8_t joint, int16_t duty) {
   else
     PORTC &= (uint8_t)~_BV(joint);
   switch (joint) {
-    case 0: OCR1A = magnitude; break;
-    case 1: OCR1B = magnitude; break;
-    case 2: OCR1C = magnitude; break;
-    default: OCR3A = magnitude; break;
+    case 0:
+      OCR1A = magnitude;
+      break;
+    case 1:
+      OCR1B = magnitude;
+      break;
+    case 2:
+      OCR1C = magnitude;
+      break;
+    default:
+      OCR3A = magnitude;
+      break;
   }
 }
 

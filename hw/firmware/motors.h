@@ -1,5 +1,6 @@
 /* The four motor drivers: PWM duty and direction per joint (smart_board.h).
- * In: a signed duty -SMART_BOARD_PWM_TOP..+SMART_BOARD_PWM_TOP per joint. Out: OC1A/B/C, OC3A, PC0..3. */
+ * In: a signed duty -SMART_BOARD_PWM_TOP..+SMART_BOARD_PWM_TOP per joint. Out: OC1A/B/C, OC3A,
+ * PC0..3. */
 #ifndef SMART_FW_MOTORS_H
 #define SMART_FW_MOTORS_H
 

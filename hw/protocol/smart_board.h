@@ -20,7 +20,8 @@
  * INT0..INT3 (PD0..PD3), which on the ATmega128 only fire on one chosen edge. The firmware
  * decodes x2 (encoders.c): only A's interrupts (INT0/2/4/6) are enabled, B's pins are read. */
 #define SMART_BOARD_ENCODER_PORTS "DDDDEEEE" /* A0 B0 A1 B1 A2 B2 A3 B3 */
-#define SMART_BOARD_ENCODER_PINS {0, 1, 2, 3, 4, 5, 6, 7}
+#define SMART_BOARD_ENCODER_PINS \
+  { 0, 1, 2, 3, 4, 5, 6, 7 }
 
 /* Tilt sensor: a one-axis analog accelerometer on the head plate along the head's forward axis,
  * on ADC0 (PF0), AREF = AVCC = 5 V, 10 bits. Vout = 2.5 V + 1 V/g * a_forward, and a still head

@@ -22,7 +22,7 @@ extern "C" {
 #define SMART_MAX_FRAME (SMART_HEADER_SIZE + SMART_MAX_PAYLOAD + SMART_CRC_SIZE)
 #define SMART_JOINTS 4u
 
-#define SMART_PROTOCOL_VERSION 2u /* 2: MOVE */
+#define SMART_PROTOCOL_VERSION 2u      /* 2: MOVE */
 #define SMART_FIRMWARE_VERSION 0x0100u /* 1.0 */
 
 /* Requests from the host; the reply has the same SEQ and TYPE | SMART_REPLY. */
@@ -48,12 +48,12 @@ enum smart_status {
 
 /* Bits of smart_state.fault_flags. */
 enum smart_fault {
-  SMART_FAULT_WATCHDOG = 1u << 0,      /* no valid frame for 250 ms: motors stopped */
+  SMART_FAULT_WATCHDOG = 1u << 0,       /* no valid frame for 250 ms: motors stopped */
   SMART_FAULT_LIMIT_REJECTED = 1u << 1, /* the last SET_TARGETS/CALIBRATE was refused */
-  SMART_FAULT_ENCODER = 1u << 2,       /* the decoder saw it was served too late (encoders.c) */
-  SMART_FAULT_AT_LIMIT = 1u << 3,      /* a joint is past a limit: drive only back inside */
-  SMART_FAULT_RESET_WDT = 1u << 4,     /* the MCU was reset by its hardware watchdog */
-  SMART_FAULT_STOPPED = 1u << 5        /* STOP or watchdog: motors off until new targets */
+  SMART_FAULT_ENCODER = 1u << 2,        /* the decoder saw it was served too late (encoders.c) */
+  SMART_FAULT_AT_LIMIT = 1u << 3,       /* a joint is past a limit: drive only back inside */
+  SMART_FAULT_RESET_WDT = 1u << 4,      /* the MCU was reset by its hardware watchdog */
+  SMART_FAULT_STOPPED = 1u << 5         /* STOP or watchdog: motors off until new targets */
 };
 
 typedef struct {
@@ -86,21 +86,21 @@ typedef struct {
 
 typedef struct {
   uint8_t status;
-  uint32_t uptime_ms;              /* firmware clock: 1 kHz control ticks since reset */
-  int32_t position[SMART_JOINTS];  /* encoder counts */
-  int32_t velocity[SMART_JOINTS];  /* counts per second, over the last 10 ms */
-  int32_t target[SMART_JOINTS];    /* the targets being executed */
-  uint16_t fault_flags;            /* smart_fault bits */
-  uint16_t tilt_adc;               /* 10-bit ADC reading of the tilt sensor (smart_board.h) */
-  uint16_t rx_bad_frames;          /* frames the firmware's parser dropped (wraps) */
+  uint32_t uptime_ms;             /* firmware clock: 1 kHz control ticks since reset */
+  int32_t position[SMART_JOINTS]; /* encoder counts */
+  int32_t velocity[SMART_JOINTS]; /* counts per second, over the last 10 ms */
+  int32_t target[SMART_JOINTS];   /* the targets being executed */
+  uint16_t fault_flags;           /* smart_fault bits */
+  uint16_t tilt_adc;              /* 10-bit ADC reading of the tilt sensor (smart_board.h) */
+  uint16_t rx_bad_frames;         /* frames the firmware's parser dropped (wraps) */
 } smart_state;
 #define SMART_STATE_SIZE 59u
 
 /* MOVE's reply: the targets' verdict and what a control frame reads of the state, sampled
  * when the targets were taken (without READ_STATE's targets and bad-frame count). */
 typedef struct {
-  uint8_t status;                 /* as SET_TARGETS' ack: OK, or BEYOND_LIMIT (nothing done) */
-  uint8_t rejected_mask;          /* bit j: joint j's target was beyond its limit */
+  uint8_t status;        /* as SET_TARGETS' ack: OK, or BEYOND_LIMIT (nothing done) */
+  uint8_t rejected_mask; /* bit j: joint j's target was beyond its limit */
   uint32_t uptime_ms;
   int32_t position[SMART_JOINTS];
   int32_t velocity[SMART_JOINTS];
@@ -143,7 +143,7 @@ typedef struct {
   uint32_t bytes_framed;  /* bytes of valid frames */
   uint32_t bytes_dropped; /* bytes that belonged to no valid frame */
   uint32_t frames_ok;
-  uint32_t frames_bad;    /* candidates (start bytes seen) rejected by length or CRC */
+  uint32_t frames_bad; /* candidates (start bytes seen) rejected by length or CRC */
 } smart_parser;
 
 void smart_parser_init(smart_parser* p);

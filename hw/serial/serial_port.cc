@@ -15,12 +15,18 @@ namespace {
 
 speed_t speedOf(int baud, const std::string& device) {
   switch (baud) {
-    case 9600: return B9600;
-    case 19200: return B19200;
-    case 38400: return B38400;
-    case 57600: return B57600;
-    case 115200: return B115200;
-    case 230400: return B230400;
+    case 9600:
+      return B9600;
+    case 19200:
+      return B19200;
+    case 38400:
+      return B38400;
+    case 57600:
+      return B57600;
+    case 115200:
+      return B115200;
+    case 230400:
+      return B230400;
     default:
       throw SmartError("serial: baud " + std::to_string(baud) + " for " + device +
                        " is not one of 9600, 19200, 38400, 57600, 115200, 230400");

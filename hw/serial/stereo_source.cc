@@ -1,9 +1,8 @@
 #include "stereo_source.h"
 
+#include <array>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
-
-#include <array>
 
 #include "core/error.h"
 #include "sim/egl_context.h"
@@ -33,11 +32,12 @@ class VideoCaptureStereoSource final : public StereoSource {
 
   void grab(const JointVector&, StereoFrame& frame) override {
     for (int e = 0; e < 2; ++e)
-      require(captures_[e].grab(), "cameras: the " + std::string(kEyeNames[e]) + " camera gave no frame");
+      require(captures_[e].grab(),
+              "cameras: the " + std::string(kEyeNames[e]) + " camera gave no frame");
     for (int e = 0; e < 2; ++e) {
       EyeImage& eye = frame.eye(static_cast<Eye>(e));
-      require(captures_[e].retrieve(raw_), "cameras: cannot decode the " +
-                                               std::string(kEyeNames[e]) + " frame");
+      require(captures_[e].retrieve(raw_),
+              "cameras: cannot decode the " + std::string(kEyeNames[e]) + " frame");
       if (raw_.cols != width_ || raw_.rows != height_)
         cv::resize(raw_, eye.color, cv::Size(width_, height_), 0, 0, cv::INTER_AREA);
       else

@@ -40,10 +40,10 @@ class SimStereoSource final : public StereoSource {
 };
 
 struct StereoSourceOptions {
-  std::string cameras = "sim";    // "sim" or "LEFT,RIGHT" video device indices or paths
-  std::filesystem::path scene;    // MJCF scene for "sim"
+  std::string cameras = "sim";  // "sim" or "LEFT,RIGHT" video device indices or paths
+  std::filesystem::path scene;  // MJCF scene for "sim"
   int width = 320, height = 240;
-  double baseline = 0.12;         // m, for "sim"
+  double baseline = 0.12;  // m, for "sim"
 };
 
 // Throws SmartError naming the device that does not open or the missing scene.

@@ -9,7 +9,8 @@
 namespace smart {
 
 void FuzzyArtParams::validate() const {
-  require(choice_alpha > 0, "fuzzy ART: choice_alpha must be > 0, got " + std::to_string(choice_alpha));
+  require(choice_alpha > 0,
+          "fuzzy ART: choice_alpha must be > 0, got " + std::to_string(choice_alpha));
   require(vigilance >= 0 && vigilance <= 1,
           "fuzzy ART: vigilance must be in [0, 1], got " + std::to_string(vigilance));
   require(learning_rate > 0 && learning_rate <= 1,
@@ -54,7 +55,8 @@ std::vector<SearchStep> FuzzyArt::search(const Eigen::Ref<const Eigen::VectorXf>
   // Order of choice; stable so that equal choices go to the lower index, as in classify().
   std::stable_sort(steps.begin(), steps.end(),
                    [](const SearchStep& a, const SearchStep& b) { return a.choice > b.choice; });
-  const auto winner = std::find_if(steps.begin(), steps.end(), [](const SearchStep& s) { return !s.reset; });
+  const auto winner =
+      std::find_if(steps.begin(), steps.end(), [](const SearchStep& s) { return !s.reset; });
   if (winner != steps.end()) steps.erase(winner + 1, steps.end());
   return steps;
 }
@@ -75,8 +77,8 @@ Resonance FuzzyArt::learn(const Eigen::Ref<const Eigen::VectorXf>& x) {
 
 void FuzzyArt::adapt(int category, const Eigen::Ref<const Eigen::VectorXf>& x) {
   checkInput(x);
-  require(category >= 0 && category < count_,
-          "fuzzy ART: no category " + std::to_string(category) + " (have " + std::to_string(count_) + ")");
+  require(category >= 0 && category < count_, "fuzzy ART: no category " + std::to_string(category) +
+                                                  " (have " + std::to_string(count_) + ")");
   const float eta = static_cast<float>(params_.learning_rate);
   auto w = weights_.col(category);
   // Eq. 4 written as W - eta (W - X ^ W): the same value, but in floating point subtracting a

@@ -2,9 +2,8 @@
 // Input: a complement-coded vector X = [a, 1-a], a in [0,1]^M. Output: the resonating category.
 #pragma once
 
-#include <vector>
-
 #include <Eigen/Core>
+#include <vector>
 
 namespace smart {
 
@@ -20,8 +19,8 @@ struct FuzzyArtParams {
 // vigilance (Eq. 3), or category = -1 when no committed category does.
 struct Resonance {
   int category = -1;
-  double choice = 0;   // y_J of Eq. 2
-  double match = 0;    // |X ^ W_J| / |X| of Eq. 3
+  double choice = 0;       // y_J of Eq. 2
+  double match = 0;        // |X ^ W_J| / |X| of Eq. 3
   bool recruited = false;  // learn() committed a new category for X
   bool resonated() const { return category >= 0; }
 };
@@ -96,7 +95,7 @@ class FuzzyArt {
 
   int input_size_;
   FuzzyArtParams params_;
-  Eigen::MatrixXf weights_;  // codedSize() x capacity; the first count_ columns are committed
+  Eigen::MatrixXf weights_;    // codedSize() x capacity; the first count_ columns are committed
   std::vector<double> norms_;  // |W_j|, kept with the weights so that Eq. 2 costs one pass
   int count_ = 0;
 };

@@ -16,10 +16,16 @@ constexpr double kPruneSlack = 1e-4;
 // values spends more time setting up than summing.
 float coarseOverlap(const float* w, const float* x, Eigen::Index rows) {
   if (rows == 32)
-    return Eigen::Map<const Eigen::Matrix<float, 32, 1>>(w).cwiseMin(Eigen::Map<const Eigen::Matrix<float, 32, 1>>(x)).sum();
+    return Eigen::Map<const Eigen::Matrix<float, 32, 1>>(w)
+        .cwiseMin(Eigen::Map<const Eigen::Matrix<float, 32, 1>>(x))
+        .sum();
   if (rows == 128)
-    return Eigen::Map<const Eigen::Matrix<float, 128, 1>>(w).cwiseMin(Eigen::Map<const Eigen::Matrix<float, 128, 1>>(x)).sum();
-  return Eigen::Map<const Eigen::VectorXf>(w, rows).cwiseMin(Eigen::Map<const Eigen::VectorXf>(x, rows)).sum();
+    return Eigen::Map<const Eigen::Matrix<float, 128, 1>>(w)
+        .cwiseMin(Eigen::Map<const Eigen::Matrix<float, 128, 1>>(x))
+        .sum();
+  return Eigen::Map<const Eigen::VectorXf>(w, rows)
+      .cwiseMin(Eigen::Map<const Eigen::VectorXf>(x, rows))
+      .sum();
 }
 
 }  // namespace
@@ -33,7 +39,8 @@ void averagePool2x2(const float* in, int maps, int side, float* out) {
       const float* row0 = map + 2 * r * side;
       const float* row1 = row0 + side;
       for (int c = 0; c < half; ++c)
-        pooled[r * half + c] = 0.25f * (row0[2 * c] + row0[2 * c + 1] + row1[2 * c] + row1[2 * c + 1]);
+        pooled[r * half + c] =
+            0.25f * (row0[2 * c] + row0[2 * c + 1] + row1[2 * c] + row1[2 * c + 1]);
     }
   }
 }
@@ -41,9 +48,9 @@ void averagePool2x2(const float* in, int maps, int side, float* out) {
 HierarchicalArt::HierarchicalArt(const PatchShape& shape, const FuzzyArtParams& params, int levels)
     : shape_(shape), levels_(levels), finest_(shape.size(), params) {
   require(shape.maps >= 1 && shape.side >= 1, "hierarchical ART: patch shape must be positive");
-  require(levels >= 1 && levels <= kMaxLevels,
-          "hierarchical ART: levels must be in [1, " + std::to_string(kMaxLevels) + "], got " +
-              std::to_string(levels));
+  require(levels >= 1 && levels <= kMaxLevels, "hierarchical ART: levels must be in [1, " +
+                                                   std::to_string(kMaxLevels) + "], got " +
+                                                   std::to_string(levels));
   require(shape.side % (1 << (levels - 1)) == 0,
           "hierarchical ART: patch side " + std::to_string(shape.side) + " cannot be halved " +
               std::to_string(levels - 1) + " times");
@@ -60,7 +67,8 @@ HierarchicalArt::QueryBuffers HierarchicalArt::makeBuffers() const {
   return b;
 }
 
-void HierarchicalArt::encode(const Eigen::Ref<const Eigen::VectorXf>& patch, QueryBuffers& b) const {
+void HierarchicalArt::encode(const Eigen::Ref<const Eigen::VectorXf>& patch,
+                             QueryBuffers& b) const {
   require(patch.size() == shape_.size(),
           "hierarchical ART: patch has " + std::to_string(patch.size()) + " values, expected " +
               std::to_string(shape_.maps) + " maps of " + std::to_string(shape_.side) + "x" +
@@ -131,7 +139,8 @@ Resonance HierarchicalArt::learn(const Eigen::Ref<const Eigen::VectorXf>& patch)
 int HierarchicalArt::commitWeights(const Eigen::Ref<const Eigen::VectorXf>& coded_weights) {
   const int j = finest_.commit(coded_weights);
   for (Eigen::MatrixXf& w : coarse_weights_)
-    if (j >= w.cols()) w.conservativeResize(Eigen::NoChange, std::max<Eigen::Index>(8, 2 * w.cols()));
+    if (j >= w.cols())
+      w.conservativeResize(Eigen::NoChange, std::max<Eigen::Index>(8, 2 * w.cols()));
   poolCategory(j);
   return j;
 }

@@ -3,10 +3,9 @@
 // Output: exactly the flat network's resonance (Eqs. 2-3), searched from the top and pruned.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <vector>
-
-#include <Eigen/Core>
 
 #include "attention/fuzzy_art.h"
 
@@ -37,7 +36,8 @@ class HierarchicalArt {
   };
 
   // Throws SmartError when side is not divisible by 2^(levels-1) or the parameters are bad.
-  HierarchicalArt(const PatchShape& shape, const FuzzyArtParams& params, int levels = kDefaultLevels);
+  HierarchicalArt(const PatchShape& shape, const FuzzyArtParams& params,
+                  int levels = kDefaultLevels);
 
   const PatchShape& shape() const { return shape_; }
   int levels() const { return levels_; }

@@ -6,9 +6,8 @@
 #include <cstring>
 #include <fstream>
 #include <iterator>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -50,16 +49,24 @@ void appendWeights(std::string& out, const HierarchicalArt& art) {
 void savePreferenceMemory(const std::filesystem::path& path, const PreferenceMemory& memory) {
   const FuzzyArtParams& art = memory.artParams();
   const nlohmann::json header = {
-      {"layout", {{"maps", memory.layout().map_names}, {"side", memory.layout().side},
-                  {"values", "float32 in [0,1], complement-coded [a, 1-a], maps one after the other, rows top first"}}},
-      {"art", {{"choice_alpha", art.choice_alpha}, {"vigilance", art.vigilance},
-               {"learning_rate", art.learning_rate}, {"levels", memory.preferred().levels()}}},
-      {"gain", {{"reinforcement", memory.gainParams().reinforcement},
-                {"inhibition", memory.gainParams().inhibition},
-                {"preference_margin", memory.gainParams().preference_margin},
-                {"recognition_vigilance", memory.gainParams().recognition_vigilance}}},
-      {"categories", {{"preferred", memory.preferred().categoryCount()},
-                      {"refused", memory.refused().categoryCount()}}}};
+      {"layout",
+       {{"maps", memory.layout().map_names},
+        {"side", memory.layout().side},
+        {"values",
+         "float32 in [0,1], complement-coded [a, 1-a], maps one after the other, rows top first"}}},
+      {"art",
+       {{"choice_alpha", art.choice_alpha},
+        {"vigilance", art.vigilance},
+        {"learning_rate", art.learning_rate},
+        {"levels", memory.preferred().levels()}}},
+      {"gain",
+       {{"reinforcement", memory.gainParams().reinforcement},
+        {"inhibition", memory.gainParams().inhibition},
+        {"preference_margin", memory.gainParams().preference_margin},
+        {"recognition_vigilance", memory.gainParams().recognition_vigilance}}},
+      {"categories",
+       {{"preferred", memory.preferred().categoryCount()},
+        {"refused", memory.refused().categoryCount()}}}};
   const std::string header_text = header.dump();
   std::string bytes(kMagic, sizeof(kMagic));
   append(bytes, kMemoryFileVersion);
@@ -81,8 +88,9 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
   const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   require(bytes.size() >= sizeof(kMagic) && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) == 0,
           name + ": not a SMART memory file (bytes 0-7 are not \"SMARTMEM\")");
-  require(bytes.size() >= kPrefixBytes + sizeof(uint32_t),
-          name + ": truncated: " + std::to_string(bytes.size()) + " bytes, shorter than the prefix");
+  require(
+      bytes.size() >= kPrefixBytes + sizeof(uint32_t),
+      name + ": truncated: " + std::to_string(bytes.size()) + " bytes, shorter than the prefix");
   const auto version = readAt<uint32_t>(bytes, 8);
   require(version == kMemoryFileVersion, name + ": memory file version " + std::to_string(version) +
                                              " (byte 8), this build reads version " +
@@ -95,9 +103,9 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
   const auto stored_crc = readAt<uint32_t>(bytes, body_end);
   const uint32_t actual_crc = crc32Of(bytes, body_end);
   // The checksum comes before the header is parsed: a corrupt or truncated file says so plainly.
-  require(stored_crc == actual_crc,
-          name + ": corrupt or truncated: CRC-32 at byte " + std::to_string(body_end) +
-              " does not match the content (" + std::to_string(bytes.size()) + " bytes)");
+  require(stored_crc == actual_crc, name + ": corrupt or truncated: CRC-32 at byte " +
+                                        std::to_string(body_end) + " does not match the content (" +
+                                        std::to_string(bytes.size()) + " bytes)");
 
   nlohmann::json header;
   FeatureLayout layout;
@@ -123,9 +131,9 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
     throw SmartError(name + ": bad header (bytes " + std::to_string(kPrefixBytes) + "-" +
                      std::to_string(kPrefixBytes + header_bytes) + "): " + e.what());
   }
-  require(layout == expected_layout,
-          name + ": memory of feature layout " + layout.describe() +
-              ", this build's feature layout is " + expected_layout.describe());
+  require(layout == expected_layout, name + ": memory of feature layout " + layout.describe() +
+                                         ", this build's feature layout is " +
+                                         expected_layout.describe());
   require(levels == HierarchicalArt::kDefaultLevels,
           name + ": memory of " + std::to_string(levels) + " hierarchy levels, expected " +
               std::to_string(HierarchicalArt::kDefaultLevels));
@@ -133,8 +141,8 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
 
   PreferenceMemory memory(layout, art, gain);
   const size_t coded = 2 * static_cast<size_t>(layout.shape().size());
-  const size_t expected_size = kPrefixBytes + header_bytes +
-                               (preferred_count + refused_count) * coded * sizeof(float) + 4;
+  const size_t expected_size =
+      kPrefixBytes + header_bytes + (preferred_count + refused_count) * coded * sizeof(float) + 4;
   require(bytes.size() == expected_size,
           name + ": " + std::to_string(bytes.size()) + " bytes, the header's " +
               std::to_string(preferred_count) + " + " + std::to_string(refused_count) +

@@ -11,7 +11,8 @@ std::string FeatureLayout::describe() const {
 }
 
 void PreferenceGainParams::validate() const {
-  require(reinforcement >= 0, "preference gain: reinforcement must be >= 0, got " + std::to_string(reinforcement));
+  require(reinforcement >= 0,
+          "preference gain: reinforcement must be >= 0, got " + std::to_string(reinforcement));
   require(inhibition >= 0 && inhibition <= 1,
           "preference gain: inhibition must be in [0, 1], got " + std::to_string(inhibition));
   require(preference_margin >= 0 && preference_margin < 1,

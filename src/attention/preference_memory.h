@@ -51,8 +51,8 @@ struct PreferenceVerdict {
 // differ by a few percent) and slow recoding (eta 0.3), so that no category is worn down to a
 // fuzzy AND that every region contains. Recognition uses the lower recognition_vigilance.
 // Measured in docs/ATTENTION.md.
-inline constexpr FuzzyArtParams kPreferenceArtDefaults{.choice_alpha = 0.001, .vigilance = 0.97,
-                                                       .learning_rate = 0.3};
+inline constexpr FuzzyArtParams kPreferenceArtDefaults{
+    .choice_alpha = 0.001, .vigilance = 0.97, .learning_rate = 0.3};
 
 class PreferenceMemory {
  public:

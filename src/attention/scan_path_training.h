@@ -40,8 +40,9 @@ using RegionSupervisor = std::function<Supervision(const AttendedRegion&, const 
 
 // Runs the bottom-up scan path over maps for up to regions steps, asks supervise for each region
 // and trains memory with its patch. Returns the regions in scan order with the decisions.
-std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
-                                              int regions, const RegionSupervisor& supervise,
+std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps,
+                                              const ScanPathParams& params, int regions,
+                                              const RegionSupervisor& supervise,
                                               PreferenceMemory& memory);
 
 // Training on one region a person points at (the viewer's attended region: Fig. 12 (a) while the

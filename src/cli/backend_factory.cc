@@ -29,7 +29,8 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& o) {
   cmd.add_option("--baud", o.baud, "Serial baud rate")->default_val(57600);
   cmd.add_option("--cameras", o.cameras,
                  "Cameras of the serial backend: sim (render --scene at the encoder angles) or "
-                 "LEFT,RIGHT video devices")->default_val("sim");
+                 "LEFT,RIGHT video devices")
+      ->default_val("sim");
 }
 
 Backend makeBackend(const BackendOptions& o) {

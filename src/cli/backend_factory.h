@@ -3,11 +3,10 @@
 // the controller needs and, where a simulator is behind the cameras, the ground truth.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <filesystem>
 #include <memory>
 #include <string>
-
-#include <CLI/CLI.hpp>
 
 #include "eval/run_log.h"
 #include "head/head_backend.h"
@@ -19,11 +18,11 @@ class SimHead;
 
 struct BackendOptions {
   std::string backend = "sim";  // sim | serial
-  std::string scene;            // MJCF scene: the world for sim, the cameras' world for --cameras sim
+  std::string scene;  // MJCF scene: the world for sim, the cameras' world for --cameras sim
   int width = 320, height = 240;
   double baseline = 0.12;
   bool realtime = false;
-  std::string port;             // serial
+  std::string port;  // serial
   int baud = 57600;
   std::string cameras = "sim";  // serial: "sim" or two video devices "LEFT,RIGHT"
 };
@@ -31,10 +30,10 @@ struct BackendOptions {
 struct Backend {
   std::unique_ptr<HeadBackend> head;
   HeadKinematics kinematics;
-  TruthProvider truth;                // empty without a simulator
-  RightObjectProvider right_object;   // empty without a simulator
-  RegionObjectProvider region_object; // empty without a simulator
-  SimHead* sim = nullptr;             // the simulator backend when --backend sim
+  TruthProvider truth;                 // empty without a simulator
+  RightObjectProvider right_object;    // empty without a simulator
+  RegionObjectProvider region_object;  // empty without a simulator
+  SimHead* sim = nullptr;              // the simulator backend when --backend sim
 };
 
 // Adds --backend, --scene, --width, --height, --baseline, --realtime, --port, --baud, --cameras.

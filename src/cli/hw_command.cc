@@ -29,7 +29,8 @@ void runPing(const SerialLinkOptions& options, int count) {
   std::printf("%s: firmware %u.%u, protocol %u, %u joints, %u counts/rev, %u baud\n",
               link.port().c_str(), pong.firmware_version >> 8, pong.firmware_version & 0xFF,
               pong.protocol_version, pong.joints, pong.counts_per_rev, pong.baud);
-  std::printf("ping x%d: mean %.1f ms, worst %.1f ms round trip\n", count, total_ms / count, worst_ms);
+  std::printf("ping x%d: mean %.1f ms, worst %.1f ms round trip\n", count, total_ms / count,
+              worst_ms);
   std::printf("uptime %.3f s, positions %d %d %d %d counts, faults 0x%04x, tilt adc %u\n",
               s.uptime_ms / 1000.0, s.position[0], s.position[1], s.position[2], s.position[3],
               s.fault_flags, s.tilt_adc);

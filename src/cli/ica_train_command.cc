@@ -2,6 +2,7 @@
 // images (files, a folder, a list file) and/or of generated scenes rendered by the simulated
 // head, and writes the versioned filter file.
 #include <spdlog/spdlog.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <filesystem>
@@ -11,8 +12,6 @@
 #include <sstream>
 #include <string>
 #include <vector>
-
-#include <unistd.h>
 
 #include "cli/commands.h"
 #include "core/atomic_file.h"
@@ -38,7 +37,8 @@ struct IcaTrainArgs {
 
 bool isImageFile(const fs::path& p) {
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return std::tolower(c); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return std::tolower(c); });
   return ext == ".png" || ext == ".jpg" || ext == ".jpeg" || ext == ".bmp" || ext == ".ppm" ||
          ext == ".pgm" || ext == ".tif" || ext == ".tiff";
 }
@@ -80,7 +80,8 @@ void runIcaTrain(IcaTrainArgs a) {
     }
   }
   if (a.scenes > 0) {
-    const fs::path folder = fs::temp_directory_path() / ("smart-ica-train-" + std::to_string(::getpid()));
+    const fs::path folder =
+        fs::temp_directory_path() / ("smart-ica-train-" + std::to_string(::getpid()));
     fs::create_directories(folder);
     sharedEglContext();  // one per process, never destroyed (see egl_context.h)
     for (int seed = 1; seed <= a.scenes; ++seed) {
@@ -107,9 +108,11 @@ void runIcaTrain(IcaTrainArgs a) {
     std::ostringstream what;
     what << "smart ica-train";
     if (!a.images.empty()) what << " --images " << a.images;
-    if (a.scenes > 0) what << " --scenes " << a.scenes << " (" << a.width << "x" << a.height << ", both eyes)";
+    if (a.scenes > 0)
+      what << " --scenes " << a.scenes << " (" << a.width << "x" << a.height << ", both eyes)";
     what << " --patch-size " << a.training.patch_size << " --components " << a.training.components
-         << " --patches-per-image " << a.training.patches_per_image << " --seed " << a.training.seed;
+         << " --patches-per-image " << a.training.patches_per_image << " --seed "
+         << a.training.seed;
     a.training.trained_on = what.str();
   }
   FastIcaResult diagnostics;
@@ -124,19 +127,26 @@ void runIcaTrain(IcaTrainArgs a) {
 }  // namespace
 
 void registerIcaTrainCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("ica-train", "Learn the ICA filters of the icos-ica saliency model");
+  auto* cmd =
+      app.add_subcommand("ica-train", "Learn the ICA filters of the icos-ica saliency model");
   auto args = std::make_shared<IcaTrainArgs>();
   cmd->add_option("--images", args->images, "Training images: a folder, a .txt list or a,b,c");
-  cmd->add_option("--scenes", args->scenes, "Also render N generated scenes (seeds 1..N), both eyes")
-      ->check(CLI::Range(0, 10000))->default_val(0);
+  cmd->add_option("--scenes", args->scenes,
+                  "Also render N generated scenes (seeds 1..N), both eyes")
+      ->check(CLI::Range(0, 10000))
+      ->default_val(0);
   cmd->add_option("--width", args->width, "Rendered image width")->default_val(320);
   cmd->add_option("--height", args->height, "Rendered image height")->default_val(240);
   cmd->add_option("--patch-size", args->training.patch_size, "Filter side in map pixels (odd)")
-      ->check(CLI::Range(1, 31))->default_val(5);
+      ->check(CLI::Range(1, 31))
+      ->default_val(5);
   cmd->add_option("--components", args->training.components, "Number of ICA filters")
-      ->check(CLI::Range(1, 1000))->default_val(12);
-  cmd->add_option("--patches-per-image", args->training.patches_per_image, "Random patches per image")
-      ->check(CLI::Range(1, 1000000))->default_val(400);
+      ->check(CLI::Range(1, 1000))
+      ->default_val(12);
+  cmd->add_option("--patches-per-image", args->training.patches_per_image,
+                  "Random patches per image")
+      ->check(CLI::Range(1, 1000000))
+      ->default_val(400);
   cmd->add_option("--seed", args->training.seed, "Patch sampling and FastICA seed")->default_val(1);
   cmd->add_option("--out", args->out, "Output filter file (JSON)")->required();
   cmd->callback([args] { runIcaTrain(*args); });

@@ -1,9 +1,9 @@
 // smart: the one binary. Each subcommand lives in its own file (*_command.cc) as a thin layer
 // over the libraries; errors from them end here as one line on stderr and exit code 1.
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
+#include <CLI/CLI.hpp>
 #include <cstdlib>
 #include <iostream>
 
@@ -28,7 +28,8 @@ int main(int argc, char** argv) {
   spdlog::set_default_logger(spdlog::stderr_color_st("smart"));
   spdlog::set_pattern("[%l] %v");
   // SMART_LOG=debug (or info, warn, ...) sets how much the libraries say on stderr.
-  if (const char* level = std::getenv("SMART_LOG")) spdlog::set_level(spdlog::level::from_str(level));
+  if (const char* level = std::getenv("SMART_LOG"))
+    spdlog::set_level(spdlog::level::from_str(level));
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

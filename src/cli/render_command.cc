@@ -1,10 +1,9 @@
 // `smart render`: renders the head's stereo pair of a scene at given joint angles and writes
 // colour, depth (16-bit mm), segmentation (16-bit object ids) and camera.json.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
 #include "core/atomic_file.h"
@@ -33,9 +32,15 @@ nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
 
 nlohmann::json cameraJson(const EyeImage& eye) {
   const PinholeCamera& c = eye.camera;
-  return {{"width", c.width}, {"height", c.height}, {"fx", c.fx}, {"fy", c.fy}, {"cx", c.cx},
-          {"cy", c.cy}, {"hfov_deg", c.horizontalFov() * 180 / M_PI},
-          {"vfov_deg", c.verticalFov() * 180 / M_PI}, {"world_T_camera", poseJson(eye.world_T_camera)}};
+  return {{"width", c.width},
+          {"height", c.height},
+          {"fx", c.fx},
+          {"fy", c.fy},
+          {"cx", c.cx},
+          {"cy", c.cy},
+          {"hfov_deg", c.horizontalFov() * 180 / M_PI},
+          {"vfov_deg", c.verticalFov() * 180 / M_PI},
+          {"world_T_camera", poseJson(eye.world_T_camera)}};
 }
 
 cv::Mat depthMillimetres(const cv::Mat& depth_m) {
@@ -89,7 +94,8 @@ void runRender(const RenderArgs& a) {
 void registerRenderCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("render", "Render the head's stereo pair of a scene");
   auto args = std::make_shared<RenderArgs>();
-  cmd->add_option("--scene", args->scene, "Scene MJCF file (includes models/smart_head.xml)")->required();
+  cmd->add_option("--scene", args->scene, "Scene MJCF file (includes models/smart_head.xml)")
+      ->required();
   cmd->add_option("--out", args->out, "Output folder")->required();
   cmd->add_option("--width", args->width, "Image width in pixels")->default_val(320);
   cmd->add_option("--height", args->height, "Image height in pixels")->default_val(240);

@@ -33,8 +33,8 @@ class ProgressPrinter : public VergenceObserver {
   explicit ProgressPrinter(int total) : total_(total) {}
   void onFixation(const FixationEvent& f) override {
     std::fprintf(stderr, "[%d/%d] t=%.2fs fixation: %s master, depth %.3f m, %d frames\n",
-                 f.index + 1, total_, f.t, std::string(kEyeNames[static_cast<int>(f.master)]).c_str(),
-                 f.depth_m, f.frames);
+                 f.index + 1, total_, f.t,
+                 std::string(kEyeNames[static_cast<int>(f.master)]).c_str(), f.depth_m, f.frames);
   }
   void onRejection(const RejectionEvent& r) override {
     std::fprintf(stderr, "        t=%.2fs rejected (%.0f, %.0f): %s\n", r.t, r.region.x, r.region.y,
@@ -82,15 +82,17 @@ void runClosedLoop(const RunArgs& a) {
   backend.head->stop();
   log.finish(s, {{"backend", a.backend.backend}, {"scene", a.backend.scene}, {"model", a.model}});
 
-  std::printf("%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
-              s.fixations, s.rejections, s.abandoned, s.frames, s.head_s,
-              backend.sim ? "simulation" : "head's");
+  std::printf(
+      "%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
+      s.fixations, s.rejections, s.abandoned, s.frames, s.head_s,
+      backend.sim ? "simulation" : "head's");
   std::printf("wall %.2f s: %.1f control frames per second\n", s.wall_s,
               s.wall_s > 0 ? s.frames / s.wall_s : 0.0);
-  std::printf("median ms per stage: grab %.2f | saliency (both eyes) %.2f | select %.2f | track %.2f | "
-              "command+physics %.2f | whole frame %.2f\n",
-              s.median.grab_ms, s.median.saliency_ms, s.median.select_ms, s.median.track_ms,
-              s.median.command_ms, s.median.total_ms);
+  std::printf(
+      "median ms per stage: grab %.2f | saliency (both eyes) %.2f | select %.2f | track %.2f | "
+      "command+physics %.2f | whole frame %.2f\n",
+      s.median.grab_ms, s.median.saliency_ms, s.median.select_ms, s.median.track_ms,
+      s.median.command_ms, s.median.total_ms);
   for (const FixationRecord& r : log.fixations()) {
     std::printf("  #%d %-5s depth %.3f m", r.event.index,
                 std::string(kEyeNames[static_cast<int>(r.event.master)]).c_str(), r.event.depth_m);
@@ -101,7 +103,9 @@ void runClosedLoop(const RunArgs& a) {
     std::printf("\n");
   }
   if (!a.log.empty()) std::printf("log: %s\n", a.log.c_str());
-  if (recorder) std::printf("recording: %s (%d frames, vergence.avi)\n", a.record.c_str(), recorder->framesWritten());
+  if (recorder)
+    std::printf("recording: %s (%d frames, vergence.avi)\n", a.record.c_str(),
+                recorder->framesWritten());
 }
 
 }  // namespace
@@ -111,13 +115,18 @@ void registerRunCommand(CLI::App& app) {
   auto args = std::make_shared<RunArgs>();
   addBackendOptions(*cmd, args->backend);
   cmd->add_option("--fixations", args->fixations, "Fixations to make")->default_val(5);
-  cmd->add_option("--max-frames", args->max_frames, "Give up after this many control frames (0: 40 per fixation)");
+  cmd->add_option("--max-frames", args->max_frames,
+                  "Give up after this many control frames (0: 40 per fixation)");
   cmd->add_option("--memory", args->memory, "Top-down preference memory file (smart train)");
-  cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")->default_val("icos-ica");
-  cmd->add_option("--filters", args->filters, "ICA filter file (default: models/ica_filters_default)");
-  cmd->add_option("--seed", args->seed, "Seed of the start pose (0: all joints at zero)")->default_val(0);
+  cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
+      ->default_val("icos-ica");
+  cmd->add_option("--filters", args->filters,
+                  "ICA filter file (default: models/ica_filters_default)");
+  cmd->add_option("--seed", args->seed, "Seed of the start pose (0: all joints at zero)")
+      ->default_val(0);
   cmd->add_option("--log", args->log, "JSON Lines log of every event");
-  cmd->add_option("--record", args->record, "Folder for per-frame PNGs and vergence.avi: what smart view shows");
+  cmd->add_option("--record", args->record,
+                  "Folder for per-frame PNGs and vergence.avi: what smart view shows");
   cmd->callback([args] { runClosedLoop(*args); });
 }
 

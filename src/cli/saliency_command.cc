@@ -1,13 +1,12 @@
 // `smart saliency`: the bottom-up static saliency map and scan path of one image, as one JSON
 // object on stdout; with --out also saliency.png, scanpath.png and the maps I, C, O, S.
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
@@ -45,26 +44,34 @@ void runSaliency(const SaliencyArgs& a) {
   for (int k = 0; k < a.repeat; ++k) {
     const auto start = std::chrono::steady_clock::now();
     builder.compute(image, maps);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count());
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+                     .count());
   }
   std::sort(ms.begin(), ms.end());
-  const double median = ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
+  const double median =
+      ms.size() % 2 ? ms[ms.size() / 2] : 0.5 * (ms[ms.size() / 2 - 1] + ms[ms.size() / 2]);
 
   RegionModulator* modulator = nullptr;  // the top-down memory (--memory), when given
   std::unique_ptr<PreferenceMemory> memory;
   std::unique_ptr<PreferenceModulator> preference;
   if (!a.memory.empty()) {
-    memory = std::make_unique<PreferenceMemory>(loadPreferenceMemory(a.memory, saliencyFeatureLayout()));
+    memory =
+        std::make_unique<PreferenceMemory>(loadPreferenceMemory(a.memory, saliencyFeatureLayout()));
     preference = std::make_unique<PreferenceModulator>(*memory);
     modulator = preference.get();
   }
-  const std::vector<AttendedRegion> regions = computeScanPath(maps, a.regions, params.scan_path, modulator);
+  const std::vector<AttendedRegion> regions =
+      computeScanPath(maps, a.regions, params.scan_path, modulator);
 
   nlohmann::ordered_json regions_json = nlohmann::ordered_json::array();
   for (const AttendedRegion& r : regions)
-    regions_json.push_back({{"rank", r.rank}, {"x", rounded(r.x, 100)}, {"y", rounded(r.y, 100)},
-                            {"radius", rounded(r.radius, 100)}, {"saliency", rounded(r.saliency, 1e5)}});
-  const nlohmann::ordered_json result = {{"width", image.cols}, {"height", image.rows},
+    regions_json.push_back({{"rank", r.rank},
+                            {"x", rounded(r.x, 100)},
+                            {"y", rounded(r.y, 100)},
+                            {"radius", rounded(r.radius, 100)},
+                            {"saliency", rounded(r.saliency, 1e5)}});
+  const nlohmann::ordered_json result = {{"width", image.cols},
+                                         {"height", image.rows},
                                          {"model", saliencyModelName(params.model)},
                                          {"ms_median", rounded(median, 1000)},
                                          {"regions", regions_json}};
@@ -86,20 +93,25 @@ void runSaliency(const SaliencyArgs& a) {
 }  // namespace
 
 void registerSaliencyCommand(CLI::App& app) {
-  auto* cmd = app.add_subcommand("saliency", "Bottom-up static saliency map and scan path of an image");
+  auto* cmd =
+      app.add_subcommand("saliency", "Bottom-up static saliency map and scan path of an image");
   auto args = std::make_shared<SaliencyArgs>();
   cmd->add_option("image", args->image, "Input image (PNG, JPEG, ...)")->required();
   cmd->add_option("--model", args->model, "Integration model")
-      ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))->default_val("icos-ica");
+      ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))
+      ->default_val("icos-ica");
   cmd->add_option("--filters", args->filters,
                   "ICA filter file (icos-ica); default models/ica_filters_default.json");
   cmd->add_option("--regions", args->regions, "Number of scan-path regions")
-      ->check(CLI::Range(0, 1000))->default_val(5);
+      ->check(CLI::Range(0, 1000))
+      ->default_val(5);
   cmd->add_option("--repeat", args->repeat, "Repeat the map computation K times (ms_median)")
-      ->check(CLI::Range(1, 100000))->default_val(1);
+      ->check(CLI::Range(1, 100000))
+      ->default_val(1);
   cmd->add_option("--memory", args->memory,
                   "Preference/refusal memory (smart train) that modulates the scan path");
-  cmd->add_option("--out", args->out, "Folder for saliency.png scanpath.png I.png C.png O.png S.png");
+  cmd->add_option("--out", args->out,
+                  "Folder for saliency.png scanpath.png I.png C.png O.png S.png");
   cmd->callback([args] { runSaliency(*args); });
 }
 

@@ -14,10 +14,13 @@ void registerSceneCommand(CLI::App& app) {
   auto out = std::make_shared<std::string>();
   cmd->add_option("--seed", options->seed, "Random seed")->default_val(1);
   cmd->add_option("--objects", options->objects, "Number of objects (1..64)")->default_val(8);
-  cmd->add_option("--min-depth", options->min_depth_m, "Nearest object distance, m")->default_val(0.3);
-  cmd->add_option("--max-depth", options->max_depth_m, "Farthest object distance, m")->default_val(3.0);
+  cmd->add_option("--min-depth", options->min_depth_m, "Nearest object distance, m")
+      ->default_val(0.3);
+  cmd->add_option("--max-depth", options->max_depth_m, "Farthest object distance, m")
+      ->default_val(3.0);
   cmd->add_option("--cards", options->card_fraction, "Share of frontoparallel cards (0..1)")
-      ->default_val(0.3)->check(CLI::Range(0.0, 1.0));
+      ->default_val(0.3)
+      ->check(CLI::Range(0.0, 1.0));
   cmd->add_flag("--busy-background", options->busy_background,
                 "Lower checkered wall with sky above, checkered floor, pillars (Table 1 scenes)");
   cmd->add_flag("--one-target", options->one_target,
@@ -26,8 +29,8 @@ void registerSceneCommand(CLI::App& app) {
   cmd->callback([options, out] {
     options->head_include = headIncludePathFor(*out, headModelFile());
     writeTextAtomically(*out, generateScene(*options));
-    std::cout << "wrote " << *out << " (" << options->objects << " objects, seed "
-              << options->seed << ")\n";
+    std::cout << "wrote " << *out << " (" << options->objects << " objects, seed " << options->seed
+              << ")\n";
   });
 }
 

@@ -1,10 +1,9 @@
 // `smart stereo`: landmark selection and verification on a fixed pair of photographs (parallel
 // cameras): the verified landmarks with disparity and depth as JSON; --out adds an overlay PNG.
-#include <nlohmann/json.hpp>
-
 #include <cmath>
 #include <filesystem>
 #include <iostream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
@@ -59,28 +58,26 @@ void runStereo(const StereoArgs& a) {
   nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
   for (size_t i = 0; i < r.landmarks.size(); ++i) {
     const StereoLandmark& l = r.landmarks[i].landmark;
-    landmarks.push_back(
-        {{"index", i},
-         {"master", std::string(kEyeNames[static_cast<int>(l.master)])},
-         {"left", {rounded(l.position[0].x, 100), rounded(l.position[0].y, 100)}},
-         {"right", {rounded(l.position[1].x, 100), rounded(l.position[1].y, 100)}},
-         {"disparity_px", rounded(r.landmarks[i].disparity_px, 1000)},
-         {"depth_m", rounded(l.point.depth_m, 1e4)},
-         {"z_m", rounded(r.landmarks[i].z_m, 1e4)},
-         {"ncc", rounded(l.ncc, 1000)},
-         {"saliency", rounded(l.saliency, 1e4)},
-         {"stereo_saliency", rounded(l.stereo_saliency, 1e4)}});
+    landmarks.push_back({{"index", i},
+                         {"master", std::string(kEyeNames[static_cast<int>(l.master)])},
+                         {"left", {rounded(l.position[0].x, 100), rounded(l.position[0].y, 100)}},
+                         {"right", {rounded(l.position[1].x, 100), rounded(l.position[1].y, 100)}},
+                         {"disparity_px", rounded(r.landmarks[i].disparity_px, 1000)},
+                         {"depth_m", rounded(l.point.depth_m, 1e4)},
+                         {"z_m", rounded(r.landmarks[i].z_m, 1e4)},
+                         {"ncc", rounded(l.ncc, 1000)},
+                         {"saliency", rounded(l.saliency, 1e4)},
+                         {"stereo_saliency", rounded(l.stereo_saliency, 1e4)}});
   }
-  const nlohmann::ordered_json result = {
-      {"left", a.left},
-      {"right", a.right},
-      {"width", left.cols},
-      {"height", left.rows},
-      {"baseline_m", a.pair.baseline_m},
-      {"hfov_deg", a.pair.hfov_deg},
-      {"focal_px", rounded(r.camera.fx, 1000)},
-      {"landmarks", landmarks},
-      {"rejected_candidates", r.rejected.size()}};
+  const nlohmann::ordered_json result = {{"left", a.left},
+                                         {"right", a.right},
+                                         {"width", left.cols},
+                                         {"height", left.rows},
+                                         {"baseline_m", a.pair.baseline_m},
+                                         {"hfov_deg", a.pair.hfov_deg},
+                                         {"focal_px", rounded(r.camera.fx, 1000)},
+                                         {"landmarks", landmarks},
+                                         {"rejected_candidates", r.rejected.size()}};
   if (!a.out.empty()) {
     const std::filesystem::path out(a.out);
     std::error_code ec;
@@ -104,8 +101,7 @@ void registerStereoCommand(CLI::App& app) {
       ->default_val(0.12);
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
-  cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")
-      ->default_val(5);
+  cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--out", args->out, "Folder for landmarks.png and landmarks.json");

@@ -44,7 +44,8 @@ Supervision askPerson(const fs::path& png, const AttendedRegion& r, const std::s
               << ": prefer it? [y]es / [n]o, refuse it / [s]kip: " << std::flush;
     std::string answer;
     require(static_cast<bool>(std::getline(std::cin, answer)),
-            "--interactive: standard input closed before an answer for region " + std::to_string(r.rank));
+            "--interactive: standard input closed before an answer for region " +
+                std::to_string(r.rank));
     if (answer == "y" || answer == "yes") return Supervision::Prefer;
     if (answer == "n" || answer == "no") return Supervision::Refuse;
     if (answer == "s" || answer == "skip") return Supervision::Ignore;
@@ -73,8 +74,9 @@ void runTrain(const TrainArgs& a) {
   SaliencyMaps maps;
   sharedEglContext();  // one per process, never destroyed (see egl_context.h)
   StereoFrame frame;
-  const fs::path review_dir = !a.review_dir.empty() ? fs::path(a.review_dir)
-                                                    : fs::path(a.memory).parent_path() / "train_review";
+  const fs::path review_dir = !a.review_dir.empty()
+                                  ? fs::path(a.review_dir)
+                                  : fs::path(a.memory).parent_path() / "train_review";
   int counts[3] = {0, 0, 0};  // by Supervision: Prefer, Refuse, Ignore
   for (const std::string& scene : a.scenes) {
     MujocoHead head(scene);
@@ -86,15 +88,18 @@ void runTrain(const TrainArgs& a) {
       const std::string object_class = objectClassAt(frame.left, head, r.x, r.y);
       Supervision s = classes.decide(object_class);
       if (a.interactive) {
-        const fs::path png = review_dir / (scene_name + "_region" + std::to_string(r.rank) + ".png");
+        const fs::path png =
+            review_dir / (scene_name + "_region" + std::to_string(r.rank) + ".png");
         writePngAtomically(png, drawScanPath(frame.left.color, {r}));
         s = askPerson(png, r, scene_name);
       }
       std::cout << scene_name << " region " << r.rank << " (" << std::lround(r.x) << ", "
-                << std::lround(r.y) << ") class \"" << object_class << "\": " << decisionName(s) << "\n";
+                << std::lround(r.y) << ") class \"" << object_class << "\": " << decisionName(s)
+                << "\n";
       return s;
     };
-    for (const SupervisedRegion& d : trainOnScanPath(maps, params.scan_path, a.regions, supervise, memory))
+    for (const SupervisedRegion& d :
+         trainOnScanPath(maps, params.scan_path, a.regions, supervise, memory))
       ++counts[static_cast<int>(d.decision)];
   }
   savePreferenceMemory(a.memory, memory);
@@ -114,17 +119,21 @@ void registerTrainCommand(CLI::App& app) {
   cmd->add_option("--prefer", args->prefer, "Object class to prefer (repeatable)");
   cmd->add_option("--refuse", args->refuse, "Object class to refuse (repeatable)");
   cmd->add_option("--memory", args->memory,
-                  "Memory file: trained further when it exists, else created")->required();
+                  "Memory file: trained further when it exists, else created")
+      ->required();
   cmd->add_flag("--interactive", args->interactive,
                 "Ask at the terminal (y/n/skip) for each region, shown in a PNG");
   cmd->add_option("--review-dir", args->review_dir,
                   "Folder for the --interactive PNGs (default: train_review beside the memory)");
   cmd->add_option("--regions", args->regions, "Scan-path regions per scene")
-      ->check(CLI::Range(1, 100))->default_val(5);
+      ->check(CLI::Range(1, 100))
+      ->default_val(5);
   cmd->add_option("--vigilance", args->vigilance, "Fuzzy ART vigilance rho of a new memory")
-      ->check(CLI::Range(0.0, 1.0))->default_val(kPreferenceArtDefaults.vigilance);
+      ->check(CLI::Range(0.0, 1.0))
+      ->default_val(kPreferenceArtDefaults.vigilance);
   cmd->add_option("--model", args->model, "Saliency integration model")
-      ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))->default_val("icos-ica");
+      ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))
+      ->default_val("icos-ica");
   cmd->add_option("--filters", args->filters, "ICA filter file (icos-ica)");
   cmd->add_option("--width", args->width, "Image width in pixels")->default_val(320);
   cmd->add_option("--height", args->height, "Image height in pixels")->default_val(240);

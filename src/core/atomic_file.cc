@@ -15,9 +15,8 @@ void writeFileAtomically(const std::filesystem::path& path,
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::error_code ec;
   fs::create_directories(dir, ec);
-  const fs::path tmp =
-      dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) + "-" +
-             std::to_string(std::random_device{}()));
+  const fs::path tmp = dir / ("." + path.filename().string() + ".tmp" + std::to_string(::getpid()) +
+                              "-" + std::to_string(std::random_device{}()));
   try {
     {
       std::ofstream out(tmp, std::ios::binary | std::ios::trunc);

@@ -1,9 +1,8 @@
 #include "core/image_io.h"
 
 #include <cstdlib>
-#include <vector>
-
 #include <opencv2/imgcodecs.hpp>
+#include <vector>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -15,7 +14,8 @@ void writePngAtomically(const std::filesystem::path& path, const cv::Mat& image)
   std::vector<unsigned char> bytes;
   require(cv::imencode(".png", image, bytes), "cannot encode " + path.string() + " as PNG");
   writeFileAtomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(bytes.data()), static_cast<std::streamsize>(bytes.size()));
+    out.write(reinterpret_cast<const char*>(bytes.data()),
+              static_cast<std::streamsize>(bytes.size()));
   });
 }
 

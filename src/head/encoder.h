@@ -2,10 +2,9 @@
 // revolution (models/smart_head.xml, smart_encoder_counts_per_rev) and a zero offset per joint.
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
 #include <cstdint>
-
-#include <Eigen/Core>
 
 #include "head/head_joints.h"
 

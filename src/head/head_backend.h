@@ -3,10 +3,9 @@
 // read() the state, write() joint targets, grab() a stereo pair, wait() for time to pass.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "head/encoder.h"
 #include "head/head_joints.h"
@@ -16,14 +15,13 @@
 namespace smart {
 
 struct HeadState {
-  JointVector angles = JointVector::Zero();      // rad, from the encoders
-  CountVector counts = CountVector::Zero();      // raw encoder counts
-  JointVector velocities = JointVector::Zero();  // rad/s
+  JointVector angles = JointVector::Zero();                     // rad, from the encoders
+  CountVector counts = CountVector::Zero();                     // raw encoder counts
+  JointVector velocities = JointVector::Zero();                 // rad/s
   Eigen::Vector3d tilt_acceleration = Eigen::Vector3d::Zero();  // m/s^2, head frame
-  uint32_t fault_flags = 0;                       // backend-specific bits, 0 = healthy
-  double time = 0;                                // seconds on the backend's clock
+  uint32_t fault_flags = 0;  // backend-specific bits, 0 = healthy
+  double time = 0;           // seconds on the backend's clock
 };
-
 
 class HeadBackend {
  public:

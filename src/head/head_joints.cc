@@ -59,8 +59,8 @@ JointVector parseJointVector(std::string_view text) {
     while (!name.empty() && name.front() == ' ') name.remove_prefix(1);
     while (!name.empty() && name.back() == ' ') name.remove_suffix(1);
     const auto joint = headJointFromName(name);
-    require(joint.has_value(), "joints: unknown joint '" + std::string(name) +
-                                   "' (the head has " + headJointNameList() + ")");
+    require(joint.has_value(), "joints: unknown joint '" + std::string(name) + "' (the head has " +
+                                   headJointNameList() + ")");
     q[static_cast<int>(*joint)] = parseNumber(part.substr(eq + 1), name);
   }
   return q;

@@ -2,12 +2,11 @@
 // (simulation, serial hardware). Joint vectors are radians in the order of HeadJoint.
 #pragma once
 
+#include <Eigen/Core>
 #include <array>
 #include <optional>
 #include <string>
 #include <string_view>
-
-#include <Eigen/Core>
 
 namespace smart {
 

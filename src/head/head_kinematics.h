@@ -13,8 +13,8 @@ namespace smart {
 // reads them from the loaded model). Head-base frame: +x forward, +y left, +z up; neck pan about
 // +z, neck tilt about +y (positive pitches down), each eye pan about its own +z.
 struct HeadGeometry {
-  Eigen::Vector3d tilt_offset{0, 0, 0.08};  // neck-pan link origin -> tilt axis
-  Eigen::Vector3d left_eye_offset{0.03, 0.06, 0.06};   // tilt link -> left eye pan axis
+  Eigen::Vector3d tilt_offset{0, 0, 0.08};              // neck-pan link origin -> tilt axis
+  Eigen::Vector3d left_eye_offset{0.03, 0.06, 0.06};    // tilt link -> left eye pan axis
   Eigen::Vector3d right_eye_offset{0.03, -0.06, 0.06};  // tilt link -> right eye pan axis
 };
 
@@ -26,7 +26,9 @@ class HeadKinematics {
   // Camera frame (x right, y down, z forward: OpenCV) -> head-base frame, at joint angles q.
   Eigen::Isometry3d baseTcamera(Eye eye, const JointVector& q) const;
   // Distance between the optical centres (independent of q: the eyes turn about their centres).
-  double baseline() const { return (geometry_.left_eye_offset - geometry_.right_eye_offset).norm(); }
+  double baseline() const {
+    return (geometry_.left_eye_offset - geometry_.right_eye_offset).norm();
+  }
 
  private:
   HeadGeometry geometry_;

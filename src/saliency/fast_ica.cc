@@ -1,10 +1,9 @@
 #include "saliency/fast_ica.h"
 
+#include <Eigen/Eigenvalues>
 #include <cmath>
 #include <random>
 #include <string>
-
-#include <Eigen/Eigenvalues>
 
 #include "core/error.h"
 

@@ -2,21 +2,20 @@
 // Input: samples as columns (dimension x count); output: the unmixing matrix and the mean.
 #pragma once
 
-#include <cstdint>
-
 #include <Eigen/Core>
+#include <cstdint>
 
 namespace smart {
 
 struct FastIcaOptions {
-  int components = 12;        // independent components kept (<= dimension)
+  int components = 12;  // independent components kept (<= dimension)
   int max_iterations = 300;
-  double tolerance = 1e-5;    // stop when every w changes by less (1 - |<w_old, w_new>|)
-  uint64_t seed = 1;          // the initial rotation; same seed, same result
+  double tolerance = 1e-5;  // stop when every w changes by less (1 - |<w_old, w_new>|)
+  uint64_t seed = 1;        // the initial rotation; same seed, same result
 };
 
 struct FastIcaResult {
-  Eigen::MatrixXf unmixing;   // components x dimension: s = unmixing * (x - mean)
+  Eigen::MatrixXf unmixing;  // components x dimension: s = unmixing * (x - mean)
   Eigen::VectorXf mean;
   int iterations = 0;
   bool converged = false;

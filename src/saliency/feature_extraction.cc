@@ -1,7 +1,6 @@
 #include "saliency/feature_extraction.h"
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
@@ -82,7 +81,8 @@ void FeatureExtractor::compute(const cv::Mat& level, LevelFeatures& out, bool wi
   if (!with_orientation) return;
   for (int k = 0; k < kOrientations; ++k) {
     // Simple cells: the local energy sqrt(even^2 + odd^2) of the quadrature pair.
-    cv::filter2D(out.edge, even_, CV_32F, even_kernels_[k], cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
+    cv::filter2D(out.edge, even_, CV_32F, even_kernels_[k], cv::Point(-1, -1), 0,
+                 cv::BORDER_REFLECT);
     cv::filter2D(out.edge, odd_, CV_32F, odd_kernels_[k], cv::Point(-1, -1), 0, cv::BORDER_REFLECT);
     cv::magnitude(even_, odd_, out.orientation[k]);
   }

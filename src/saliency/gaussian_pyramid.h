@@ -2,9 +2,8 @@
 // Input: level 0 (any type pyrDown takes); output: levels 0..n-1, level k about 1/2^k the size.
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace smart {
 

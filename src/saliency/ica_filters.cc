@@ -2,9 +2,8 @@
 
 #include <cstdio>
 #include <fstream>
-#include <sstream>
-
 #include <nlohmann/json.hpp>
+#include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -35,9 +34,13 @@ nlohmann::json payloadOf(const IcaFilters& f) {
     rows.push_back(row);
   }
   std::vector<float> mean(f.mean.data(), f.mean.data() + f.mean.size());
-  return {{"patch_size", f.patch_size}, {"channels", {"I", "O", "S", "C"}},
-          {"components", f.components()}, {"response_scale", f.response_scale},
-          {"trained_on", f.trained_on}, {"mean", mean}, {"unmixing", rows}};
+  return {{"patch_size", f.patch_size},
+          {"channels", {"I", "O", "S", "C"}},
+          {"components", f.components()},
+          {"response_scale", f.response_scale},
+          {"trained_on", f.trained_on},
+          {"mean", mean},
+          {"unmixing", rows}};
 }
 
 void checkConsistent(const IcaFilters& f, const std::string& where) {
@@ -83,7 +86,8 @@ IcaFilters readIcaFilters(const std::filesystem::path& path) {
   require(version == kIcaFilterFileVersion,
           where + ": filter file version " + std::to_string(version) + ", this build reads " +
               std::to_string(kIcaFilterFileVersion) + " (retrain with smart ica-train)");
-  require(file.contains("filters") && file["filters"].is_object(), where + ": field \"filters\" missing");
+  require(file.contains("filters") && file["filters"].is_object(),
+          where + ": field \"filters\" missing");
   const nlohmann::json& payload = file["filters"];
   require(file.value("checksum_fnv1a64", "") == checksumOf(payload),
           where + ": checksum mismatch (file corrupt or edited)");
@@ -96,7 +100,8 @@ IcaFilters readIcaFilters(const std::filesystem::path& path) {
     f.mean = Eigen::Map<const Eigen::VectorXf>(mean.data(), static_cast<Eigen::Index>(mean.size()));
     const auto rows = payload.at("unmixing").get<std::vector<std::vector<float>>>();
     require(!rows.empty(), where + ": field \"unmixing\" is empty");
-    f.unmixing.resize(static_cast<Eigen::Index>(rows.size()), static_cast<Eigen::Index>(rows[0].size()));
+    f.unmixing.resize(static_cast<Eigen::Index>(rows.size()),
+                      static_cast<Eigen::Index>(rows[0].size()));
     for (size_t i = 0; i < rows.size(); ++i) {
       require(rows[i].size() == rows[0].size(), where + ": unmixing rows differ in length");
       for (size_t j = 0; j < rows[i].size(); ++j) f.unmixing(i, j) = rows[i][j];

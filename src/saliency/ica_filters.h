@@ -2,11 +2,10 @@
 // component) and their versioned, checksummed file (JSON). Input/output: the filter file.
 #pragma once
 
+#include <Eigen/Core>
 #include <cstdint>
 #include <filesystem>
 #include <string>
-
-#include <Eigen/Core>
 
 namespace smart {
 

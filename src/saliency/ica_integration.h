@@ -3,9 +3,8 @@
 // Input: the four conspicuity maps (I, O, S, C) at map scale; output: SM (CV_32FC1).
 #pragma once
 
-#include <array>
-
 #include <Eigen/Core>
+#include <array>
 #include <opencv2/core.hpp>
 
 #include "saliency/ica_filters.h"

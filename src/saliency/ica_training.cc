@@ -8,8 +8,8 @@
 
 namespace smart {
 
-IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training, const IcaTrainingOptions& options,
-                           FastIcaResult* diagnostics) {
+IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training,
+                           const IcaTrainingOptions& options, FastIcaResult* diagnostics) {
   const int k = options.patch_size, half = k / 2;
   require(k >= 1 && k % 2 == 1, "ica-train: patch size must be odd, got " + std::to_string(k));
   const int dim = kIcaChannels * k * k;

@@ -14,15 +14,15 @@
 namespace smart {
 
 struct IcaTrainingOptions {
-  int patch_size = 5;           // map pixels (20 input pixels at map scale 1/4)
-  int components = 12;          // the bank's size: SM cost grows linearly with it
+  int patch_size = 5;   // map pixels (20 input pixels at map scale 1/4)
+  int components = 12;  // the bank's size: SM cost grows linearly with it
   int patches_per_image = 400;
-  uint64_t seed = 1;            // patch positions and FastICA start
-  std::string trained_on;       // written into the file
+  uint64_t seed = 1;       // patch positions and FastICA start
+  std::string trained_on;  // written into the file
 };
 
 // Throws SmartError when there are too few patches (fewer than 2 x patch dimension).
-IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training, const IcaTrainingOptions& options,
-                           FastIcaResult* diagnostics = nullptr);
+IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training,
+                           const IcaTrainingOptions& options, FastIcaResult* diagnostics = nullptr);
 
 }  // namespace smart

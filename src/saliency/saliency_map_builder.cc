@@ -1,9 +1,8 @@
 #include "saliency/saliency_map_builder.h"
 
 #include <array>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 #include "core/error.h"
 #include "saliency/center_surround.h"
@@ -21,7 +20,7 @@ struct SaliencyMapBuilder::Impl {
   CenterSurround csdn;
   SymmetryNetwork symmetry_network;
   cv::Mat level1_u8, level2_u8, level2;  // level 2 (1/4), the base of the float pyramid
-  GaussianPyramid pyramid;                // pyramid[i] = level i + 2
+  GaussianPyramid pyramid;               // pyramid[i] = level i + 2
   std::array<LevelFeatures, kPyramidLevels> features;  // indexed by level; 0 unused
   std::array<cv::Mat, kPyramidLevels> symmetry;        // symmetry-axis maps, levels 2..6
   cv::Mat difference, orientation_sum;
@@ -94,7 +93,8 @@ void SaliencyMapBuilder::Impl::compute(const cv::Mat& image, SaliencyMaps& out) 
   out.orientation.create(features[kMapLevel].intensity.size(), CV_32FC1);
   out.orientation.setTo(0);
   for (int k = 0; k < kOrientations; ++k) {
-    conspicuity([&](int l) -> const cv::Mat& { return features[l].orientation[k]; }, orientation_sum);
+    conspicuity([&](int l) -> const cv::Mat& { return features[l].orientation[k]; },
+                orientation_sum);
     cv::add(out.orientation, orientation_sum, out.orientation);
   }
   csdn.normalize(out.orientation);
@@ -132,7 +132,8 @@ SaliencyMapBuilder::SaliencyMapBuilder(const SaliencyParams& params)
     : impl_(std::make_unique<Impl>()) {
   impl_->params = params;
   if (params.model == SaliencyModel::IcosIca) {
-    const auto file = params.ica_filter_file.empty() ? defaultIcaFilterFile() : params.ica_filter_file;
+    const auto file =
+        params.ica_filter_file.empty() ? defaultIcaFilterFile() : params.ica_filter_file;
     impl_->ica = IcaIntegrator(readIcaFilters(file));
   }
 }

@@ -3,7 +3,6 @@
 #pragma once
 
 #include <memory>
-
 #include <opencv2/core.hpp>
 
 #include "saliency/ica_filters.h"

@@ -6,9 +6,12 @@ namespace smart {
 
 std::string_view saliencyModelName(SaliencyModel model) {
   switch (model) {
-    case SaliencyModel::Ico: return "ico";
-    case SaliencyModel::Icos: return "icos";
-    case SaliencyModel::IcosIca: return "icos-ica";
+    case SaliencyModel::Ico:
+      return "ico";
+    case SaliencyModel::Icos:
+      return "icos";
+    case SaliencyModel::IcosIca:
+      return "icos-ica";
   }
   return "unknown";
 }

@@ -45,11 +45,13 @@ float bilinear(const cv::Mat& map, double x, double y) {
 
 RegionModulator::~RegionModulator() = default;
 
-ScanPath::ScanPath(const SaliencyMaps& maps, const ScanPathParams& params, RegionModulator* modulator) {
+ScanPath::ScanPath(const SaliencyMaps& maps, const ScanPathParams& params,
+                   RegionModulator* modulator) {
   reset(maps, params, modulator);
 }
 
-void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, RegionModulator* modulator) {
+void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params,
+                     RegionModulator* modulator) {
   require(!maps.saliency.empty() && maps.saliency.type() == CV_32FC1,
           "ScanPath: the saliency map is empty or not CV_32FC1");
   require(params.ior_radius_fraction > 0 && params.ior_radius_fraction <= 1,
@@ -63,7 +65,8 @@ void ScanPath::reset(const SaliencyMaps& maps, const ScanPathParams& params, Reg
   maps.saliency.copyTo(inhibited_);
   modulated_mask_.create(maps.saliency.size(), CV_8UC1);
   modulated_mask_.setTo(0);
-  ior_radius_px_ = params.ior_radius_fraction * std::min(maps.image_size.width, maps.image_size.height);
+  ior_radius_px_ =
+      params.ior_radius_fraction * std::min(maps.image_size.width, maps.image_size.height);
   rank_ = 0;
 }
 
@@ -81,8 +84,8 @@ AttendedRegion ScanPath::candidateAt(cv::Point peak) const {
   const int y0 = static_cast<int>(std::floor(image_px.y - ior_radius_px_));
   const int x1 = static_cast<int>(std::ceil(image_px.x + ior_radius_px_)) + 1;
   const int y1 = static_cast<int>(std::ceil(image_px.y + ior_radius_px_)) + 1;
-  region.roi = cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) &
-               cv::Rect(cv::Point(0, 0), maps_->image_size);
+  region.roi =
+      cv::Rect(cv::Point(x0, y0), cv::Point(x1, y1)) & cv::Rect(cv::Point(0, 0), maps_->image_size);
   return region;
 }
 
@@ -163,7 +166,8 @@ std::optional<AttendedRegion> ScanPath::next() {
 void ScanPath::inhibit(cv::Point2d center_image_px, double radius_image_px) {
   require(maps_ != nullptr, "ScanPath::inhibit: no maps (construct or reset first)");
   require(radius_image_px >= 0, "ScanPath::inhibit: radius must be >= 0");
-  scaleDisc(inhibited_, maps_->imageToMap(center_image_px), radius_image_px / maps_->scaleX(), 0.0f);
+  scaleDisc(inhibited_, maps_->imageToMap(center_image_px), radius_image_px / maps_->scaleX(),
+            0.0f);
 }
 
 void ScanPath::patch(const AttendedRegion& region, FeaturePatch& out) const {
@@ -179,7 +183,8 @@ void ScanPath::patch(const AttendedRegion& region, FeaturePatch& out) const {
     float* dst = out.features.data() + p * kFeaturePatchSide * kFeaturePatchSide;
     for (int v = 0; v < kFeaturePatchSide; ++v) {
       for (int u = 0; u < kFeaturePatchSide; ++u) {
-        const cv::Point2d m = maps_->imageToMap({x0 + (u + 0.5) * step - 0.5, y0 + (v + 0.5) * step - 0.5});
+        const cv::Point2d m =
+            maps_->imageToMap({x0 + (u + 0.5) * step - 0.5, y0 + (v + 0.5) * step - 0.5});
         dst[v * kFeaturePatchSide + u] = std::clamp(bilinear(*planes[p], m.x, m.y), 0.0f, 1.0f);
       }
     }
@@ -188,7 +193,8 @@ void ScanPath::patch(const AttendedRegion& region, FeaturePatch& out) const {
 }
 
 std::vector<AttendedRegion> computeScanPath(const SaliencyMaps& maps, int count,
-                                            const ScanPathParams& params, RegionModulator* modulator) {
+                                            const ScanPathParams& params,
+                                            RegionModulator* modulator) {
   ScanPath path(maps, params, modulator);
   std::vector<AttendedRegion> regions;
   regions.reserve(static_cast<size_t>(std::max(0, count)));

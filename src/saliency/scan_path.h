@@ -4,10 +4,9 @@
 #pragma once
 
 #include <array>
+#include <opencv2/core.hpp>
 #include <optional>
 #include <vector>
-
-#include <opencv2/core.hpp>
 
 #include "saliency/saliency_maps.h"
 #include "saliency/saliency_params.h"
@@ -15,11 +14,11 @@
 namespace smart {
 
 struct AttendedRegion {
-  int rank = 0;          // 1 = first attended (most salient)
-  double x = 0, y = 0;   // sub-pixel SM peak in input-image pixels (pixel centres at integers)
-  double radius = 0;     // IOR radius in input-image pixels
-  double saliency = 0;   // modified SM value at the peak (= bottom-up SM without modulator)
-  cv::Rect roi;          // bounding box of the IOR disc in image pixels, clipped to the image
+  int rank = 0;         // 1 = first attended (most salient)
+  double x = 0, y = 0;  // sub-pixel SM peak in input-image pixels (pixel centres at integers)
+  double radius = 0;    // IOR radius in input-image pixels
+  double saliency = 0;  // modified SM value at the peak (= bottom-up SM without modulator)
+  cv::Rect roi;         // bounding box of the IOR disc in image pixels, clipped to the image
 };
 
 // What later stages compare about a region. features: kFeaturePatchSide^2 values per map, maps
@@ -35,8 +34,10 @@ struct FeaturePatch {
   std::array<float, kFeaturePatchSize> features{};
   cv::Mat color;
   // One map's 32 x 32 plane (0 = I, 1 = O, 2 = S, 3 = C) as a header over features.
-  cv::Mat plane(int map) { return cv::Mat(kFeaturePatchSide, kFeaturePatchSide, CV_32FC1,
-                                          features.data() + map * kFeaturePatchSide * kFeaturePatchSide); }
+  cv::Mat plane(int map) {
+    return cv::Mat(kFeaturePatchSide, kFeaturePatchSide, CV_32FC1,
+                   features.data() + map * kFeaturePatchSide * kFeaturePatchSide);
+  }
 };
 
 // The top-down hook (fuzzy ART memory): gain 1 = leave the region, < 1 = refuse (sinks),

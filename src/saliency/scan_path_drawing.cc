@@ -1,9 +1,8 @@
 #include "saliency/scan_path_drawing.h"
 
 #include <algorithm>
-#include <string>
-
 #include <opencv2/imgproc.hpp>
+#include <string>
 
 namespace smart {
 
@@ -25,10 +24,11 @@ cv::Mat drawScanPath(const cv::Mat& image, const std::vector<AttendedRegion>& re
                cv::LINE_AA, shift);
     const std::string label = std::to_string(r.rank);
     int baseline = 0;
-    const cv::Size text = cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, thickness + 1, &baseline);
+    const cv::Size text =
+        cv::getTextSize(label, cv::FONT_HERSHEY_SIMPLEX, font, thickness + 1, &baseline);
     const cv::Point at(cvRound(r.x) - text.width / 2, cvRound(r.y) + text.height / 2);
-    cv::putText(canvas, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0), thickness + 3,
-                cv::LINE_AA);
+    cv::putText(canvas, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 0, 0),
+                thickness + 3, cv::LINE_AA);
     cv::putText(canvas, label, at, cv::FONT_HERSHEY_SIMPLEX, font, cv::Scalar(0, 255, 255),
                 thickness + 1, cv::LINE_AA);
   }

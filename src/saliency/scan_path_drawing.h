@@ -3,9 +3,8 @@
 // Input: image, regions, maps; output: CV_8UC3 / CV_8UC1 images.
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
+#include <vector>
 
 #include "saliency/scan_path.h"
 

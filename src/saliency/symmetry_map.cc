@@ -22,7 +22,8 @@ constexpr int mirrored(int axis, int orientation) { return ((2 * axis - orientat
 void SymmetryNetwork::compute(const OrientationMaps& level_s, const OrientationMaps& level_s1,
                               const OrientationMaps& level_s2, cv::Mat& out) {
   const cv::Size size = level_s[0].size();
-  const std::array<const OrientationMaps*, kSymmetryScales> scales = {&level_s, &level_s1, &level_s2};
+  const std::array<const OrientationMaps*, kSymmetryScales> scales = {&level_s, &level_s1,
+                                                                      &level_s2};
   // Layer 2: complex cells pool the simple cells (blur; the interpolation blurs the coarser ones).
   for (int j = 0; j < kSymmetryScales; ++j) {
     for (int k = 0; k < kOrientations; ++k) {

@@ -19,7 +19,8 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-AxisHit castRay(const MujocoHead& head, const Eigen::Vector3d& origin, const Eigen::Vector3d& axis) {
+AxisHit castRay(const MujocoHead& head, const Eigen::Vector3d& origin,
+                const Eigen::Vector3d& axis) {
   mjtNum pnt[3] = {origin.x(), origin.y(), origin.z()}, vec[3] = {axis.x(), axis.y(), axis.z()};
   int geom = -1;
   // The head's own geoms lie behind the optical centres; exclude the head base's tree anyway.
@@ -63,8 +64,10 @@ FixationTruth fixationTruth(const MujocoHead& head) {
   if (hit_l.object) {
     const mjtNum* c = head.data()->xpos + 3 * hit_l.object->id;
     const Eigen::Vector3d centre(c[0], c[1], c[2]);
-    t.pointing_error_deg[0] = kDeg * angleBetween(left.linear().col(2), centre - left.translation());
-    t.pointing_error_deg[1] = kDeg * angleBetween(right.linear().col(2), centre - right.translation());
+    t.pointing_error_deg[0] =
+        kDeg * angleBetween(left.linear().col(2), centre - left.translation());
+    t.pointing_error_deg[1] =
+        kDeg * angleBetween(right.linear().col(2), centre - right.translation());
   }
   return t;
 }

@@ -3,19 +3,18 @@
 // eye's pointing error to the object's centre. Input: MujocoHead state; output: FixationTruth.
 #pragma once
 
+#include <Eigen/Core>
 #include <optional>
 #include <string>
-
-#include <Eigen/Core>
 
 #include "sim/mujoco_head.h"
 
 namespace smart {
 
 struct FixationTruth {
-  std::string object;         // object under the left eye's optical axis ("" = none: world/sky)
+  std::string object;  // object under the left eye's optical axis ("" = none: world/sky)
   std::string object_class;
-  double depth_m = NAN;       // midpoint of the two cameras -> where the left axis meets a surface
+  double depth_m = NAN;  // midpoint of the two cameras -> where the left axis meets a surface
   // Residual horizontal disparity at the image centre: per eye, the horizontal angle between its
   // optical axis and the surface point the other eye's axis meets; the mean of both, degrees.
   double vergence_error_deg = NAN;

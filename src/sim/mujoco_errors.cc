@@ -12,9 +12,7 @@ namespace {
 std::mutex g_warnings_mutex;
 std::vector<std::string> g_warnings;
 
-void throwMujocoError(const char* message) {
-  throw SmartError(std::string("MuJoCo: ") + message);
-}
+void throwMujocoError(const char* message) { throw SmartError(std::string("MuJoCo: ") + message); }
 
 void recordMujocoWarning(const char* message) {
   std::lock_guard<std::mutex> lock(g_warnings_mutex);

@@ -27,8 +27,7 @@ const mjtNum* requireNumeric(const mjModel* m, const char* name, int size,
   const int id = requireId(m, mjOBJ_NUMERIC, name, "custom numeric", file);
   if (m->numeric_size[id] != size)
     throw SmartError(file.string() + ": custom numeric '" + name + "' must hold " +
-                     std::to_string(size) + " numbers, has " +
-                     std::to_string(m->numeric_size[id]));
+                     std::to_string(size) + " numbers, has " + std::to_string(m->numeric_size[id]));
   return m->numeric_data + m->numeric_adr[id];
 }
 
@@ -92,8 +91,7 @@ void MujocoHead::validateHead() {
   if (m->sensor_type[tilt] != mjSENS_ACCELEROMETER)
     throw SmartError(scene_file_.string() + ": sensor 'tilt_sensor' must be an accelerometer");
   tilt_sensor_adr_ = m->sensor_adr[tilt];
-  encoder_counts_per_rev_ =
-      *requireNumeric(m, "smart_encoder_counts_per_rev", 1, scene_file_);
+  encoder_counts_per_rev_ = *requireNumeric(m, "smart_encoder_counts_per_rev", 1, scene_file_);
   require(encoder_counts_per_rev_ >= 1,
           scene_file_.string() + ": smart_encoder_counts_per_rev must be at least 1");
   const mjtNum* v = requireNumeric(m, "smart_velocity_limit", kHeadJointCount, scene_file_);
@@ -183,7 +181,8 @@ Eigen::Isometry3d MujocoHead::cameraPose(Eye eye) const {
   const int id = cameraId(eye);
   Eigen::Matrix3d r_world_mj;  // columns: MuJoCo camera axes (+x right, +y up, looks along -z)
   for (int row = 0; row < 3; ++row)
-    for (int col = 0; col < 3; ++col) r_world_mj(row, col) = data_->cam_xmat[9 * id + 3 * row + col];
+    for (int col = 0; col < 3; ++col)
+      r_world_mj(row, col) = data_->cam_xmat[9 * id + 3 * row + col];
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
   pose.linear() = r_world_mj * Eigen::Vector3d(1, -1, -1).asDiagonal();
   pose.translation() = Eigen::Vector3d(data_->cam_xpos[3 * id], data_->cam_xpos[3 * id + 1],

@@ -3,13 +3,12 @@
 // Inputs: joint targets (rad). Outputs: joint angles, tilt accelerometer, camera poses, objects.
 #pragma once
 
+#include <Eigen/Geometry>
 #include <array>
 #include <filesystem>
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <Eigen/Geometry>
 
 #include "core/pinhole_camera.h"
 #include "head/head_joints.h"
@@ -90,8 +89,12 @@ class MujocoHead {
   const SceneObject* objectOfBody(int body_id) const;
 
  private:
-  struct ModelDeleter { void operator()(mjModel_* m) const; };
-  struct DataDeleter { void operator()(mjData_* d) const; };
+  struct ModelDeleter {
+    void operator()(mjModel_* m) const;
+  };
+  struct DataDeleter {
+    void operator()(mjData_* d) const;
+  };
 
   void validateHead();
   void collectObjects();

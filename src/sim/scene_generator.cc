@@ -12,9 +12,9 @@
 namespace smart {
 namespace {
 
-constexpr double kEyeHeight = 1.20;   // models/smart_head.xml: eyes at z = 1.20 m
-constexpr double kEyeForward = 0.03;  // and x = 0.03 m at zero neck pan
-constexpr double kBaseline = 0.12;    // default eye separation
+constexpr double kEyeHeight = 1.20;                   // models/smart_head.xml: eyes at z = 1.20 m
+constexpr double kEyeForward = 0.03;                  // and x = 0.03 m at zero neck pan
+constexpr double kBaseline = 0.12;                    // default eye separation
 constexpr double kHalfHfovRad = 25.0 * M_PI / 180;    // half of each eye's 50-degree hfov
 constexpr double kHalfVfovRad = 19.275 * M_PI / 180;  // half of its fovy 38.55 degrees
 constexpr double kFovMarginRad = 1.0 * M_PI / 180;
@@ -40,14 +40,36 @@ std::string fmt(double v) {
   return buf;
 }
 
-std::string rgbText(const double rgb[3]) { return fmt(rgb[0]) + " " + fmt(rgb[1]) + " " + fmt(rgb[2]); }
+std::string rgbText(const double rgb[3]) {
+  return fmt(rgb[0]) + " " + fmt(rgb[1]) + " " + fmt(rgb[2]);
+}
 
 void hsvToRgb(double h, double s, double v, double rgb[3]) {
-  const double c = v * s, hp = std::fmod(h * 6.0, 6.0), x = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
+  const double c = v * s, hp = std::fmod(h * 6.0, 6.0),
+               x = c * (1 - std::fabs(std::fmod(hp, 2.0) - 1));
   double r = 0, g = 0, b = 0;
-  if (hp < 1) { r = c; g = x; } else if (hp < 2) { r = x; g = c; } else if (hp < 3) { g = c; b = x; }
-  else if (hp < 4) { g = x; b = c; } else if (hp < 5) { r = x; b = c; } else { r = c; b = x; }
-  rgb[0] = r + v - c; rgb[1] = g + v - c; rgb[2] = b + v - c;
+  if (hp < 1) {
+    r = c;
+    g = x;
+  } else if (hp < 2) {
+    r = x;
+    g = c;
+  } else if (hp < 3) {
+    g = c;
+    b = x;
+  } else if (hp < 4) {
+    g = x;
+    b = c;
+  } else if (hp < 5) {
+    r = x;
+    b = c;
+  } else {
+    r = c;
+    b = x;
+  }
+  rgb[0] = r + v - c;
+  rgb[1] = g + v - c;
+  rgb[2] = b + v - c;
 }
 
 struct Placed {
@@ -79,8 +101,8 @@ std::string generateScene(const SceneGeneratorOptions& o) {
     const int texture_kind = rng.integer(0, 2);  // 0 plain, 1 checker, 2 noise
     const double tex_hue = rng.uniform();
     const double yaw = rng.uniform(-M_PI, M_PI);
-    const double x = depth, y = depth * std::tan(az), z = kEyeHeight + depth * std::tan(el) /
-                                                          std::cos(az);
+    const double x = depth, y = depth * std::tan(az),
+                 z = kEyeHeight + depth * std::tan(el) / std::cos(az);
     // Objects must not overlap as either eye sees them: near ones shift by up to 11 degrees
     // between the eyes, so the test is made in each eye's own angles.
     Placed candidate[2];
@@ -135,30 +157,39 @@ std::string generateScene(const SceneGeneratorOptions& o) {
       assets << "    <texture name=\"tex_" << name << "\" type=\"cube\" builtin=\""
              << (noise ? "flat" : "checker") << "\" rgb1=\"" << rgbText(rgb) << "\" rgb2=\""
              << rgbText(rgb2) << "\" width=\"64\" height=\"64\"";
-      if (noise) assets << " mark=\"random\" random=\"" << fmt(rng.uniform(0.15, 0.4))
-                        << "\" markrgb=\"" << rgbText(rgb2) << "\"";
+      if (noise)
+        assets << " mark=\"random\" random=\"" << fmt(rng.uniform(0.15, 0.4)) << "\" markrgb=\""
+               << rgbText(rgb2) << "\"";
       assets << "/>\n";
       assets << "    <material name=\"mat_" << name << "\" texture=\"tex_" << name
              << "\" texrepeat=\"1 1\" specular=\"0.2\"/>\n";
       material_attr = " material=\"mat_" + name + "\"";
     }
-    bodies << "    <body name=\"" << name << "\" pos=\"" << fmt(x) << " " << fmt(y) << " "
-           << fmt(z) << "\"";
+    bodies << "    <body name=\"" << name << "\" pos=\"" << fmt(x) << " " << fmt(y) << " " << fmt(z)
+           << "\"";
     if (card) {
       // Frontoparallel: the card's face normal points back at the head's eyes.
       bodies << " euler=\"0 0 " << fmt(std::atan2(y, x - kEyeForward)) << "\">\n";
-      bodies << "      <geom type=\"box\" size=\"0.004 " << fmt(r) << " " << fmt(r * 0.75)
-             << "\"" << material_attr << "/>\n";
+      bodies << "      <geom type=\"box\" size=\"0.004 " << fmt(r) << " " << fmt(r * 0.75) << "\""
+             << material_attr << "/>\n";
     } else {
       bodies << " euler=\"0 0 " << fmt(yaw) << "\">\n";
       switch (shape) {
-        case 0: bodies << "      <geom type=\"sphere\" size=\"" << fmt(r) << "\""; break;
-        case 1:
-          bodies << "      <geom type=\"box\" size=\"" << fmt(r * 0.7) << " " << fmt(r * 0.6)
-                 << " " << fmt(r * 0.75) << "\"";
+        case 0:
+          bodies << "      <geom type=\"sphere\" size=\"" << fmt(r) << "\"";
           break;
-        case 2: bodies << "      <geom type=\"cylinder\" size=\"" << fmt(r * 0.6) << " " << fmt(r * 0.85) << "\""; break;
-        case 3: bodies << "      <geom type=\"capsule\" size=\"" << fmt(r * 0.45) << " " << fmt(r * 0.5) << "\""; break;
+        case 1:
+          bodies << "      <geom type=\"box\" size=\"" << fmt(r * 0.7) << " " << fmt(r * 0.6) << " "
+                 << fmt(r * 0.75) << "\"";
+          break;
+        case 2:
+          bodies << "      <geom type=\"cylinder\" size=\"" << fmt(r * 0.6) << " " << fmt(r * 0.85)
+                 << "\"";
+          break;
+        case 3:
+          bodies << "      <geom type=\"capsule\" size=\"" << fmt(r * 0.45) << " " << fmt(r * 0.5)
+                 << "\"";
+          break;
         default:
           bodies << "      <geom type=\"ellipsoid\" size=\"" << fmt(r * 0.9) << " " << fmt(r * 0.6)
                  << " " << fmt(r * 0.75) << "\"";
@@ -185,7 +216,8 @@ std::string generateScene(const SceneGeneratorOptions& o) {
       hsvToRgb(bg.uniform(), bg.uniform(s_lo, s_hi), bg.uniform(v_lo, v_hi), rgb);
       return rgbText(rgb);
     };
-    floor_colours = "rgb1=\"" + colour(0.1, 0.5, 0.35, 0.7) + "\" rgb2=\"" + colour(0.1, 0.5, 0.2, 0.5) + "\"";
+    floor_colours =
+        "rgb1=\"" + colour(0.1, 0.5, 0.35, 0.7) + "\" rgb2=\"" + colour(0.1, 0.5, 0.2, 0.5) + "\"";
     // Speckled (random marks), like stucco or foliage: texture without symmetric tiles.
     wall_texture = "builtin=\"flat\" rgb1=\"" + colour(0.1, 0.6, 0.4, 0.8) + "\" markrgb=\"" +
                    colour(0.1, 0.6, 0.2, 0.6) + "\" mark=\"random\" random=\"" +
@@ -216,14 +248,15 @@ std::string generateScene(const SceneGeneratorOptions& o) {
       << " width=\"256\" height=\"256\"/>\n"
       << "    <material name=\"floor_mat\" texture=\"floor_tex\" texrepeat=\"8 8\"/>\n"
       << "    <texture name=\"wall_tex\" type=\"2d\" " << wall_texture << "/>\n"
-      << "    <material name=\"wall_mat\" texture=\"wall_tex\" texrepeat=\"" << wall_repeat << "\"/>\n"
+      << "    <material name=\"wall_mat\" texture=\"wall_tex\" texrepeat=\"" << wall_repeat
+      << "\"/>\n"
       << assets.str() << "  </asset>\n"
       << "  <worldbody>\n"
       << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 5\" dir=\"0.3 0.2 -1\" "
          "diffuse=\"0.6 0.6 0.6\" castshadow=\"false\"/>\n"
       << "    <geom name=\"floor\" type=\"plane\" size=\"8 8 0.1\" material=\"floor_mat\"/>\n"
-      << "    <geom name=\"back_wall\" type=\"box\" pos=\"" << fmt(o.max_depth_m + 1.5)
-      << " 0 " << wall_half_height_text << "\" size=\"0.05 6 " << wall_half_height_text
+      << "    <geom name=\"back_wall\" type=\"box\" pos=\"" << fmt(o.max_depth_m + 1.5) << " 0 "
+      << wall_half_height_text << "\" size=\"0.05 6 " << wall_half_height_text
       << "\" material=\"wall_mat\"/>\n"
       << fixtures.str() << bodies.str() << "  </worldbody>\n"
       << "</mujoco>\n";

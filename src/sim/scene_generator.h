@@ -13,8 +13,8 @@ inline constexpr const char* kTargetClass = "lips";
 
 struct SceneGeneratorOptions {
   uint64_t seed = 1;
-  int objects = 8;             // how many objects, 1..64
-  double min_depth_m = 0.3;    // distance from the head along its forward axis
+  int objects = 8;           // how many objects, 1..64
+  double min_depth_m = 0.3;  // distance from the head along its forward axis
   double max_depth_m = 3.0;
   double card_fraction = 0.3;  // share of objects that are frontoparallel cards
   // Half angles of the region the objects are placed in (rad); about the 50x38 degree view.
@@ -25,9 +25,9 @@ struct SceneGeneratorOptions {
   // none of that class. The target has the distractors' sizes, so it is seldom the most salient.
   bool one_target = false;
   // A background that competes for attention (Table 1 scenes): a lower back wall with sky above
-  // it (a horizon), contrasting checkered wall and floor colours, and one or two pillars that belong
-  // to the world (segmentation id 0: background, not objects). Drawn from its own random stream, so
-  // the objects are those of the plain scene of the same seed.
+  // it (a horizon), contrasting checkered wall and floor colours, and one or two pillars that
+  // belong to the world (segmentation id 0: background, not objects). Drawn from its own random
+  // stream, so the objects are those of the plain scene of the same seed.
   bool busy_background = false;
   // Path written into <include file=...>: relative to the scene file's folder.
   std::string head_include = "../models/smart_head.xml";

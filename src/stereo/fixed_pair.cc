@@ -63,14 +63,14 @@ FixedPairResult findFixedPairLandmarks(const cv::Mat& left, const cv::Mat& right
     // The salient spot sits on an edge as often as not: report the middle of its object (at the
     // same disparity), as the closed loop verges on it.
     const int mi = static_cast<int>(f.landmark.master), si = 1 - mi;
-    const ObjectCentre c =
-        centres.find(images[mi], images[si], f.landmark.position[mi], f.landmark.position[si],
-                     static_cast<int>(std::lround(o.object_window_ior_radii * scans[mi].iorRadius())));
+    const ObjectCentre c = centres.find(
+        images[mi], images[si], f.landmark.position[mi], f.landmark.position[si],
+        static_cast<int>(std::lround(o.object_window_ior_radii * scans[mi].iorRadius())));
     if (c.valid) {
       f.landmark.position[mi] = c.master;
       f.landmark.position[si] = c.slave;
-      f.landmark.point = triangulateLandmark(kinematics, q, out.camera,
-                                             toContinuousPixel(c.master), toContinuousPixel(c.slave));
+      f.landmark.point = triangulateLandmark(kinematics, q, out.camera, toContinuousPixel(c.master),
+                                             toContinuousPixel(c.slave));
     }
     f.disparity_px = f.landmark.position[0].x - f.landmark.position[1].x;
     f.z_m = out.camera.fx * o.baseline_m / f.disparity_px;

@@ -13,11 +13,11 @@
 namespace smart {
 
 struct FixedPairOptions {
-  double baseline_m = 0.12;  // between the optical centres, cameras parallel
-  double hfov_deg = 50.0;    // horizontal field of view (the SMART head's eye cameras)
-  int landmarks = 5;         // verified landmarks wanted
-  int search_regions = 8;    // regions taken from each eye's scan path per selection
-  int max_selections = 20;   // selections tried before giving up
+  double baseline_m = 0.12;              // between the optical centres, cameras parallel
+  double hfov_deg = 50.0;                // horizontal field of view (the SMART head's eye cameras)
+  int landmarks = 5;                     // verified landmarks wanted
+  int search_regions = 8;                // regions taken from each eye's scan path per selection
+  int max_selections = 20;               // selections tried before giving up
   double object_window_ior_radii = 0.6;  // ObjectCentre window half side, in IOR radii
   LandmarkParams landmark;
 };
@@ -34,7 +34,7 @@ struct FixedPairResult {
   PinholeCamera camera;
   std::vector<FixedPairLandmark> landmarks;  // in order of selection (stereo saliency first)
   std::vector<RejectedCandidate> rejected;
-  std::array<SaliencyMaps, 2> maps;          // bottom-up SM of each eye
+  std::array<SaliencyMaps, 2> maps;  // bottom-up SM of each eye
 };
 
 // left/right: CV_8UC3 of the same size. Throws SmartError for images of different sizes or an

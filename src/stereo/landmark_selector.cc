@@ -40,11 +40,11 @@ std::optional<StereoLandmark> LandmarkSelector::verifyByBlob(
 
 bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
                                         const std::array<EyeRegions, 2>& regions, Eye master,
-                                        const AttendedRegion& m, const cv::Mat& templ,
-                                        int n_slave, double y_threshold,
-                                        const HeadKinematics& kinematics, const JointVector& q,
-                                        const PinholeCamera& camera, StereoLandmark& candidate,
-                                        RejectedCandidate& rejected, bool& ambiguous) {
+                                        const AttendedRegion& m, const cv::Mat& templ, int n_slave,
+                                        double y_threshold, const HeadKinematics& kinematics,
+                                        const JointVector& q, const PinholeCamera& camera,
+                                        StereoLandmark& candidate, RejectedCandidate& rejected,
+                                        bool& ambiguous) {
   const int mi = static_cast<int>(master), si = 1 - mi;
   const int half = templ.cols / 2;
   const int y_reach = static_cast<int>(std::ceil(y_threshold));
@@ -84,7 +84,8 @@ bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
   const EpipolarSegment seg = epipolarSegment(kinematics, q, camera, master, {m.x, m.y},
                                               params_.min_depth_m, params_.max_depth_m);
   if (seg.valid) {
-    const Eigen::Vector2d c = 0.5 * (seg.near_px + seg.far_px), extent = (seg.near_px - seg.far_px).cwiseAbs();
+    const Eigen::Vector2d c = 0.5 * (seg.near_px + seg.far_px),
+                          extent = (seg.near_px - seg.far_px).cwiseAbs();
     const cv::Point2d mid(c.x(), c.y());
     const int x_reach = static_cast<int>(std::ceil(extent.x() / 2)) + 2;
     const int y_reach_line = static_cast<int>(std::ceil(extent.y() / 2)) + y_reach;
@@ -106,10 +107,9 @@ bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
   }
   // Left-right consistency: the slave's patch at the match must lead back to the master's.
   const cv::Mat back_templ = centeredPatch(images[si], best.center, half);
-  const TemplateMatch back = back_templ.empty()
-                                 ? TemplateMatch{}
-                                 : matchTemplateNear(images[mi], back_templ, {m.x, m.y}, 4, 4,
-                                                     scratch_);
+  const TemplateMatch back =
+      back_templ.empty() ? TemplateMatch{}
+                         : matchTemplateNear(images[mi], back_templ, {m.x, m.y}, 4, 4, scratch_);
   if (!back.found ||
       std::hypot(back.center.x - m.x, back.center.y - m.y) > params_.consistency_px) {
     rejected.reason = "left-right check failed (the match does not lead back)";
@@ -145,8 +145,8 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
     // it up to the whole region so that more of the object (its silhouette) is compared.
     bool verified = false, compared = false;
     for (double f : {0.5, 0.75, 1.0}) {
-      const cv::Mat templ = fittedPatch(images[mi], {m.x, m.y},
-                                        std::max(4, static_cast<int>(std::lround(f * m.radius))), 4);
+      const cv::Mat templ = fittedPatch(
+          images[mi], {m.x, m.y}, std::max(4, static_cast<int>(std::lround(f * m.radius))), 4);
       if (templ.empty()) {
         if (!compared) rejected.reason = "region too close to the image border to compare";
         break;
@@ -158,7 +158,8 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
           candidate = *by_blob;
           verified = true;
         } else if (!compared) {
-          rejected.reason = "region too flat to compare, and no matching plain face in the slave eye";
+          rejected.reason =
+              "region too flat to compare, and no matching plain face in the slave eye";
         }
         break;
       }
@@ -171,8 +172,8 @@ LandmarkSelection LandmarkSelector::select(const std::array<cv::Mat, 2>& images,
       // patch (a smoothly shaded ball fits its neighbourhood everywhere), or one that does not
       // correlate (on an object's rim half the patch is the background behind it, which moves
       // by another disparity).
-      const bool uncorrelated = !ambiguous && rejected.best_ncc > -1 &&
-                                rejected.best_ncc < params_.verify_min_ncc;
+      const bool uncorrelated =
+          !ambiguous && rejected.best_ncc > -1 && rejected.best_ncc < params_.verify_min_ncc;
       if (!ambiguous && !uncorrelated) break;
       if (const auto by_blob = verifyByBlob(images, regions, master, m, n_slave, y_threshold)) {
         candidate = *by_blob;

@@ -66,7 +66,8 @@ EpipolarSegment epipolarSegment(const HeadKinematics& kinematics, const JointVec
       kinematics.baseTcamera(slave, q).inverse() * kinematics.baseTcamera(master, q);
   const Eigen::Vector3d ray = camera.ray(index_px.x() + 0.5, index_px.y() + 0.5);
   EpipolarSegment seg;
-  const Eigen::Vector3d near = slave_T_master * (near_m * ray), far = slave_T_master * (far_m * ray);
+  const Eigen::Vector3d near = slave_T_master * (near_m * ray),
+                        far = slave_T_master * (far_m * ray);
   if (near.z() <= 1e-3 || far.z() <= 1e-3) return seg;
   const Eigen::Vector2d half(0.5, 0.5);
   seg.near_px = camera.project(near) - half;

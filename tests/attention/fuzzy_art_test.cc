@@ -73,8 +73,10 @@ TEST(FuzzyArt, VigilanceOneMakesOneCategoryPerDistinctInput) {
   for (int epoch = 0; epoch < 2; ++epoch)
     for (size_t i = 0; i < inputs.size(); ++i) {
       const Resonance r = art.learn(inputs[i]);
-      if (epoch == 0) category[i] = r.category;
-      else EXPECT_EQ(r.category, category[i]) << "input " << i << " moved category";
+      if (epoch == 0)
+        category[i] = r.category;
+      else
+        EXPECT_EQ(r.category, category[i]) << "input " << i << " moved category";
     }
   EXPECT_EQ(art.categoryCount(), static_cast<int>(inputs.size()));
 }

@@ -111,7 +111,8 @@ TEST(HierarchicalArt, KnownPatternDescendsOnlyThroughItsCluster) {
   auto buffers = art.makeBuffers();
   const Resonance r = art.classify(sampler.noisyCopy(prototypes[7], 0.05), buffers);
   ASSERT_TRUE(r.resonated());
-  EXPECT_LT(buffers.visited[0], art.categoryCount() / 4) << "the fine level must see few categories";
+  EXPECT_LT(buffers.visited[0], art.categoryCount() / 4)
+      << "the fine level must see few categories";
 }
 
 TEST(HierarchicalArt, RejectsPatchesOfWrongSizeOrRange) {

@@ -3,7 +3,6 @@
 #include "attention/memory_file.h"
 
 #include <gtest/gtest.h>
-
 #include <zlib.h>
 
 #include <cstring>
@@ -34,7 +33,8 @@ class MemoryFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
     dir_ = fs::path(::testing::TempDir()) /
-           ("smart_memory_" + std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
+           ("smart_memory_" +
+            std::string(::testing::UnitTest::GetInstance()->current_test_info()->name()));
     fs::remove_all(dir_);
     fs::create_directories(dir_);
     for (int p = 0; p < 6; ++p) prototypes_.push_back(sampler_.smooth());
@@ -45,11 +45,13 @@ class MemoryFileTest : public ::testing::Test {
   void train(PreferenceMemory& memory, int copies) {
     for (int c = 0; c < copies; ++c)
       for (int p = 0; p < 6; ++p)
-        memory.train(sampler_.noisyCopy(prototypes_[p], 0.04), p < 3 ? Supervision::Prefer : Supervision::Refuse);
+        memory.train(sampler_.noisyCopy(prototypes_[p], 0.04),
+                     p < 3 ? Supervision::Prefer : Supervision::Refuse);
   }
 
   // Expects loading to fail with a message containing `what`, and the file to be unchanged.
-  void expectRefused(const fs::path& file, const std::string& what, const FeatureLayout& layout = {}) {
+  void expectRefused(const fs::path& file, const std::string& what,
+                     const FeatureLayout& layout = {}) {
     const std::string before = readBytes(file);
     try {
       loadPreferenceMemory(file, layout);
@@ -107,9 +109,11 @@ TEST_F(MemoryFileTest, TrainingAgainAddsAndKeepsOldPatterns) {
   const PreferenceMemory final_memory = loadPreferenceMemory(file, {});
   EXPECT_GT(final_memory.preferred().categoryCount(), preferred_before);
   auto buffers = final_memory.makeBuffers();
-  EXPECT_TRUE(final_memory.judge(sampler_.noisyCopy(new_liked, 0.04), buffers).preferred.resonated());
+  EXPECT_TRUE(
+      final_memory.judge(sampler_.noisyCopy(new_liked, 0.04), buffers).preferred.resonated());
   for (int p = 0; p < 6; ++p) {
-    const PreferenceVerdict v = final_memory.judge(sampler_.noisyCopy(prototypes_[p], 0.04), buffers);
+    const PreferenceVerdict v =
+        final_memory.judge(sampler_.noisyCopy(prototypes_[p], 0.04), buffers);
     EXPECT_TRUE(p < 3 ? v.preferred.resonated() : v.refused.resonated()) << "prototype " << p;
   }
 }
@@ -120,7 +124,8 @@ TEST_F(MemoryFileTest, RefusesAnotherFeatureLayout) {
   const fs::path file = dir_ / "memory.art";
   savePreferenceMemory(file, memory);
   expectRefused(file, "feature layout I,O,S,C 32x32", FeatureLayout{{"I", "C", "O", "S"}, 32});
-  expectRefused(file, "this build's feature layout is I,O,S,C 16x16", FeatureLayout{{"I", "O", "S", "C"}, 16});
+  expectRefused(file, "this build's feature layout is I,O,S,C 16x16",
+                FeatureLayout{{"I", "O", "S", "C"}, 16});
 }
 
 TEST_F(MemoryFileTest, RefusesCorruptTruncatedWrongVersionAndForeignFiles) {

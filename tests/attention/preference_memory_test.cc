@@ -14,7 +14,8 @@ using testing::PatchSampler;
 TEST(PreferenceMemory, RefusedPatternsSinkPreferredRiseOthersStay) {
   PreferenceMemory memory;
   PatchSampler sampler(21);
-  const Eigen::VectorXf liked = sampler.smooth(), disliked = sampler.smooth(), other = sampler.smooth();
+  const Eigen::VectorXf liked = sampler.smooth(), disliked = sampler.smooth(),
+                        other = sampler.smooth();
   for (int k = 0; k < 5; ++k) {
     memory.train(sampler.noisyCopy(liked, 0.04), Supervision::Prefer);
     memory.train(sampler.noisyCopy(disliked, 0.04), Supervision::Refuse);

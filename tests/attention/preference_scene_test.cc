@@ -15,10 +15,10 @@
 #include "attention/preference_modulator.h"
 #include "attention/scan_path_training.h"
 #include "saliency/saliency_map_builder.h"
+#include "sim/egl_context.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
 #include "support/run_smart.h"
-#include "sim/egl_context.h"
 #include "support/scene_files.h"
 
 namespace smart {
@@ -41,27 +41,41 @@ fs::path writeScene(const fs::path& dir, int seed) {
   std::ostringstream body;
   body << "<light pos=\"0.5 0 3\" dir=\"0 0 -1\" diffuse=\"0.8 0.8 0.8\" castshadow=\"false\"/>\n"
        << "<geom name=\"floor\" type=\"plane\" size=\"6 6 0.1\" rgba=\"0.42 0.40 0.38 1\"/>\n"
-       << "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.5\" size=\"0.05 4 1.5\" rgba=\"0.66 0.66 0.62 1\"/>\n";
+       << "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.5\" size=\"0.05 4 1.5\" rgba=\"0.66 0.66 "
+          "0.62 1\"/>\n";
   for (int k = 0; k < 4; ++k) {
     const auto [az, el] = slots[k];
     const double depth = 1.0 + 0.6 * unit(rng);
     const double r = depth * 0.06 * (0.9 + 0.2 * unit(rng));
     const double x = depth, y = depth * std::tan(az), z = 1.2 + depth * std::tan(el);
-    body << "<body name=\"" << kClasses[k] << "_1\" pos=\"" << x << " " << y << " " << z << "\" euler=\"0 0 "
-         << std::atan2(y, x - 0.03) << "\">";
+    body << "<body name=\"" << kClasses[k] << "_1\" pos=\"" << x << " " << y << " " << z
+         << "\" euler=\"0 0 " << std::atan2(y, x - 0.03) << "\">";
     switch (k) {
-      case 0: body << "<geom type=\"sphere\" size=\"" << r << "\" rgba=\"1 0.55 0.05 1\"/>"; break;
-      case 1: body << "<geom type=\"cylinder\" size=\"" << 0.8 * r << " " << r << "\" rgba=\"0.85 0.1 0.1 1\"/>"; break;
-      case 2: body << "<geom type=\"box\" size=\"0.003 " << r << " " << 0.75 * r << "\" material=\"card_mat\"/>"; break;
-      case 3: body << "<geom type=\"box\" size=\"" << 0.7 * r << " " << 0.7 * r << " " << 0.7 * r << "\" rgba=\"0.45 0.2 0.75 1\"/>"; break;
+      case 0:
+        body << "<geom type=\"sphere\" size=\"" << r << "\" rgba=\"1 0.55 0.05 1\"/>";
+        break;
+      case 1:
+        body << "<geom type=\"cylinder\" size=\"" << 0.8 * r << " " << r
+             << "\" rgba=\"0.85 0.1 0.1 1\"/>";
+        break;
+      case 2:
+        body << "<geom type=\"box\" size=\"0.003 " << r << " " << 0.75 * r
+             << "\" material=\"card_mat\"/>";
+        break;
+      case 3:
+        body << "<geom type=\"box\" size=\"" << 0.7 * r << " " << 0.7 * r << " " << 0.7 * r
+             << "\" rgba=\"0.45 0.2 0.75 1\"/>";
+        break;
     }
     body << "</body>\n";
   }
   const std::string assets =
-      "<texture name=\"card_tex\" type=\"cube\" builtin=\"flat\" rgb1=\"0.95 0.95 0.9\" width=\"64\" "
+      "<texture name=\"card_tex\" type=\"cube\" builtin=\"flat\" rgb1=\"0.95 0.95 0.9\" "
+      "width=\"64\" "
       "height=\"64\" mark=\"random\" random=\"0.35\" markrgb=\"0.1 0.2 0.6\"/>"
       "<material name=\"card_mat\" texture=\"card_tex\"/>";
-  return test::writeSceneWithHead(dir, "scene_" + std::to_string(seed) + ".xml", body.str(), assets);
+  return test::writeSceneWithHead(dir, "scene_" + std::to_string(seed) + ".xml", body.str(),
+                                  assets);
 }
 
 struct RenderedScene {
@@ -90,7 +104,8 @@ class PreferenceSceneTest : public ::testing::Test {
   // Classes of the first count regions of scene s's scan path (with the modulator, if any).
   std::vector<std::string> scanClasses(int s, int count, RegionModulator* modulator) {
     std::vector<std::string> classes;
-    for (const AttendedRegion& r : computeScanPath(scenes_[s].maps, count, params_.scan_path, modulator))
+    for (const AttendedRegion& r :
+         computeScanPath(scenes_[s].maps, count, params_.scan_path, modulator))
       classes.push_back(objectClassAt(scenes_[s].frame.left, *scenes_[s].head, r.x, r.y));
     return classes;
   }

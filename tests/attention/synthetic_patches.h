@@ -3,11 +3,10 @@
 // noisy copies of them (one object seen again) and uniform noise.
 #pragma once
 
+#include <Eigen/Core>
 #include <algorithm>
 #include <cstdint>
 #include <random>
-
-#include <Eigen/Core>
 
 #include "attention/hierarchical_art.h"
 

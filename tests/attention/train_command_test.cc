@@ -30,8 +30,8 @@ std::array<int, 4> categoryCounts(const std::string& out) {
   std::array<int, 4> n{-1, -1, -1, -1};
   const size_t at = out.find("categories ");
   if (at != std::string::npos)
-    std::sscanf(out.c_str() + at, "categories %d preferred (was %d), %d refused (was %d)", &n[0], &n[1],
-                &n[2], &n[3]);
+    std::sscanf(out.c_str() + at, "categories %d preferred (was %d), %d refused (was %d)", &n[0],
+                &n[1], &n[2], &n[3]);
   return n;
 }
 
@@ -44,7 +44,8 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
   const fs::path dir = test::makeTempDir("smart-train");
   const std::string memory = (dir / "memory.art").string();
   auto r = test::runSmart({"train", "--scene", scene(), "--refuse", "mug", "--prefer", "fruit",
-                           "--prefer", "bottle", "--memory", memory, "--regions", "6"}, kChildEnv);
+                           "--prefer", "bottle", "--memory", memory, "--regions", "6"},
+                          kChildEnv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_NE(r.out.find("class \"bottle\": prefer"), std::string::npos) << r.out;
   const auto first = categoryCounts(r.out);
@@ -55,7 +56,8 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
   const auto size_first = fs::file_size(memory);
 
   r = test::runSmart({"train", "--scene", scene(), "--refuse", "book", "--refuse", "box",
-                      "--memory", memory, "--regions", "8"}, kChildEnv);
+                      "--memory", memory, "--regions", "8"},
+                     kChildEnv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto second = categoryCounts(r.out);
   EXPECT_EQ(second[1], first[0]) << "the second run starts from the first's memory: " << r.out;
@@ -74,21 +76,23 @@ TEST(TrainCommand, RefusesABadMemoryFileAndLeavesIt) {
   const fs::path memory = dir / "memory.art";
   std::ofstream(memory) << "SMARTMEM but not really a memory file";
   const std::string before = readBytes(memory);
-  const auto r = test::runSmart({"train", "--scene", scene(), "--refuse", "mug", "--memory", memory.string()}, kChildEnv);
+  const auto r = test::runSmart(
+      {"train", "--scene", scene(), "--refuse", "mug", "--memory", memory.string()}, kChildEnv);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find(memory.string()), std::string::npos) << r.err;
   EXPECT_EQ(readBytes(memory), before);
-  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1) << "no temporary left";
+  EXPECT_EQ(std::distance(fs::directory_iterator(dir), fs::directory_iterator()), 1)
+      << "no temporary left";
   fs::remove_all(dir);
 }
 
 TEST(TrainCommand, InteractiveAsksPerRegionAndShowsItInAPng) {
   const fs::path dir = test::makeTempDir("smart-train");
   const fs::path memory = dir / "memory.art", review = dir / "review";
-  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | '" + std::string(SMART_BINARY_PATH) +
-                              "' train --interactive --scene '" + scene() + "' --memory '" +
-                              memory.string() + "' --review-dir '" + review.string() +
-                              "' --regions 3 2>&1";
+  const std::string command = "printf 'y\\nn\\nmaybe\\nskip\\n' | '" +
+                              std::string(SMART_BINARY_PATH) + "' train --interactive --scene '" +
+                              scene() + "' --memory '" + memory.string() + "' --review-dir '" +
+                              review.string() + "' --regions 3 2>&1";
   FILE* pipe = popen(command.c_str(), "r");
   ASSERT_NE(pipe, nullptr);
   std::string out;
@@ -106,8 +110,9 @@ TEST(TrainCommand, InteractiveAsksPerRegionAndShowsItInAPng) {
 
   // Standard input closed before an answer: an error, and no memory written.
   fs::remove(memory);
-  const auto r = test::runSmart({"train", "--interactive", "--scene", scene(), "--memory", memory.string(),
-                                 "--review-dir", review.string()}, kChildEnv);
+  const auto r = test::runSmart({"train", "--interactive", "--scene", scene(), "--memory",
+                                 memory.string(), "--review-dir", review.string()},
+                                kChildEnv);
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_NE(r.err.find("standard input closed"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(memory));

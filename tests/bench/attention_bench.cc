@@ -47,18 +47,21 @@ const Fixture& fixture(Data data, int categories) {
     cached->data = memory_kind;
     cached->categories = categories;
     cached->art = std::make_unique<HierarchicalArt>(
-        PatchShape{4, 32}, FuzzyArtParams{.choice_alpha = 0.001, .vigilance = 0.85, .learning_rate = 1.0});
+        PatchShape{4, 32},
+        FuzzyArtParams{.choice_alpha = 0.001, .vigilance = 0.85, .learning_rate = 1.0});
     cached->art->reserve(categories);
   }
   PatchSampler sampler(7);
   std::vector<Eigen::VectorXf> prototypes;
-  for (int p = 0; p < std::max(1, categories / kCopiesPerPrototype); ++p) prototypes.push_back(sampler.smooth());
+  for (int p = 0; p < std::max(1, categories / kCopiesPerPrototype); ++p)
+    prototypes.push_back(sampler.smooth());
   Eigen::VectorXf coded(2 * 4 * 32 * 32);
   while (cached->art->categoryCount() < categories) {
     const int j = cached->art->categoryCount();
-    const Eigen::VectorXf patch = memory_kind == Data::UniformNoise
-                                      ? sampler.uniform()
-                                      : sampler.noisyCopy(prototypes[j % prototypes.size()], kCopyNoise);
+    const Eigen::VectorXf patch =
+        memory_kind == Data::UniformNoise
+            ? sampler.uniform()
+            : sampler.noisyCopy(prototypes[j % prototypes.size()], kCopyNoise);
     complementCode(patch, coded);
     cached->art->commitWeights(coded);  // a stored category per patch: the memory size is exact
   }
@@ -69,8 +72,12 @@ const Fixture& fixture(Data data, int categories) {
         cached->queries.push_back(
             query_sampler.noisyCopy(prototypes[(q * 7) % prototypes.size()], kCopyNoise));
         break;
-      case Data::ClusteredNovel: cached->queries.push_back(query_sampler.smooth()); break;
-      case Data::UniformNoise: cached->queries.push_back(query_sampler.uniform()); break;
+      case Data::ClusteredNovel:
+        cached->queries.push_back(query_sampler.smooth());
+        break;
+      case Data::UniformNoise:
+        cached->queries.push_back(query_sampler.uniform());
+        break;
     }
   }
   return *cached;
@@ -105,14 +112,21 @@ void BM_ArtQueryHierarchical(benchmark::State& state, Data data) {
   state.counters["resonated"] = double(resonated) / double(state.iterations());
   // Categories compared per query at each level (side 32 = the finest): what pruning left.
   for (int l = 0; l < f.art->levels(); ++l)
-    state.counters["at_" + std::to_string(f.art->sideAt(l))] = visited[l] / double(state.iterations());
+    state.counters["at_" + std::to_string(f.art->sideAt(l))] =
+        visited[l] / double(state.iterations());
 }
 
-#define SMART_ART_BENCH(data_name, data)                                                          \
-  BENCHMARK_CAPTURE(BM_ArtQueryFlat, data_name, data)                                             \
-      ->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond);                           \
-  BENCHMARK_CAPTURE(BM_ArtQueryHierarchical, data_name, data)                                     \
-      ->Arg(100)->Arg(1000)->Arg(10000)->Unit(benchmark::kMicrosecond)
+#define SMART_ART_BENCH(data_name, data)                      \
+  BENCHMARK_CAPTURE(BM_ArtQueryFlat, data_name, data)         \
+      ->Arg(100)                                              \
+      ->Arg(1000)                                             \
+      ->Arg(10000)                                            \
+      ->Unit(benchmark::kMicrosecond);                        \
+  BENCHMARK_CAPTURE(BM_ArtQueryHierarchical, data_name, data) \
+      ->Arg(100)                                              \
+      ->Arg(1000)                                             \
+      ->Arg(10000)                                            \
+      ->Unit(benchmark::kMicrosecond)
 
 SMART_ART_BENCH(clustered_known, Data::ClusteredKnown);
 SMART_ART_BENCH(clustered_novel, Data::ClusteredNovel);

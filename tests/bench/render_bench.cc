@@ -22,14 +22,19 @@ void BM_StereoRender(benchmark::State& state, unsigned channels) {
     benchmark::DoNotOptimize(frame.left.color.data);
   }
   state.SetLabel(gl->platform());
-  state.counters["pairs_per_s"] = benchmark::Counter(static_cast<double>(state.iterations()),
-                                                     benchmark::Counter::kIsRate);
+  state.counters["pairs_per_s"] =
+      benchmark::Counter(static_cast<double>(state.iterations()), benchmark::Counter::kIsRate);
 }
 
 BENCHMARK_CAPTURE(BM_StereoRender, color_depth, kRenderColor | kRenderDepth)
-    ->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK_CAPTURE(BM_StereoRender, color_depth_segmentation, kRenderAll)
-    ->Args({320, 240})->Unit(benchmark::kMillisecond)->UseRealTime();
+    ->Args({320, 240})
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 
 }  // namespace
 }  // namespace smart

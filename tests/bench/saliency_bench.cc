@@ -63,10 +63,17 @@ void BM_FineGrainedPeer(benchmark::State& state) {
 }
 
 #define SMART_SIZES Args({160, 120})->Args({320, 240})->Args({640, 480})->Args({1280, 960})
-BENCHMARK_CAPTURE(BM_SaliencyMap, icos_ica, SaliencyModel::IcosIca)->SMART_SIZES->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SaliencyMap, icos_ica, SaliencyModel::IcosIca)
+    ->SMART_SIZES->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_FineGrainedPeer)->SMART_SIZES->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SaliencyMap, icos, SaliencyModel::Icos)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_SaliencyMap, ico, SaliencyModel::Ico)->Args({320, 240})->Args({640, 480})->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SaliencyMap, icos, SaliencyModel::Icos)
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_SaliencyMap, ico, SaliencyModel::Ico)
+    ->Args({320, 240})
+    ->Args({640, 480})
+    ->Unit(benchmark::kMillisecond);
 
 // The stages at 320x240, in pipeline order.
 struct Stages {
@@ -131,7 +138,8 @@ void BM_SaliencyStage_IcaEq1(benchmark::State& state) {
   builder.compute(benchImage(320, 240), maps);
   IcaIntegrator ica(readIcaFilters(defaultIcaFilterFile()));
   cv::Mat sm;
-  for (auto _ : state) ica.apply({&maps.intensity, &maps.orientation, &maps.symmetry, &maps.color}, sm);
+  for (auto _ : state)
+    ica.apply({&maps.intensity, &maps.orientation, &maps.symmetry, &maps.color}, sm);
 }
 void BM_SaliencyStage_ScanPath5(benchmark::State& state) {
   SaliencyMapBuilder builder(SaliencyParams{});

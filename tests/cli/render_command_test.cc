@@ -5,7 +5,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -15,8 +14,8 @@
 namespace smart {
 namespace {
 
-using ::testing::HasSubstr;
 using test::runSmart;
+using ::testing::HasSubstr;
 
 const std::string kTableTop = (projectDataDir() / "scenes" / "table_top.xml").string();
 
@@ -71,8 +70,9 @@ TEST(RenderCommand, RefusesBadInputWithOneLine) {
   expectOneLineError(
       runSmart({"render", "--scene", kTableTop, "--out", out, "--joints", "neck_yaw=0.1"}),
       "unknown joint 'neck_yaw'");
-  expectOneLineError(runSmart({"render", "--scene", kTableTop, "--out", out, "--joints", "0,0,2,0"}),
-                     "left_eye_pan: target 2.000000 rad is outside its range");
+  expectOneLineError(
+      runSmart({"render", "--scene", kTableTop, "--out", out, "--joints", "0,0,2,0"}),
+      "left_eye_pan: target 2.000000 rad is outside its range");
   expectOneLineError(runSmart({"render", "--scene", kTableTop, "--out", out, "--width", "1280",
                                "--height", "960"}),
                      "above the offscreen buffer 640x480");
@@ -86,8 +86,10 @@ TEST(RenderCommand, RefusesBadInputWithOneLine) {
 
 TEST(SceneCommand, SameSeedSameFile) {
   const std::string dir = test::makeTempDir("scene-cli");
-  ASSERT_EQ(runSmart({"scene", "--seed", "7", "--objects", "9", "--out", dir + "/a.xml"}).exit_code, 0);
-  ASSERT_EQ(runSmart({"scene", "--seed", "7", "--objects", "9", "--out", dir + "/b.xml"}).exit_code, 0);
+  ASSERT_EQ(runSmart({"scene", "--seed", "7", "--objects", "9", "--out", dir + "/a.xml"}).exit_code,
+            0);
+  ASSERT_EQ(runSmart({"scene", "--seed", "7", "--objects", "9", "--out", dir + "/b.xml"}).exit_code,
+            0);
   auto slurp = [](const std::string& p) {
     std::ifstream in(p);
     return std::string(std::istreambuf_iterator<char>(in), {});

@@ -7,10 +7,9 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <opencv2/imgproc.hpp>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/image_io.h"
 #include "support/run_smart.h"
@@ -18,17 +17,17 @@
 namespace smart {
 namespace {
 
-using ::testing::HasSubstr;
 using test::runSmart;
+using ::testing::HasSubstr;
 
 class StereoCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
     pair_ = test::makeTempDir("stereo-cli");
     // Rest pose: both eyes look straight ahead, parallel, 0.12 m apart, 50 degrees wide.
-    const auto r = runSmart({"render", "--scene",
-                             (projectDataDir() / "scenes" / "near_far.xml").string(), "--out",
-                             pair_});
+    const auto r =
+        runSmart({"render", "--scene", (projectDataDir() / "scenes" / "near_far.xml").string(),
+                  "--out", pair_});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
   static std::string file(const std::string& name) { return pair_ + "/" + name; }
@@ -62,15 +61,18 @@ TEST_F(StereoCommandTest, LandmarksAreOnOneRowAtTheRenderedDepth) {
     double best = 1e9;
     for (int dy = -2; dy <= 2; ++dy)
       for (int dx = -2; dx <= 2; ++dx) {
-        const int x = static_cast<int>(std::lround(xl)) + dx, y = static_cast<int>(std::lround(yl)) + dy;
+        const int x = static_cast<int>(std::lround(xl)) + dx,
+                  y = static_cast<int>(std::lround(yl)) + dy;
         const double truth = depth_mm.at<uint16_t>(y, x) / 1000.0;
         best = std::min(best, std::abs(z - truth) / truth);
       }
     EXPECT_LT(best, 0.03) << l.dump();
   }
   EXPECT_TRUE(std::filesystem::exists(out + "/landmarks.png"));
-  EXPECT_EQ(nlohmann::json::parse(r.out), nlohmann::json::parse(
-      [&] { std::ifstream in(out + "/landmarks.json"); return std::string(std::istreambuf_iterator<char>(in), {}); }()));
+  EXPECT_EQ(nlohmann::json::parse(r.out), nlohmann::json::parse([&] {
+              std::ifstream in(out + "/landmarks.json");
+              return std::string(std::istreambuf_iterator<char>(in), {});
+            }()));
 }
 
 TEST_F(StereoCommandTest, RefusesAMissingImage) {

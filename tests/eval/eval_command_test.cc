@@ -1,4 +1,5 @@
-// `smart eval vergence|table1|table2|popout` end to end: JSON on stdout, one-line errors for bad input.
+// `smart eval vergence|table1|table2|popout` end to end: JSON on stdout, one-line errors for bad
+// input.
 #include <gtest/gtest.h>
 
 #include <filesystem>

@@ -61,7 +61,7 @@ TEST(MotorModel, QuadratureIsGrayCodeAndALeadsB) {
     previous = state;
   }
   EXPECT_FALSE(MotorModel::channelA(0));
-  EXPECT_TRUE(MotorModel::channelA(1));   // A rises first going forward
+  EXPECT_TRUE(MotorModel::channelA(1));  // A rises first going forward
   EXPECT_FALSE(MotorModel::channelB(1));
 }
 

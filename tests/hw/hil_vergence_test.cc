@@ -27,23 +27,24 @@ TEST(HilVergence, ClosedLoopThroughTheFirmwareMeetsTwiceTheSimulationBars) {
   o.serial_port = bench.pty();
   const VergenceEvalResult r = evaluateVergence(o);
   const VergenceMetrics& m = r.metrics;
-  std::printf("through the bench: %d fixations in %d frames (%.1f frames/s wall); cards %d: "
-              "vergence median %.3f p95 %.3f deg, depth median %.2f %%; same object %.0f %%; "
-              "convergence median %.0f ms\n",
-              m.fixations, m.frames, m.frames_per_wall_s, m.card_fixations,
-              m.card_vergence_median_deg, m.card_vergence_p95_deg, 100 * m.card_depth_error_median,
-              100 * m.verified_same_object, m.convergence_median_ms);
+  std::printf(
+      "through the bench: %d fixations in %d frames (%.1f frames/s wall); cards %d: "
+      "vergence median %.3f p95 %.3f deg, depth median %.2f %%; same object %.0f %%; "
+      "convergence median %.0f ms\n",
+      m.fixations, m.frames, m.frames_per_wall_s, m.card_fixations, m.card_vergence_median_deg,
+      m.card_vergence_p95_deg, 100 * m.card_depth_error_median, 100 * m.verified_same_object,
+      m.convergence_median_ms);
   // Each fixation, so that a failing run says which landmark missed and how (the run is paced
   // by the wall clock and does not repeat exactly).
   for (const ScoredFixation& f : r.fixations) {
     const FixationEvent& e = f.record.event;
     if (!f.record.truth) continue;
     const FixationTruth& t = *f.record.truth;
-    std::printf("  #%d %-6s %-12s same %d  vergence %.3f deg  depth %.3f m (true %.3f)  "
-                "%d frames, %.0f ms\n",
-                e.index, f.kind.c_str(), t.object.empty() ? "-" : t.object.c_str(),
-                f.same_object ? 1 : 0, t.vergence_error_deg, e.depth_m, t.depth_m, e.frames,
-                1000 * e.convergence_s);
+    std::printf(
+        "  #%d %-6s %-12s same %d  vergence %.3f deg  depth %.3f m (true %.3f)  "
+        "%d frames, %.0f ms\n",
+        e.index, f.kind.c_str(), t.object.empty() ? "-" : t.object.c_str(), f.same_object ? 1 : 0,
+        t.vergence_error_deg, e.depth_m, t.depth_m, e.frames, 1000 * e.convergence_s);
   }
   ASSERT_GE(m.fixations, 3) << "the loop through the firmware should fixate";
   EXPECT_EQ(m.monocular_fixations, 0);

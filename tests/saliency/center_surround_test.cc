@@ -1,17 +1,18 @@
 // CSD&N: the N(.) operator promotes a map with one strong peak over a map with many equal
 // ones, leaves flat maps at zero; the centre-surround difference responds to a blob.
+#include "saliency/center_surround.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
-
-#include "saliency/center_surround.h"
 
 namespace smart {
 namespace {
 
 cv::Mat peaks(int count) {
   cv::Mat map(60, 80, CV_32FC1, cv::Scalar(0));
-  for (int i = 0; i < count; ++i) cv::circle(map, cv::Point(8 + (i % 8) * 9, 8 + (i / 8) * 12), 2, cv::Scalar(1.0), cv::FILLED);
+  for (int i = 0; i < count; ++i)
+    cv::circle(map, cv::Point(8 + (i % 8) * 9, 8 + (i / 8) * 12), 2, cv::Scalar(1.0), cv::FILLED);
   cv::GaussianBlur(map, map, cv::Size(5, 5), 1.0);
   return map;
 }

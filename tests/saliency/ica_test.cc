@@ -27,8 +27,8 @@ TEST(FastIca, SeparatesTwoMixedNonGaussianSources) {
   const int n = 5000;
   Eigen::MatrixXf sources(2, n);
   for (int i = 0; i < n; ++i) {
-    sources(0, i) = uniform(rng);                                          // sub-Gaussian
-    sources(1, i) = (uniform(rng) > 0 ? 1 : -1) * exponential(rng);        // Laplacian
+    sources(0, i) = uniform(rng);                                    // sub-Gaussian
+    sources(1, i) = (uniform(rng) > 0 ? 1 : -1) * exponential(rng);  // Laplacian
   }
   Eigen::Matrix2f mixing;
   mixing << 1.0f, 0.6f, 0.4f, 1.0f;
@@ -59,8 +59,9 @@ IcaFilters smallFilters() {
 class IcaFilterFile : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("smart_ica_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
-                                        "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
+    dir_ = fs::temp_directory_path() /
+           ("smart_ica_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) +
+            "_" + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   void TearDown() override { fs::remove_all(dir_); }
@@ -113,7 +114,8 @@ TEST_F(IcaFilterFile, RefusesMissingCorruptEditedAndOtherVersions) {
   write(dir_ / "truncated.json", good.substr(0, good.size() / 2));
   EXPECT_NE(errorOf(dir_ / "truncated.json").find("invalid JSON"), std::string::npos);
   // Every message is one line naming the file.
-  for (const char* name : {"absent.json", "garbage.json", "v2.json", "edited.json", "truncated.json"}) {
+  for (const char* name :
+       {"absent.json", "garbage.json", "v2.json", "edited.json", "truncated.json"}) {
     const std::string message = errorOf(dir_ / name);
     EXPECT_NE(message.find(name), std::string::npos) << message;
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
@@ -149,7 +151,8 @@ TEST(IcaTraining, LearnsFiltersThatPutSmAtAboutOneOnTheTrainingImages) {
   EXPECT_EQ(filters.components(), 6);
   EXPECT_EQ(filters.unmixing.cols(), 4 * 3 * 3);
   // Same data and seed, same filters.
-  EXPECT_EQ((trainIcaFilters(training, options).unmixing - filters.unmixing).cwiseAbs().maxCoeff(), 0.0f);
+  EXPECT_EQ((trainIcaFilters(training, options).unmixing - filters.unmixing).cwiseAbs().maxCoeff(),
+            0.0f);
   // response_scale makes the mean of the per-image maxima 1.
   IcaIntegrator ica(filters);
   double sum = 0;

@@ -4,7 +4,6 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
@@ -39,10 +38,13 @@ class SaliencyCommand : public ::testing::Test {
 };
 
 TEST_F(SaliencyCommand, PrintsTheJsonOfTheIssue) {
-  const std::string image = png("disc.png", test::discOnGrey(320, 240, {200, 90}, 14, cv::Scalar(0, 0, 230)));
-  const test::CommandResult r = test::runSmart({"saliency", image, "--model", "icos", "--regions", "3", "--repeat", "3"});
+  const std::string image =
+      png("disc.png", test::discOnGrey(320, 240, {200, 90}, 14, cv::Scalar(0, 0, 230)));
+  const test::CommandResult r =
+      test::runSmart({"saliency", image, "--model", "icos", "--regions", "3", "--repeat", "3"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  ASSERT_EQ(r.out.rfind("{\"width\":320,\"height\":240,\"model\":\"icos\",\"ms_median\":", 0), 0u) << r.out;
+  ASSERT_EQ(r.out.rfind("{\"width\":320,\"height\":240,\"model\":\"icos\",\"ms_median\":", 0), 0u)
+      << r.out;
   const auto json = nlohmann::ordered_json::parse(r.out);
   EXPECT_GT(json["ms_median"].get<double>(), 0);
   ASSERT_EQ(json["regions"].size(), 3u);
@@ -59,7 +61,8 @@ TEST_F(SaliencyCommand, PrintsTheJsonOfTheIssue) {
 }
 
 TEST_F(SaliencyCommand, DefaultModelIsIcosIcaWithTheShippedFilters) {
-  const std::string image = png("disc.png", test::discOnGrey(160, 120, {50, 60}, 8, cv::Scalar(230, 0, 0)));
+  const std::string image =
+      png("disc.png", test::discOnGrey(160, 120, {50, 60}, 8, cv::Scalar(230, 0, 0)));
   const test::CommandResult r = test::runSmart({"saliency", image});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   const auto json = nlohmann::json::parse(r.out);
@@ -96,10 +99,12 @@ TEST_F(SaliencyCommand, BadImagesGiveOneLineErrors) {
 }
 
 TEST_F(SaliencyCommand, BadFilterFilesGiveOneLineErrors) {
-  const std::string image = png("disc.png", test::discOnGrey(160, 120, {50, 60}, 8, cv::Scalar(230, 0, 0)));
+  const std::string image =
+      png("disc.png", test::discOnGrey(160, 120, {50, 60}, 8, cv::Scalar(230, 0, 0)));
   expectOneLineError({"saliency", image, "--filters", (dir_ / "none.json").string()}, "not found");
   { std::ofstream(dir_ / "corrupt.json") << "{\"format\": \"smart-ica-filters\", \"vers"; }
-  expectOneLineError({"saliency", image, "--filters", (dir_ / "corrupt.json").string()}, "invalid JSON");
+  expectOneLineError({"saliency", image, "--filters", (dir_ / "corrupt.json").string()},
+                     "invalid JSON");
   std::ifstream shipped(projectDataDir() / "models" / "ica_filters_default.json");
   std::string text((std::istreambuf_iterator<char>(shipped)), {});
   text.replace(text.find("\"version\": 1"), 12, "\"version\": 9");
@@ -109,18 +114,23 @@ TEST_F(SaliencyCommand, BadFilterFilesGiveOneLineErrors) {
 
 TEST_F(SaliencyCommand, IcaTrainWritesAFileTheSaliencyCommandUses) {
   std::vector<std::string> images;
-  for (int cell = 0; cell < 3; ++cell) images.push_back(png("t" + std::to_string(cell) + ".png", test::symmetricAmongClutter(cell).image));
+  for (int cell = 0; cell < 3; ++cell)
+    images.push_back(
+        png("t" + std::to_string(cell) + ".png", test::symmetricAmongClutter(cell).image));
   const std::string filters = (dir_ / "filters.json").string();
-  const test::CommandResult train = test::runSmart({"ica-train", "--images", images[0] + "," + images[1] + "," + images[2],
-                                                    "--patch-size", "3", "--components", "4", "--out", filters});
+  const test::CommandResult train =
+      test::runSmart({"ica-train", "--images", images[0] + "," + images[1] + "," + images[2],
+                      "--patch-size", "3", "--components", "4", "--out", filters});
   ASSERT_EQ(train.exit_code, 0) << train.err;
   EXPECT_NE(train.out.find("4 filters"), std::string::npos) << train.out;
-  const test::CommandResult r = test::runSmart({"saliency", images[0], "--filters", filters, "--regions", "2"});
+  const test::CommandResult r =
+      test::runSmart({"saliency", images[0], "--filters", filters, "--regions", "2"});
   ASSERT_EQ(r.exit_code, 0) << r.err;
   EXPECT_EQ(nlohmann::json::parse(r.out)["regions"].size(), 2u);
   // A folder works too; an empty folder is refused.
   fs::create_directories(dir_ / "nothing");
-  const test::CommandResult empty = test::runSmart({"ica-train", "--images", (dir_ / "nothing").string(), "--out", filters});
+  const test::CommandResult empty =
+      test::runSmart({"ica-train", "--images", (dir_ / "nothing").string(), "--out", filters});
   EXPECT_NE(empty.exit_code, 0);
   EXPECT_NE(empty.err.find("no image files"), std::string::npos) << empty.err;
 }

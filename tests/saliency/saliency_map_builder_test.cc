@@ -1,11 +1,12 @@
 // SaliencyMapBuilder on synthetic images: what wins, symmetry's effect, determinism, scale and
 // grey input, and the errors for bad input.
+#include "saliency/saliency_map_builder.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 
 #include "core/error.h"
-#include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path.h"
 #include "saliency/synthetic_images.h"
 
@@ -37,14 +38,16 @@ TEST(SaliencyMapBuilder, ColourDiscOnGreyIsRegionOne) {
     ASSERT_FALSE(regions.empty()) << saliencyModelName(model);
     EXPECT_EQ(regions[0].rank, 1);
     // On the disc (Eq. 1's filters respond most on its rim, the other models nearer its centre).
-    EXPECT_LE(std::hypot(regions[0].x - centre.x, regions[0].y - centre.y), 14) << saliencyModelName(model);
+    EXPECT_LE(std::hypot(regions[0].x - centre.x, regions[0].y - centre.y), 14)
+        << saliencyModelName(model);
   }
 }
 
 TEST(SaliencyMapBuilder, MapsAreAtQuarterScaleInTheDocumentedRange) {
   const cv::Mat image = test::discOnGrey(320, 240, {100, 100}, 20, cv::Scalar(230, 40, 0));
   const SaliencyMaps maps = mapsOf(image, SaliencyModel::Icos);
-  for (const cv::Mat* m : {&maps.intensity, &maps.color, &maps.orientation, &maps.symmetry, &maps.saliency}) {
+  for (const cv::Mat* m :
+       {&maps.intensity, &maps.color, &maps.orientation, &maps.symmetry, &maps.saliency}) {
     EXPECT_EQ(m->size(), cv::Size(80, 60));
     EXPECT_EQ(m->type(), CV_32FC1);
     double lo = 0, hi = 0;
@@ -63,7 +66,8 @@ TEST(SaliencyMapBuilder, SymmetricShapeRanksHigherWithIcosThanIco) {
   for (int cell = 0; cell < 6; ++cell) {
     const test::ShapeField field = test::symmetricAmongClutter(cell);
     const auto ico = computeScanPath(mapsOf(field.image, SaliencyModel::Ico), 6, ScanPathParams{});
-    const auto icos = computeScanPath(mapsOf(field.image, SaliencyModel::Icos), 6, ScanPathParams{});
+    const auto icos =
+        computeScanPath(mapsOf(field.image, SaliencyModel::Icos), 6, ScanPathParams{});
     const int ico_rank = rankNear(ico, field.symmetric_centre, 30);
     const int icos_rank = rankNear(icos, field.symmetric_centre, 30);
     ASSERT_GT(icos_rank, 0) << "cell " << cell;
@@ -98,11 +102,13 @@ TEST(SaliencyMapBuilder, ReusesItsOutputBuffersBetweenFramesOfOneSize) {
   SaliencyMapBuilder builder(SaliencyParams{});
   SaliencyMaps maps;
   builder.compute(test::symmetricAmongClutter(0).image, maps);
-  const std::vector<const uchar*> before = {maps.intensity.data, maps.color.data, maps.orientation.data,
-                                            maps.symmetry.data, maps.saliency.data};
+  const std::vector<const uchar*> before = {maps.intensity.data, maps.color.data,
+                                            maps.orientation.data, maps.symmetry.data,
+                                            maps.saliency.data};
   builder.compute(test::symmetricAmongClutter(3).image, maps);
-  const std::vector<const uchar*> after = {maps.intensity.data, maps.color.data, maps.orientation.data,
-                                           maps.symmetry.data, maps.saliency.data};
+  const std::vector<const uchar*> after = {maps.intensity.data, maps.color.data,
+                                           maps.orientation.data, maps.symmetry.data,
+                                           maps.saliency.data};
   EXPECT_EQ(before, after);
 }
 
@@ -119,7 +125,8 @@ TEST(SaliencyMapBuilder, TopRegionKeepsItsRelativePositionWhenScaledByTwo) {
     ASSERT_EQ(b.size(), 1u);
     // Both on the disc, and at the same relative position to within the disc's radius.
     EXPECT_LE(std::hypot(a[0].x - centre.x, a[0].y - centre.y), radius) << saliencyModelName(model);
-    EXPECT_LE(std::hypot(b[0].x - 2 * centre.x, b[0].y - 2 * centre.y), 2 * radius) << saliencyModelName(model);
+    EXPECT_LE(std::hypot(b[0].x - 2 * centre.x, b[0].y - 2 * centre.y), 2 * radius)
+        << saliencyModelName(model);
     EXPECT_LE(std::hypot(a[0].x / 320 - b[0].x / 640, a[0].y / 240 - b[0].y / 480), radius / 320)
         << saliencyModelName(model);
     EXPECT_NEAR(b[0].radius, 2 * a[0].radius, 1e-9);
@@ -137,7 +144,8 @@ TEST(SaliencyMapBuilder, GreyInputWorksAndHasNoColourConspicuity) {
   // The same picture as BGR gives the same intensity map.
   cv::Mat bgr;
   cv::cvtColor(grey, bgr, cv::COLOR_GRAY2BGR);
-  EXPECT_LT(cv::norm(maps.intensity, mapsOf(bgr, SaliencyModel::IcosIca).intensity, cv::NORM_INF), 1e-4)
+  EXPECT_LT(cv::norm(maps.intensity, mapsOf(bgr, SaliencyModel::IcosIca).intensity, cv::NORM_INF),
+            1e-4)
       << "grey and BGR intensity maps differ";
 }
 
@@ -165,7 +173,8 @@ TEST(SaliencyMapBuilder, BadInputThrowsNamingTheProblem) {
   EXPECT_NE(message(cv::Mat(4097, 4096, CV_8UC1, cv::Scalar(0))).find("larger than the limit"),
             std::string::npos);
   // The smallest accepted size works.
-  EXPECT_EQ(message(cv::Mat(kMinSaliencyImageSide, kMinSaliencyImageSide, CV_8UC3, test::kGrey)), "no error");
+  EXPECT_EQ(message(cv::Mat(kMinSaliencyImageSide, kMinSaliencyImageSide, CV_8UC3, test::kGrey)),
+            "no error");
 }
 
 TEST(SaliencyMapBuilder, ModelNamesRoundTrip) {

@@ -1,12 +1,13 @@
 // ScanPath: distinct regions with IOR, the top-down gain hook (refused regions sink, preferred
 // ones rise), masking from outside, and the feature/colour patches.
+#include "saliency/scan_path.h"
+
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <map>
 
 #include "saliency/saliency_map_builder.h"
-#include "saliency/scan_path.h"
 #include "saliency/synthetic_images.h"
 
 namespace smart {
@@ -15,9 +16,11 @@ namespace {
 // Six discs of different colours on grey: a scan path has six clear, separate targets.
 cv::Mat sixDiscs() {
   cv::Mat image(240, 320, CV_8UC3, test::kGrey);
-  const cv::Scalar colours[] = {{0, 0, 255}, {0, 255, 0}, {255, 0, 0}, {0, 255, 255}, {255, 0, 255}, {255, 255, 0}};
+  const cv::Scalar colours[] = {{0, 0, 255},   {0, 255, 0},   {255, 0, 0},
+                                {0, 255, 255}, {255, 0, 255}, {255, 255, 0}};
   for (int i = 0; i < 6; ++i)
-    cv::circle(image, cv::Point(55 + (i % 3) * 105, 65 + (i / 3) * 110), 10 + 2 * i, colours[i], cv::FILLED);
+    cv::circle(image, cv::Point(55 + (i % 3) * 105, 65 + (i / 3) * 110), 10 + 2 * i, colours[i],
+               cv::FILLED);
   return image;
 }
 
@@ -30,7 +33,9 @@ SaliencyMaps mapsOf(const cv::Mat& image) {
   return maps;
 }
 
-double distance(const AttendedRegion& a, const AttendedRegion& b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double distance(const AttendedRegion& a, const AttendedRegion& b) {
+  return std::hypot(a.x - b.x, a.y - b.y);
+}
 
 TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
   const SaliencyMaps maps = mapsOf(sixDiscs());
@@ -44,7 +49,8 @@ TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
     }
     // A later winner lies outside every earlier IOR disc (one map pixel of discretisation).
     for (size_t j = 0; j < i; ++j)
-      EXPECT_GE(distance(regions[i], regions[j]), regions[j].radius - maps.scaleX()) << i << " vs " << j;
+      EXPECT_GE(distance(regions[i], regions[j]), regions[j].radius - maps.scaleX())
+          << i << " vs " << j;
     const cv::Rect& roi = regions[i].roi;
     EXPECT_TRUE((roi & cv::Rect(0, 0, 320, 240)) == roi);
     EXPECT_TRUE(roi.contains(cv::Point(cvRound(regions[i].x), cvRound(regions[i].y))));
@@ -54,10 +60,13 @@ TEST(ScanPath, RegionsAreDistinctRankedAndApartByTheIorRadius) {
 TEST(ScanPath, AlongALongObjectTheNextPeakStaysOutsideTheIorDisc) {
   // A tall bar is attended more than once; a later peak must not be pulled back into an earlier
   // region's disc by the inhibited pixels next to it (seen before as up to 6 px inside).
-  struct Bar { int width, length, top; };
+  struct Bar {
+    int width, length, top;
+  };
   for (const Bar bar : {Bar{6, 120, 20}, Bar{10, 120, 33}, Bar{10, 120, 20}}) {
     cv::Mat image(240, 320, CV_8UC3, test::kGrey);
-    cv::rectangle(image, cv::Rect(153, bar.top, bar.width, bar.length), cv::Scalar(0, 0, 230), cv::FILLED);
+    cv::rectangle(image, cv::Rect(153, bar.top, bar.width, bar.length), cv::Scalar(0, 0, 230),
+                  cv::FILLED);
     const SaliencyMaps maps = mapsOf(image);
     const auto regions = computeScanPath(maps, 4, ScanPathParams{});
     ASSERT_EQ(regions.size(), 4u);
@@ -93,7 +102,8 @@ TEST(ScanPath, InhibitFromOutsideMasksThatRegion) {
 // Refuses (gain 0) regions near one point and prefers (gain 3) regions near another.
 class PointModulator : public RegionModulator {
  public:
-  PointModulator(cv::Point2d refused, cv::Point2d preferred) : refused_(refused), preferred_(preferred) {}
+  PointModulator(cv::Point2d refused, cv::Point2d preferred)
+      : refused_(refused), preferred_(preferred) {}
   double gain(const AttendedRegion& region, const FeaturePatch& patch) override {
     ++calls;
     EXPECT_EQ(patch.color.cols, region.roi.width);
@@ -112,7 +122,8 @@ TEST(ScanPath, ModulatorRefusalSinksAndPreferenceRises) {
   const auto bottom_up = computeScanPath(maps, 6, ScanPathParams{});
   ASSERT_EQ(bottom_up.size(), 6u);
   // Refuse the bottom-up first and second regions, prefer the third.
-  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y), preferred(bottom_up[2].x, bottom_up[2].y);
+  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y),
+      preferred(bottom_up[2].x, bottom_up[2].y);
   PointModulator modulator(refused, preferred);
   ScanPathParams winner_only;
   winner_only.modulation_candidates = 0;  // only the current winner is asked
@@ -130,7 +141,8 @@ TEST(ScanPath, ModulatorRefusalSinksAndPreferenceRises) {
   EXPECT_GT(modulated[1].saliency, modulated[0].saliency);
   EXPECT_GT(modulator.calls, 0);
   // The modified SM shows it: zero at the refused peak, tripled at the preferred one.
-  const cv::Point2d refused_map = maps.imageToMap(refused), preferred_map = maps.imageToMap(preferred);
+  const cv::Point2d refused_map = maps.imageToMap(refused),
+                    preferred_map = maps.imageToMap(preferred);
   const cv::Point rp(cvRound(refused_map.x), cvRound(refused_map.y));
   const cv::Point pp(cvRound(preferred_map.x), cvRound(preferred_map.y));
   EXPECT_EQ(path.modifiedSaliency().at<float>(rp), 0.0f);
@@ -141,7 +153,8 @@ TEST(ScanPath, AskingSeveralCandidatesLetsAPreferredRegionOvertakeAMoreSalientNe
   const SaliencyMaps maps = mapsOf(sixDiscs());
   const auto bottom_up = computeScanPath(maps, 6, ScanPathParams{});
   ASSERT_EQ(bottom_up.size(), 6u);
-  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y), preferred(bottom_up[2].x, bottom_up[2].y);
+  const cv::Point2d refused(bottom_up[0].x, bottom_up[0].y),
+      preferred(bottom_up[2].x, bottom_up[2].y);
   // The scene must let the tripled third region beat the neutral second one.
   ASSERT_GT(3 * bottom_up[2].saliency, bottom_up[1].saliency);
   PointModulator modulator(refused, preferred);
@@ -150,7 +163,8 @@ TEST(ScanPath, AskingSeveralCandidatesLetsAPreferredRegionOvertakeAMoreSalientNe
   ScanPath path(maps, params, &modulator);
   const auto first = path.next();
   ASSERT_TRUE(first.has_value());
-  EXPECT_LT(std::hypot(first->x - preferred.x, first->y - preferred.y), 5) << "the preferred one leads";
+  EXPECT_LT(std::hypot(first->x - preferred.x, first->y - preferred.y), 5)
+      << "the preferred one leads";
   EXPECT_EQ(modulator.calls, 3);  // each candidate asked once, the winner not again
   // With two candidates the preferred region is not asked before the first choice: the neutral
   // second region leads, as with the winner alone.
@@ -204,7 +218,8 @@ TEST(ScanPath, FeaturePatchHasFourMapsInRangeAndTheColourCrop) {
   EXPECT_NEAR(centre, maps.intensity.at<float>(cvRound(m.y), cvRound(m.x)), 0.1);
   // The colour patch shows the attended disc's pixels (not grey) at its centre.
   ASSERT_EQ(patch.color.size(), region->roi.size());
-  const cv::Vec3b c = patch.color.at<cv::Vec3b>(cvRound(region->y) - region->roi.y, cvRound(region->x) - region->roi.x);
+  const cv::Vec3b c = patch.color.at<cv::Vec3b>(cvRound(region->y) - region->roi.y,
+                                                cvRound(region->x) - region->roi.x);
   EXPECT_NE(c, cv::Vec3b(128, 128, 128));
 }
 

@@ -1,11 +1,12 @@
 // SymmetryNetwork: responds on the axis between mirrored edges, not on one straight edge.
+#include "saliency/symmetry_map.h"
+
 #include <gtest/gtest.h>
 
 #include <opencv2/imgproc.hpp>
 
 #include "saliency/feature_extraction.h"
 #include "saliency/gaussian_pyramid.h"
-#include "saliency/symmetry_map.h"
 
 namespace smart {
 namespace {

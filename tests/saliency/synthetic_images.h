@@ -2,10 +2,9 @@
 // discs, and a field of equal-contrast shapes of which one is mirror-symmetric.
 #pragma once
 
-#include <vector>
-
 #include <opencv2/core.hpp>
 #include <opencv2/imgproc.hpp>
+#include <vector>
 
 namespace smart::test {
 
@@ -21,7 +20,7 @@ inline cv::Mat discOnGrey(int w, int h, cv::Point2d centre, double radius, cv::S
 
 struct ShapeField {
   cv::Mat image;
-  cv::Point2d symmetric_centre;             // the one mirror-symmetric shape
+  cv::Point2d symmetric_centre;              // the one mirror-symmetric shape
   std::vector<cv::Point2d> clutter_centres;  // asymmetric shapes of the same grey and area
 };
 
@@ -42,8 +41,10 @@ inline ShapeField symmetricAmongClutter(int symmetric_cell) {
   for (int cell = 0; cell < 6; ++cell) {
     const cv::Point centre(60 + (cell % 3) * 100, 65 + (cell / 3) * 110);
     if (cell == symmetric_cell) {
-      cv::rectangle(field.image, centre + cv::Point(-24, -8), centre + cv::Point(24, 8), dark, cv::FILLED);
-      cv::rectangle(field.image, centre + cv::Point(-8, -24), centre + cv::Point(8, 24), dark, cv::FILLED);
+      cv::rectangle(field.image, centre + cv::Point(-24, -8), centre + cv::Point(24, 8), dark,
+                    cv::FILLED);
+      cv::rectangle(field.image, centre + cv::Point(-8, -24), centre + cv::Point(8, 24), dark,
+                    cv::FILLED);
       field.symmetric_centre = centre;
       continue;
     }

@@ -51,8 +51,7 @@ TEST(MujocoHead, RejectsMissingMalformedAndHeadlessScenes) {
   EXPECT_THAT(errorOf(dir / "bad.xml"), HasSubstr("bad.xml: cannot load MJCF"));
   std::ofstream(dir / "headless.xml")
       << "<mujoco><worldbody><geom type=\"sphere\" size=\"1\"/></worldbody></mujoco>";
-  EXPECT_THAT(errorOf(dir / "headless.xml"),
-              HasSubstr("no SMART head: joint 'neck_pan' missing"));
+  EXPECT_THAT(errorOf(dir / "headless.xml"), HasSubstr("no SMART head: joint 'neck_pan' missing"));
   std::filesystem::remove_all(dir);
 }
 
@@ -63,8 +62,10 @@ TEST(MujocoHead, EyePanTurnsOnlyThatCameraAboutItsVerticalAxis) {
   head.setPose(JointVector(0, 0, 0.3, 0));
   const Eigen::Isometry3d left = head.cameraPose(Eye::Left);
   // Optical axis (camera +z) starts along world +x; positive pan turns it left (towards +y).
-  EXPECT_TRUE(left.linear().col(2).isApprox(Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0), 1e-9));
-  EXPECT_TRUE(left.translation().isApprox(left_pos, 1e-9)) << "the eye turns about its optical centre";
+  EXPECT_TRUE(
+      left.linear().col(2).isApprox(Eigen::Vector3d(std::cos(0.3), std::sin(0.3), 0), 1e-9));
+  EXPECT_TRUE(left.translation().isApprox(left_pos, 1e-9))
+      << "the eye turns about its optical centre";
   EXPECT_TRUE(head.cameraPose(Eye::Right).linear().col(2).isApprox(right_before, 1e-12));
 }
 
@@ -79,8 +80,9 @@ TEST(MujocoHead, NeckTiltPitchesBothEyesDownAndNeckPanTurnsThem) {
     EXPECT_NEAR(std::atan2(axis.y(), axis.x()), -0.4, 1e-9);
   }
   // The eyes stay a baseline apart whatever the neck does.
-  EXPECT_NEAR((head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
-              0.12, 1e-9);
+  EXPECT_NEAR(
+      (head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
+      0.12, 1e-9);
 }
 
 TEST(MujocoHead, ActuatorsReachTheirTargets) {
@@ -139,8 +141,9 @@ TEST(MujocoHead, BaselineIsAParameter) {
   MujocoHead head(tableTop());
   head.setBaseline(0.2);
   EXPECT_NEAR(head.baseline(), 0.2, 1e-12);
-  EXPECT_NEAR((head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
-              0.2, 1e-9);
+  EXPECT_NEAR(
+      (head.cameraPose(Eye::Left).translation() - head.cameraPose(Eye::Right).translation()).norm(),
+      0.2, 1e-9);
   EXPECT_THROW(head.setBaseline(-1), SmartError);
 }
 
@@ -162,7 +165,8 @@ TEST(HeadKinematics, AgreesWithMujocoAtRandomPoses) {
   };
   for (int trial = 0; trial < 20; ++trial) {
     JointVector q;
-    for (int i = 0; i < kHeadJointCount; ++i) q[i] = uniform(head.lowerLimits()[i], head.upperLimits()[i]);
+    for (int i = 0; i < kHeadJointCount; ++i)
+      q[i] = uniform(head.lowerLimits()[i], head.upperLimits()[i]);
     head.setPose(q);
     for (Eye e : {Eye::Left, Eye::Right}) {
       const Eigen::Isometry3d expected = head.worldTbase().inverse() * head.cameraPose(e);

@@ -2,11 +2,10 @@
 #include "sim/scene_generator.h"
 
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <fstream>
 #include <set>
-
-#include <mujoco/mujoco.h>
 
 #include "core/error.h"
 #include "core/image_io.h"
@@ -97,7 +96,8 @@ TEST(SceneGenerator, OneTargetSceneShowsTheWholeTargetToBothEyesAtRest) {
                                    d->geom_xpos[3 * g + 2]);
       const Eigen::Matrix3d rot =
           Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(d->geom_xmat + 9 * g);
-      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1], m->geom_size[3 * g + 2]);
+      const Eigen::Vector3d half(m->geom_size[3 * g], m->geom_size[3 * g + 1],
+                                 m->geom_size[3 * g + 2]);
       for (Eye eye : {Eye::Left, Eye::Right}) {
         const Eigen::Isometry3d camera_T_world = head.cameraPose(eye).inverse();
         const PinholeCamera camera = head.cameraIntrinsics(eye, 320, 240);

@@ -8,8 +8,8 @@
 #include <cmath>
 
 #include "core/error.h"
-#include "support/run_smart.h"
 #include "sim/egl_context.h"
+#include "support/run_smart.h"
 #include "support/scene_files.h"
 
 namespace smart {
@@ -44,8 +44,8 @@ double raySphereDepth(const PinholeCamera& cam, double u, double v, const Eigen:
   return disc < 0 ? NAN : (-b - std::sqrt(disc)) / (2 * a);
 }
 
-void expectTargetWhereThePinholeModelSaysIt(const std::filesystem::path& scene, int width, int height,
-                                            const JointVector& q) {
+void expectTargetWhereThePinholeModelSaysIt(const std::filesystem::path& scene, int width,
+                                            int height, const JointVector& q) {
   sharedEglContext();
   MujocoHead head(scene);
   head.setPose(q);

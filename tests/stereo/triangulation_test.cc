@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-
 #include <opencv2/imgproc.hpp>
 
 #include "stereo/blob_localizer.h"
@@ -25,8 +24,12 @@ void anglesTo(double px, double py, double s, double& a, double& b) {
 
 TEST(Triangulation, Eq10RecoversPointsInAllThreeCasesOfFig9) {
   const double s = 0.12;
-  struct Case { double x, y; int fig9; };
-  for (const Case c : {Case{-0.4, 1.0, 1}, Case{0.06, 0.8, 2}, Case{0.03, 2.5, 2}, Case{0.5, 1.2, 3}}) {
+  struct Case {
+    double x, y;
+    int fig9;
+  };
+  for (const Case c :
+       {Case{-0.4, 1.0, 1}, Case{0.06, 0.8, 2}, Case{0.03, 2.5, 2}, Case{0.5, 1.2, 3}}) {
     double a, b;
     anglesTo(c.x, c.y, s, a, b);
     const TopViewPoint p = triangulateTopView(a, b, s);
@@ -67,7 +70,8 @@ TEST(Triangulation, PixelOffsetsUseTheExactPinholeAngle) {
   const JointVector q = JointVector::Zero();
   const Eigen::Vector3d p_base(2.03, 0.3, 0.14);
   Eigen::Vector2d uv[2];
-  for (Eye e : {Eye::Left, Eye::Right}) uv[static_cast<int>(e)] = cam.project(k.baseTcamera(e, q).inverse() * p_base);
+  for (Eye e : {Eye::Left, Eye::Right})
+    uv[static_cast<int>(e)] = cam.project(k.baseTcamera(e, q).inverse() * p_base);
   const StereoPoint p = triangulateLandmark(k, q, cam, uv[0], uv[1]);
   ASSERT_TRUE(p.valid);
   EXPECT_NEAR((p.base_point - p_base).norm(), 0.0, 1e-9);

@@ -13,6 +13,12 @@ add_executable(smart
   backend_factory.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
+# A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and
+# its third-party suppressions): the tests spawn it, and its own leak check at exit crashed the
+# same way theirs had ("Tracer caught signal 11" in the dynamic TLS scan).
+if(SMART_SANITIZE)
+  target_sources(smart PRIVATE ${SMART_SOURCE_DIR}/tests/support/sanitizer_options.cc)
+endif()
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)

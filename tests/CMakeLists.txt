@@ -1,5 +1,6 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
 # vergence, hil, viewer (a window under Xvfb), paper (the paper's experiments on small inputs).
+# lint_nosan: the sources match .clang-format (SourceFormat, Release tree only).
 # Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
 include(GoogleTest)
 
@@ -38,6 +39,14 @@ foreach(area core head sim saliency attention stereo controllers eval hw cli vie
     add_subdirectory(${area})
   endif()
 endforeach()
+
+# The sources keep the project's .clang-format (checked once, in the Release tree: the label
+# ends in nosan, which the sanitizer run leaves out).
+find_program(SMART_CLANG_FORMAT NAMES clang-format clang-format-14 REQUIRED)
+add_test(NAME SourceFormat
+         COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${SMART_CLANG_FORMAT}
+                 -DSOURCE_DIR=${SMART_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
+set_tests_properties(SourceFormat PROPERTIES LABELS lint_nosan)
 
 if(SMART_BUILD_BENCH)
   find_package(benchmark REQUIRED)

@@ -1,0 +1,41 @@
+# Fails when a C or C++ source of the project differs from what clang-format makes of it under
+# the top-level .clang-format; lists each such file. Run by ctest (SourceFormat, label lint_nosan):
+#   cmake -DCLANG_FORMAT=/usr/bin/clang-format -DSOURCE_DIR=/path/to/smart -P check_format.cmake
+foreach(var CLANG_FORMAT SOURCE_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "check_format.cmake: -D${var}=... is required")
+  endif()
+endforeach()
+set(sources)
+foreach(dir src controllers hw tests)
+  file(GLOB_RECURSE found "${SOURCE_DIR}/${dir}/*.cc" "${SOURCE_DIR}/${dir}/*.h"
+       "${SOURCE_DIR}/${dir}/*.c")
+  list(APPEND sources ${found})
+endforeach()
+list(LENGTH sources count)
+if(count EQUAL 0)
+  message(FATAL_ERROR "check_format.cmake: no sources found under ${SOURCE_DIR}")
+endif()
+# One clang-format for all files: it names each file that differs in its diagnostics.
+execute_process(COMMAND ${CLANG_FORMAT} --dry-run --Werror --style=file ${sources}
+                RESULT_VARIABLE rc OUTPUT_QUIET ERROR_VARIABLE diagnostics)
+set(unformatted)
+if(NOT rc EQUAL 0)
+  string(REGEX MATCHALL "[^\n]*:[0-9]+:[0-9]+: error:" hits "${diagnostics}")
+  foreach(hit IN LISTS hits)
+    string(REGEX REPLACE ":[0-9]+:[0-9]+: error:$" "" file "${hit}")
+    file(RELATIVE_PATH rel "${SOURCE_DIR}" "${file}")
+    list(APPEND unformatted ${rel})
+  endforeach()
+  list(REMOVE_DUPLICATES unformatted)
+  if(NOT unformatted)
+    message(FATAL_ERROR "check_format.cmake: clang-format failed (exit ${rc}):\n${diagnostics}")
+  endif()
+endif()
+if(unformatted)
+  list(LENGTH unformatted bad)
+  list(JOIN unformatted "\n  " listing)
+  message(FATAL_ERROR "${bad} of ${count} sources are not formatted as .clang-format says "
+                      "(fix: clang-format -i FILE):\n  ${listing}")
+endif()
+message(STATUS "${count} sources formatted as .clang-format says")

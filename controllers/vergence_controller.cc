@@ -232,15 +232,22 @@ struct VergenceController::Impl {
     } else if (frames_since_fixation >= params.stalled_frames) {
       // The first stall since a fixation turns home; the next ones look around from there, the
       // neck panned to each of stall_pans_deg in turn (eyes parallel, tilt level).
+      // A turn to where the head already is would only repeat the search that stalled: the
+      // next pose is taken instead (the run starts at home, so its first stall looks aside).
       const auto& pans = params.stall_pans_deg;
-      const double pan_deg = pans.empty() ? 0.0 : pans[stalls % pans.size()];
+      const auto pose = [&](int stall) {
+        JointVector turn = JointVector::Zero();
+        turn[0] = (pans.empty() ? 0.0 : pans[stall % pans.size()]) * M_PI / 180;
+        return limits.clamp(turn);
+      };
+      JointVector turn = pose(stalls);
+      if (pans.size() > 1 &&
+          (turn - q).cwiseAbs().maxCoeff() < params.stall_same_pose_deg * M_PI / 180)
+        turn = pose(++stalls);
       spdlog::debug("no fixation for {} frames: turning to neck pan {:.0f} deg",
-                    frames_since_fixation, pan_deg);
+                    frames_since_fixation, turn[0] * 180 / M_PI);
       ++stalls;
       frames_since_fixation = 0;
-      JointVector turn = JointVector::Zero();
-      turn[0] = pan_deg * M_PI / 180;
-      turn = limits.clamp(turn);
       neck_pan_target = turn[0];
       head.write(turn);
     }

@@ -69,6 +69,8 @@ struct VergenceParams {
   // the next ones look to either side, where objects seen by one eye only, or at one eye's
   // border, come into both views.
   std::vector<double> stall_pans_deg = {0, 20, -20, 40, -40};
+  // A stall's pose within this of the head's joints (every joint, degrees) is skipped.
+  double stall_same_pose_deg = 2.0;
   int search_regions = 8;  // regions taken from each eye's scan path per search frame
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.

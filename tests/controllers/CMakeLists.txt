@@ -1,4 +1,4 @@
 smart_add_test(vergence_regression_test vergence vergence_regression_test.cc LIBS smart_eval smart_test_support)
-smart_add_test(vergence_step_test vergence vergence_step_test.cc LIBS smart_controllers smart_sim)
+smart_add_test(vergence_step_test vergence vergence_step_test.cc LIBS smart_controllers smart_sim smart_test_support)
 smart_add_test(convergence_test unit convergence_test.cc LIBS smart_controllers)
 smart_add_test(silhouette_test vergence silhouette_test.cc LIBS smart_controllers smart_test_support)

@@ -2,11 +2,15 @@
 // the head back at rest starts the search over, as on a fresh start.
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <filesystem>
 #include <vector>
 
 #include "controllers/vergence_controller.h"
 #include "core/image_io.h"
 #include "sim/sim_head.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
 
 namespace smart {
 namespace {
@@ -53,6 +57,27 @@ TEST(VergenceStep, ResetAtRestStartsTheSearchOver) {
   EXPECT_EQ(again.index, 2) << "counts go on";
   EXPECT_NEAR(again.depth_m, first.depth_m, 1e-6) << "the first landmark again: IOR forgotten";
   EXPECT_EQ(again.frames, first.frames);
+}
+
+// Nothing to fixate: a plain wall. The run starts at home, so the first stall's turn (home)
+// would repeat the search that stalled; the head looks aside instead (stall_pans_deg[1]).
+TEST(VergenceStep, AStallAtHomeLooksAsideFirst) {
+  const std::filesystem::path dir = test::makeTempDir("vergence-stall-test");
+  const std::filesystem::path scene = test::writeSceneWithHead(
+      dir, "plain_wall.xml",
+      "<geom name='wall' type='box' pos='3 0 1.2' size='0.05 6 3' rgba='0.7 0.72 0.75 1'/>");
+  SimHead head(SimHeadOptions{.scene = scene});
+  VergenceParams params;
+  ASSERT_GE(params.stall_pans_deg.size(), 2u);
+  ASSERT_EQ(params.stall_pans_deg[0], 0.0) << "the first stall turns home";
+  VergenceController controller(head, HeadKinematics(head.mujoco().geometry()), params,
+                                SaliencyParams{});
+  const RunSummary ran = controller.run(1, params.stalled_frames + 20);
+  EXPECT_EQ(ran.fixations, 0);
+  const double pan_deg = head.read().angles[0] * 180 / M_PI;
+  EXPECT_GT(pan_deg * params.stall_pans_deg[1], 0) << "neck pan " << pan_deg << " deg";
+  EXPECT_GT(std::abs(pan_deg), 2.0) << "the neck turns towards " << params.stall_pans_deg[1];
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -255,13 +255,18 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
     };
     cv::Rect band;
     bool bounded = grow(local, &band);
+    // The whole images' 3x3 means (specificAtDisparity), computed once, when first needed.
     bool means_ready = false;
-    if (!bounded && band.area() > 0) {
-      // The seed lay on an edge's band: the silhouette is the region on one side of it, the one
-      // whose outer edge is at the landmark's depth rather than the background beside it.
+    const auto wholeImageMeans = [&] {
+      if (means_ready) return;
       cv::blur(master, master_mean_, {3, 3});
       cv::blur(slave, slave_mean_, {3, 3});
       means_ready = true;
+    };
+    if (!bounded && band.area() > 0) {
+      // The seed lay on an edge's band: the silhouette is the region on one side of it, the one
+      // whose outer edge is at the landmark's depth rather than the background beside it.
+      wholeImageMeans();
       // Each side is walked outwards from the band past the edge's blur (a thin region again)
       // until a region grows, or the fill leaks there.
       const bool vertical = band.width < band.height;
@@ -296,10 +301,7 @@ ObjectCentre ObjectCentreFinder::find(const cv::Mat& master, const cv::Mat& slav
       }
     }
     if (bounded && area >= params_.min_pixels && params_.merge_segments) {
-      if (!means_ready) {
-        cv::blur(master, master_mean_, {3, 3});
-        cv::blur(slave, slave_mean_, {3, 3});
-      }
+      wholeImageMeans();
       box = mergeAdjacentSegments(frect, cs - cm, step_used, area, box);
     }
     if (bounded && area >= params_.min_pixels) {

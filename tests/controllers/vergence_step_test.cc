@@ -1,5 +1,5 @@
 // The controller paced from outside (smart view): step() repeated is run(), and reset() with
-// the head back at rest starts the search over, as on a fresh start.
+// the head back at rest starts the search over, as on a fresh start; a stall at home looks aside.
 #include <gtest/gtest.h>
 
 #include <cmath>

@@ -1,5 +1,6 @@
 #include "eval/attention_eval.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -12,6 +13,7 @@
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path_drawing.h"
 #include "sim/egl_context.h"
+#include "sim/ground_truth.h"
 
 namespace smart {
 namespace {
@@ -33,7 +35,28 @@ const PaperRow* paperRow(const std::string& model) {
   return nullptr;
 }
 
+// Adds the areas of `regions` that are not on an object (`on`) to `misses`: the world surface
+// under each one's centre pixel, and whether an object pixel is within kTable1BesidePx of it.
+void countMisses(const RenderedView& view, const std::vector<AttendedRegion>& regions,
+                 const std::array<bool, kTable1Ranks>& on, Table1Misses& misses) {
+  const cv::Mat& seg = view.frame.left.segmentation;
+  const auto beside = regionsOnObjects(seg, regions, kTable1BesidePx);
+  for (size_t k = 0; k < regions.size() && k < on.size(); ++k) {
+    if (on[k]) continue;
+    const double x = std::clamp<double>(std::lround(regions[k].x), 0, seg.cols - 1);
+    const double y = std::clamp<double>(std::lround(regions[k].y), 0, seg.rows - 1);
+    ++misses.surface[worldSurfaceOf(*view.head,
+                                    castPixelRay(*view.head, Eye::Left, seg.cols, seg.rows, x, y))];
+    misses.beside_object += beside[k];
+  }
+}
+
 }  // namespace
+
+nlohmann::json Table1Misses::json() const {
+  nlohmann::json j = {{"surface", surface}, {"beside_object", beside_object}};
+  return j;
+}
 
 void Table1Options::validate() const {
   require(images >= 1, "table1: --images must be at least 1, got " + std::to_string(images));
@@ -100,6 +123,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
         result.models[m].per_rank[k] += on[k];
         result.models[m].per_rank_tolerant[k] += near[k];
       }
+      countMisses(view, regions, on, result.models[m].misses);
       if (params[m].model == SaliencyModel::IcosIca) {
         // Each conspicuity map alone as the SM: which features prefer objects on these scenes.
         single = maps;
@@ -107,10 +131,10 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
             &maps.intensity, &maps.orientation, &maps.symmetry, &maps.color};
         for (size_t f = 0; f < planes.size(); ++f) {
           single.saliency = *planes[f];
-          const auto single_on =
-              regionsOnObjects(view.frame.left.segmentation,
-                               computeScanPath(single, kTable1Ranks, params[m].scan_path));
+          const auto single_regions = computeScanPath(single, kTable1Ranks, params[m].scan_path);
+          const auto single_on = regionsOnObjects(view.frame.left.segmentation, single_regions);
           for (bool b : single_on) result.single_map_on_objects[f] += b;
+          countMisses(view, single_regions, single_on, result.single_map_misses[f]);
         }
         result.single_map_done = true;
       }
@@ -150,13 +174,15 @@ nlohmann::json Table1Result::json() const {
                             {"within_4px",
                              {{"per_rank", m.per_rank_tolerant},
                               {"total", m.total_tolerant},
-                              {"percent", std::round(m.percent_tolerant * 10) / 10}}}};
+                              {"percent", std::round(m.percent_tolerant * 10) / 10}}},
+                            {"misses", m.misses.json()}};
   if (!single_map_done) return {{"images", images}, {"models", models_json}};
   nlohmann::json single = nlohmann::json::object();
   for (size_t f = 0; f < kConspicuityMaps.size(); ++f)
     single[kConspicuityMaps[f]] = {
         {"total", single_map_on_objects[f]},
-        {"percent", std::round(1000.0 * single_map_on_objects[f] / (kTable1Ranks * images)) / 10}};
+        {"percent", std::round(1000.0 * single_map_on_objects[f] / (kTable1Ranks * images)) / 10},
+        {"misses", single_map_misses[f].json()}};
   return {{"images", images}, {"models", models_json}, {"single_map", single}};
 }
 
@@ -201,6 +227,28 @@ std::string Table1Result::markdown() const {
       "share with an object within 4 px of the centre",
       [&](const ModelObjectCounts& m) { return percent(m.percent_tolerant); },
       [](const PaperRow&) { return std::string("-"); });
+  // Where the misses landed, for each model and (when computed) each conspicuity map alone.
+  static const char* kSurfaces[] = {"wall", "floor", "pillar", "sky", "other"};
+  md << "\n| areas off every object | misses |";
+  for (const char* surface : kSurfaces) md << " " << surface << " |";
+  md << " within " << kTable1BesidePx << " px of an object |\n|---|---:|";
+  for (size_t i = 0; i < std::size(kSurfaces); ++i) md << "---:|";
+  md << "---:|\n";
+  auto miss_row = [&](const std::string& label, const Table1Misses& misses) {
+    int all = 0;
+    for (const auto& [surface, n] : misses.surface) all += n;
+    md << "| " << label << " | " << all << " |";
+    for (const char* surface : kSurfaces) {
+      const auto it = misses.surface.find(surface);
+      md << " " << (it == misses.surface.end() ? 0 : it->second) << " |";
+    }
+    md << " " << misses.beside_object << " |\n";
+  };
+  for (const ModelObjectCounts& m : models) miss_row("`" + m.model + "`", m.misses);
+  if (single_map_done)
+    for (size_t f = 0; f < kConspicuityMaps.size(); ++f)
+      miss_row(std::string(kConspicuityMaps[f]) + " alone (`icos-ica`'s map)",
+               single_map_misses[f]);
   return md.str();
 }
 

@@ -7,6 +7,7 @@
 #include <array>
 #include <filesystem>
 #include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <opencv2/core.hpp>
 #include <string>
@@ -18,6 +19,16 @@ namespace smart {
 
 inline constexpr int kTable1Ranks = 5;
 inline constexpr int kTable1TolerancePx = 4;  // one saliency-map pixel
+inline constexpr int kTable1BesidePx = 12;    // a miss this near an object pixel is "beside" one
+
+// Where the salient areas that missed every object landed: the world surface under the centre
+// pixel's ray ("sky", "wall", "floor", "pillar", "other": worldSurfaceOf), and how many of them
+// had an object pixel within kTable1BesidePx (a peak on an object's rim or just off it).
+struct Table1Misses {
+  std::map<std::string, int> surface{};
+  int beside_object = 0;
+  nlohmann::json json() const;
+};
 
 struct Table1Options {
   int images = 300;
@@ -40,6 +51,7 @@ struct ModelObjectCounts {
   std::array<int, kTable1Ranks> per_rank_tolerant{};
   int total_tolerant = 0;
   double percent_tolerant = 0;
+  Table1Misses misses{};
 };
 
 // One conspicuity map alone as the saliency map (a diagnostic: how object-preferable each
@@ -51,11 +63,12 @@ struct Table1Result {
   int images = 0;
   std::vector<ModelObjectCounts> models;
   std::array<int, kConspicuityMaps.size()> single_map_on_objects{};  // of 5 * images areas
+  std::array<Table1Misses, kConspicuityMaps.size()> single_map_misses{};
   bool single_map_done = false;
   double wall_s = 0;
   // {"images":N,"models":{"ico":{"per_rank":..,..},..},"single_map":{"I":{"total","percent"},..}}
   nlohmann::json json() const;
-  std::string markdown() const;  // the table beside the paper's
+  std::string markdown() const;  // the table beside the paper's, then where the misses landed
 };
 
 // The rule of "lands on an object": the segmentation id (CV_16UC1, 0 = floor, wall, sky, head) at

@@ -28,6 +28,7 @@ AxisHit castRay(const MujocoHead& head, const Eigen::Vector3d& origin,
   AxisHit hit;
   if (geom < 0 || distance < 0) return hit;
   hit.hit = true;
+  hit.geom = geom;
   hit.point = origin + distance * axis;
   hit.object = head.objectOfBody(head.model()->geom_bodyid[geom]);
   return hit;
@@ -45,6 +46,16 @@ AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, dou
   const PinholeCamera camera = head.cameraIntrinsics(eye, width, height);
   const Eigen::Vector3d direction = (pose.linear() * camera.ray(x + 0.5, y + 0.5)).normalized();
   return castRay(head, pose.translation(), direction);
+}
+
+std::string worldSurfaceOf(const MujocoHead& head, const AxisHit& hit) {
+  if (!hit.hit || hit.geom < 0) return "sky";
+  const char* name = mj_id2name(head.model(), mjOBJ_GEOM, hit.geom);
+  const std::string n = name ? name : "";
+  if (n == "floor" || n == "ground") return "floor";
+  if (n == "back_wall") return "wall";
+  if (n.starts_with("pillar")) return "pillar";
+  return "other";
 }
 
 FixationTruth fixationTruth(const MujocoHead& head) {

@@ -25,6 +25,7 @@ struct FixationTruth {
 struct AxisHit {
   Eigen::Vector3d point = Eigen::Vector3d::Constant(NAN);
   const SceneObject* object = nullptr;
+  int geom = -1;  // MuJoCo geom id of the surface hit (-1: none, the ray goes to the sky)
   bool hit = false;
 };
 AxisHit castOpticalAxis(const MujocoHead& head, Eye eye);
@@ -32,6 +33,10 @@ AxisHit castOpticalAxis(const MujocoHead& head, Eye eye);
 // pixel (x, y) is the ray through continuous coordinates (x + 0.5, y + 0.5)) of an image of
 // width x height: what a rejected candidate's master region was on.
 AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, double x, double y);
+
+// The world surface a ray met, by geom name: "sky" (nothing), "floor" ("floor", "ground"),
+// "wall" ("back_wall"), "pillar" ("pillar_*", the busy background's) or "other" (any other geom).
+std::string worldSurfaceOf(const MujocoHead& head, const AxisHit& hit);
 
 FixationTruth fixationTruth(const MujocoHead& head);
 

@@ -1,5 +1,5 @@
 // Table 1 (smart eval table1): the "lands on an object" rule, a rendered single-object scene,
-// the JSON schema, determinism of Fig. 11 and bad options.
+// where the misses land, the JSON schema, determinism of Fig. 11 and bad options.
 #include "eval/attention_eval.h"
 
 #include <gtest/gtest.h>
@@ -10,6 +10,7 @@
 #include "eval/paper_scenes.h"
 #include "saliency/saliency_map_builder.h"
 #include "sim/egl_context.h"
+#include "sim/ground_truth.h"
 #include "support/run_smart.h"
 #include "support/scene_files.h"
 
@@ -68,6 +69,27 @@ TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
   fs::remove_all(dir);
 }
 
+TEST(WorldSurfaceOf, NamesTheFloorTheWallAPillarAndTheSky) {
+  const fs::path dir = test::makeTempDir("table1-surfaces");
+  const fs::path scene = test::writeSceneWithHead(
+      dir, "surfaces.xml",
+      "<geom name=\"floor\" type=\"plane\" size=\"20 20 0.1\" rgba=\"0.4 0.4 0.4 1\"/>"
+      "<geom name=\"back_wall\" type=\"box\" pos=\"6 0 1\" size=\"0.05 8 1\" "
+      "rgba=\"0.6 0.6 0.6 1\"/>"
+      "<geom name=\"pillar_0\" type=\"box\" pos=\"2 0 1.5\" size=\"0.08 0.08 1.5\" "
+      "rgba=\"0.3 0.5 0.3 1\"/>");
+  MujocoHead head(scene);
+  head.setPose(JointVector::Zero());
+  auto at = [&](double x, double y) {
+    return worldSurfaceOf(head, castPixelRay(head, Eye::Left, 320, 240, x, y));
+  };
+  EXPECT_EQ(at(160, 120), "pillar");  // straight ahead
+  EXPECT_EQ(at(40, 120), "wall");
+  EXPECT_EQ(at(40, 236), "floor");  // looking down, the floor before the wall
+  EXPECT_EQ(at(40, 2), "sky");      // above the 2 m wall
+  fs::remove_all(dir);
+}
+
 TEST(Table1, SmallRunHasTheSchemaCountsWithinBoundsAndARepeatableFigure) {
   const fs::path a = test::makeTempDir("table1-a"), b = test::makeTempDir("table1-b");
   Table1Options o;
@@ -89,6 +111,16 @@ TEST(Table1, SmallRunHasTheSchemaCountsWithinBoundsAndARepeatableFigure) {
     }
     EXPECT_EQ(m["total"], total);
     EXPECT_NEAR(m["percent"].get<double>(), 100.0 * total / 15, 0.051);
+    // Every area off the objects is counted once, on a surface of the busy background.
+    int misses = 0;
+    for (const auto& [surface, n] : m["misses"]["surface"].items()) {
+      EXPECT_TRUE(surface == "wall" || surface == "floor" || surface == "pillar" ||
+                  surface == "sky")
+          << model << ": " << surface;
+      misses += n.get<int>();
+    }
+    EXPECT_EQ(misses, 15 - total) << model;
+    EXPECT_LE(m["misses"]["beside_object"].get<int>(), misses) << model;
   }
   ASSERT_EQ(j["single_map"].size(), 4u);
   for (const char* map : {"I", "O", "S", "C"}) {

@@ -14,7 +14,7 @@
   <worldbody>
     <light name="ceiling" pos="1 0 4" dir="0 0 -1" diffuse="0.7 0.7 0.7" castshadow="false"/>
     <geom name="floor" type="plane" size="8 8 0.1" material="floor_mat"/>
-    <geom name="back_wall" type="box" pos="4.5 0 1.5" size="0.05 6 1.5" material="wall_mat"/>
+    <geom name="back_wall" type="box" pos="4.5 0 1.5" size="6 1.5 0.05" xyaxes="0 1 0 0 0 1" material="wall_mat"/>
     <body name="ball_0.3m" pos="0.300 0.042 1.158"><geom type="sphere" size="0.0135" rgba="0.9 0.15 0.1 1"/></body>
     <body name="ball_0.6m" pos="0.600 -0.150 1.284"><geom type="sphere" size="0.0270" rgba="0.9 0.15 0.1 1"/></body>
     <body name="ball_1.2m" pos="1.200 0.390 1.074"><geom type="sphere" size="0.0540" rgba="0.9 0.15 0.1 1"/></body>

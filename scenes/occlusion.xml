@@ -14,7 +14,7 @@
   <worldbody>
     <light name="ceiling" pos="0.8 0 3" dir="0 0 -1" diffuse="0.7 0.7 0.7" castshadow="false"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor_mat"/>
-    <geom name="back_wall" type="box" pos="3.0 0 1.5" size="0.05 4 1.5" material="wall_mat"/>
+    <geom name="back_wall" type="box" pos="3.0 0 1.5" size="4 1.5 0.05" xyaxes="0 1 0 0 0 1" material="wall_mat"/>
     <!-- The post: its y span [-0.068, -0.020] at x = 0.40 covers the right eye's rays to the ball
          (y in [-0.053, -0.029]) and none of the left eye's (y in [0.029, 0.053]). -->
     <body name="post_1" pos="0.40 -0.044 1.0">

@@ -17,7 +17,7 @@
   <worldbody>
     <light name="ceiling" pos="0.8 0 3" dir="0 0 -1" diffuse="0.7 0.7 0.7" castshadow="false"/>
     <geom name="floor" type="plane" size="6 6 0.1" material="floor_mat"/>
-    <geom name="back_wall" type="box" pos="2.6 0 1.5" size="0.05 4 1.5" material="wall_mat"/>
+    <geom name="back_wall" type="box" pos="2.6 0 1.5" size="4 1.5 0.05" xyaxes="0 1 0 0 0 1" material="wall_mat"/>
     <body name="table_1" pos="0.95 0 0.5">
       <geom type="box" size="0.5 0.6 0.02" pos="0 0 0.48" material="wood_mat"/>
       <geom type="box" size="0.025 0.025 0.24" pos="0.45 0.55 0.23" material="wood_mat"/>

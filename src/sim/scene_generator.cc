@@ -255,9 +255,11 @@ std::string generateScene(const SceneGeneratorOptions& o) {
       << "    <light name=\"sun\" directional=\"true\" pos=\"0 0 5\" dir=\"0.3 0.2 -1\" "
          "diffuse=\"0.6 0.6 0.6\" castshadow=\"false\"/>\n"
       << "    <geom name=\"floor\" type=\"plane\" size=\"8 8 0.1\" material=\"floor_mat\"/>\n"
+      // MuJoCo maps a 2D texture onto a box by its local x and y: the wall's face must lie in its
+      // local xy plane (facing the head along local z), or the marks smear into vertical stripes.
       << "    <geom name=\"back_wall\" type=\"box\" pos=\"" << fmt(o.max_depth_m + 1.5) << " 0 "
-      << wall_half_height_text << "\" size=\"0.05 6 " << wall_half_height_text
-      << "\" material=\"wall_mat\"/>\n"
+      << wall_half_height_text << "\" size=\"6 " << wall_half_height_text
+      << " 0.05\" xyaxes=\"0 1 0 0 0 1\" material=\"wall_mat\"/>\n"
       << fixtures.str() << bodies.str() << "  </worldbody>\n"
       << "</mujoco>\n";
   return xml.str();

@@ -1,14 +1,18 @@
 // StereoRenderer against the pinhole model: projection, metric depth, segmentation, image
-// orientation and channel order, at several head poses and both resolutions.
+// orientation and channel order, at several head poses and both resolutions; generated walls.
 #include "sim/stereo_renderer.h"
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
+#include "core/image_io.h"
 #include "sim/egl_context.h"
+#include "sim/scene_generator.h"
 #include "support/run_smart.h"
 #include "support/scene_files.h"
 
@@ -118,6 +122,54 @@ TEST_F(StereoRendererTest, WallDepthIsMetricAndBackgroundIsNoObject) {
   const double expected = 2.95 - frame.left.world_T_camera.translation().x();
   EXPECT_NEAR(frame.left.depth.at<float>(2, 2), expected, 0.01 * expected);
   EXPECT_EQ(frame.left.segmentation.at<uint16_t>(2, 2), 0);
+}
+
+// Mean absolute grey difference between vertically and between horizontally adjacent pixels
+// that are both on the back wall (depth within 1 % of the wall's, no object).
+std::pair<double, double> wallGradients(const EyeImage& image, double wall_depth) {
+  cv::Mat grey;
+  cv::cvtColor(image.color, grey, cv::COLOR_BGR2GRAY);
+  auto on_wall = [&](int y, int x) {
+    return std::abs(image.depth.at<float>(y, x) - wall_depth) < 0.01 * wall_depth &&
+           image.segmentation.at<uint16_t>(y, x) == 0;
+  };
+  double vertical = 0, horizontal = 0;
+  int nv = 0, nh = 0;
+  for (int y = 0; y + 1 < grey.rows; ++y)
+    for (int x = 0; x + 1 < grey.cols; ++x) {
+      if (!on_wall(y, x)) continue;
+      const int g = grey.at<uint8_t>(y, x);
+      if (on_wall(y + 1, x)) vertical += std::abs(g - grey.at<uint8_t>(y + 1, x)), ++nv;
+      if (on_wall(y, x + 1)) horizontal += std::abs(g - grey.at<uint8_t>(y, x + 1)), ++nh;
+    }
+  EXPECT_GT(nv, 1000);
+  EXPECT_GT(nh, 1000);
+  return {vertical / std::max(nv, 1), horizontal / std::max(nh, 1)};
+}
+
+TEST_F(StereoRendererTest, GeneratedWallsAreSpeckledNotStriped) {
+  // MuJoCo maps a 2D texture onto a box by its local x and y: a wall facing the head along its
+  // local x showed its random marks smeared into vertical stripes (no vertical variation).
+  sharedEglContext();
+  for (bool busy : {false, true}) {
+    SceneGeneratorOptions o;
+    o.seed = 3;
+    o.busy_background = busy;
+    const std::filesystem::path file = dir_ / "generated.xml";
+    o.head_include = headIncludePathFor(file, headModelFile());
+    std::ofstream(file) << generateScene(o);
+    MujocoHead head(file);
+    StereoRenderer renderer(head, 320, 240);
+    StereoFrame frame;
+    renderer.render(frame, kRenderAll);
+    const double wall_face_x = o.max_depth_m + 1.5 - 0.05;
+    const auto [vertical, horizontal] =
+        wallGradients(frame.left, wall_face_x - frame.left.world_T_camera.translation().x());
+    EXPECT_GT(horizontal, busy ? 0.5 : 0.2) << "busy " << busy;
+    EXPECT_GT(vertical, 0.5 * horizontal)
+        << "busy " << busy << ": vertical " << vertical << ", horizontal " << horizontal;
+    EXPECT_GT(horizontal, 0.5 * vertical) << "busy " << busy;
+  }
 }
 
 TEST_F(StereoRendererTest, RefusesAResolutionAboveTheOffscreenBuffer) {

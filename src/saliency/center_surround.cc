@@ -1,12 +1,35 @@
 #include "saliency/center_surround.h"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 namespace smart {
 
+void attenuateBorders(cv::Mat& map, int border) {
+  CV_Assert(map.type() == CV_32FC1);
+  border = std::min({border, map.rows / 2, map.cols / 2});
+  if (border <= 0) return;
+  const auto ramp = [border](int i) { return static_cast<float>(i + 1) / (border + 1); };
+  for (int y = 0; y < map.rows; ++y) {
+    float* m = map.ptr<float>(y);
+    const int from_edge = std::min(y, map.rows - 1 - y);
+    if (from_edge < border) {
+      const float w = ramp(from_edge);
+      for (int x = 0; x < map.cols; ++x) m[x] *= w;
+    }
+    for (int i = 0; i < border; ++i) {
+      m[i] *= ramp(i);
+      m[map.cols - 1 - i] *= ramp(i);
+    }
+  }
+}
+
 void CenterSurround::difference(const cv::Mat& center, const cv::Mat& surround, cv::Mat& out) {
   cv::resize(surround, resized_, center.size(), 0, 0, cv::INTER_LINEAR);
   cv::absdiff(center, resized_, out);
+  attenuateBorders(out,
+                   static_cast<int>(std::lround(kBorderFraction * std::max(out.rows, out.cols))));
 }
 
 void CenterSurround::normalize(cv::Mat& map) {

@@ -23,9 +23,20 @@ inline constexpr float kFlatMapMaximum = 1e-3f;
 // Local maxima below this fraction of the global maximum are not counted by N(.).
 inline constexpr float kLocalMaximumThreshold = 0.05f;
 
+// The border a difference map fades out over, as a fraction of its larger side (Itti's and
+// Walther's reference implementations: 1/20). Filters near the border see padding, reflected or
+// repeated pixels, not the scene: their differences there have fewer independent samples and
+// peak more often, so without it a homogeneous texture's most salient spots sit on the border.
+inline constexpr double kBorderFraction = 1.0 / 20;
+
+// In place: rows and columns i = 0..border-1 from each side times (i + 1) / (border + 1), a
+// linear ramp up to the unattenuated inside (a corner gets the product of both ramps).
+void attenuateBorders(cv::Mat& map, int border);
+
 class CenterSurround {
  public:
-  // out = |center - surround interpolated to center's size| (Itti's across-scale difference).
+  // out = |center - surround interpolated to center's size| (Itti's across-scale difference),
+  // its borders attenuated (attenuateBorders, kBorderFraction of the larger side).
   void difference(const cv::Mat& center, const cv::Mat& surround, cv::Mat& out);
   // Itti's N(.), in place: scale to [0, 1], multiply by (1 - m)^2, m = mean of the local maxima
   // other than the global one. Promotes maps with few strong peaks.

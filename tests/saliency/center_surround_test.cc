@@ -1,5 +1,6 @@
 // CSD&N: the N(.) operator promotes a map with one strong peak over a map with many equal
-// ones, leaves flat maps at zero; the centre-surround difference responds to a blob.
+// ones, leaves flat maps at zero; the centre-surround difference responds to a blob and fades
+// out at the map's borders.
 #include "saliency/center_surround.h"
 
 #include <gtest/gtest.h>
@@ -52,6 +53,39 @@ TEST(CenterSurround, DifferenceRespondsOnTheBlobAndAddsAtMapScale) {
   cv::minMaxLoc(acc, nullptr, nullptr, nullptr, &at);
   EXPECT_NEAR(at.x, 40, 4);  // the blob's flat top spans +-3 pixels at this scale
   EXPECT_NEAR(at.y, 30, 4);
+}
+
+TEST(CenterSurround, BordersFadeLinearlyIntoTheUntouchedInside) {
+  cv::Mat map(20, 30, CV_32FC1, cv::Scalar(1.0));
+  attenuateBorders(map, 3);
+  EXPECT_FLOAT_EQ(map.at<float>(10, 0), 0.25f);  // outermost column: 1 / (3 + 1)
+  EXPECT_FLOAT_EQ(map.at<float>(10, 1), 0.5f);
+  EXPECT_FLOAT_EQ(map.at<float>(10, 2), 0.75f);
+  EXPECT_FLOAT_EQ(map.at<float>(10, 3), 1.0f);    // inside: untouched
+  EXPECT_FLOAT_EQ(map.at<float>(19, 15), 0.25f);  // last row
+  EXPECT_FLOAT_EQ(map.at<float>(17, 15), 0.75f);
+  EXPECT_FLOAT_EQ(map.at<float>(16, 15), 1.0f);
+  EXPECT_FLOAT_EQ(map.at<float>(0, 29), 0.0625f);  // a corner: both ramps
+  EXPECT_FLOAT_EQ(map.at<float>(10, 15), 1.0f);
+  cv::Mat tiny(2, 2, CV_32FC1, cv::Scalar(1.0));
+  attenuateBorders(tiny, 5);  // clamped to half the smaller side
+  EXPECT_FLOAT_EQ(tiny.at<float>(0, 0), 0.25f);
+}
+
+TEST(CenterSurround, DifferenceOfAUniformTextureIsNotLargestAtTheBorder) {
+  // Filters at the border see padding: without the fade, a stationary noise texture's
+  // centre-surround differences are larger there than inside.
+  cv::RNG rng(7);
+  cv::Mat noise(120, 160, CV_32FC1), surround, diff;
+  rng.fill(noise, cv::RNG::NORMAL, 0.5, 0.2);
+  cv::GaussianBlur(noise, noise, cv::Size(5, 5), 1.0);
+  cv::resize(noise, surround, cv::Size(40, 30), 0, 0, cv::INTER_AREA);
+  CenterSurround().difference(noise, surround, diff);
+  const int b = 6;  // kBorderFraction of 160
+  const cv::Rect inside(b, b, diff.cols - 2 * b, diff.rows - 2 * b);
+  cv::Mat border_mask(diff.size(), CV_8U, cv::Scalar(255));
+  border_mask(inside).setTo(0);
+  EXPECT_LT(cv::mean(diff, border_mask)[0], cv::mean(diff(inside))[0]);
 }
 
 }  // namespace

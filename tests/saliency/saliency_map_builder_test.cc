@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 #include "saliency/scan_path.h"
@@ -77,6 +78,27 @@ TEST(SaliencyMapBuilder, SymmetricShapeRanksHigherWithIcosThanIco) {
     icos_total += icos_rank;
   }
   EXPECT_LT(icos_total, ico_total);
+}
+
+TEST(SaliencyMapBuilder, ScanPathOnAUniformTextureKeepsOffTheImageBorder) {
+  // A stationary texture has no salient place; the border strip within 12 px is 17 % of a
+  // 320x240 image. Without the CSD maps' border fade, half the areas sat on the border (filters
+  // there see padding, not the scene).
+  int on_border = 0, areas = 0;
+  for (int seed = 1; seed <= 4; ++seed) {
+    cv::RNG rng(seed);
+    cv::Mat grey(240, 320, CV_8UC1), image;
+    rng.fill(grey, cv::RNG::UNIFORM, 0, 256);
+    cv::GaussianBlur(grey, grey, cv::Size(0, 0), 1.5);
+    cv::cvtColor(grey, image, cv::COLOR_GRAY2BGR);
+    for (SaliencyModel model : {SaliencyModel::Ico, SaliencyModel::Icos})
+      for (const AttendedRegion& r : computeScanPath(mapsOf(image, model), 5, ScanPathParams{})) {
+        ++areas;
+        on_border += r.x < 12 || r.y < 12 || r.x >= 308 || r.y >= 228;
+      }
+  }
+  ASSERT_EQ(areas, 40);
+  EXPECT_LE(on_border, 6) << on_border << " of 40 areas within 12 px of the border";
 }
 
 TEST(SaliencyMapBuilder, SameInputSameOutput) {

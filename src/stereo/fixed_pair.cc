@@ -69,8 +69,10 @@ FixedPairResult findFixedPairLandmarks(const cv::Mat& left, const cv::Mat& right
     if (c.valid) {
       f.landmark.position[mi] = c.master;
       f.landmark.position[si] = c.slave;
-      f.landmark.point = triangulateLandmark(kinematics, q, out.camera, toContinuousPixel(c.master),
-                                             toContinuousPixel(c.slave));
+      // Left then right, whichever eye is the master.
+      f.landmark.point =
+          triangulateLandmark(kinematics, q, out.camera, toContinuousPixel(f.landmark.position[0]),
+                              toContinuousPixel(f.landmark.position[1]));
     }
     f.disparity_px = f.landmark.position[0].x - f.landmark.position[1].x;
     f.z_m = out.camera.fx * o.baseline_m / f.disparity_px;

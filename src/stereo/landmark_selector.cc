@@ -1,5 +1,6 @@
 #include "stereo/landmark_selector.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace smart {
@@ -102,6 +103,16 @@ bool LandmarkSelector::verifyByTemplate(const std::array<cv::Mat, 2>& images,
     if (line.found && line.score - line.second_score < params_.min_uniqueness) {
       rejected.reason = "ambiguous match along the epipolar line (repeating texture)";
       ambiguous = true;
+      return false;
+    }
+    // A look-alike at another depth can fit as well as the true match (near_far's balls): the
+    // y threshold admits it a few rows off the line, the geometry does not.
+    const Eigen::Vector2d p(best.center.x, best.center.y), ab = seg.far_px - seg.near_px;
+    const double t =
+        std::clamp((p - seg.near_px).dot(ab) / std::max(ab.squaredNorm(), 1e-9), 0.0, 1.0);
+    if ((seg.near_px + t * ab - p).norm() > params_.epipolar_tolerance_px) {
+      rejected.reason = "the match lies off the epipolar line";
+      rejected.best_ncc = best.score;
       return false;
     }
   }

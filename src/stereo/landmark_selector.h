@@ -32,7 +32,11 @@ struct LandmarkParams {
   double verify_min_ncc = 0.8;
   double consistency_px = 1.5;
   double min_uniqueness = 0.12;  // best NCC minus the runner-up elsewhere in the search window
-  double min_contrast = 8.0;     // grey-level std dev the master patch needs to be compared
+  // The match must lie this near the master landmark's epipolar segment (index px): the y
+  // threshold admits a slave region, the head's geometry decides where its match can be. Covers
+  // the master peak's sub-pixel error and, on the real head, its calibration.
+  double epipolar_tolerance_px = 3.0;
+  double min_contrast = 8.0;  // grey-level std dev the master patch needs to be compared
   double min_depth_m = 0.15, max_depth_m = 30.0;  // plausible triangulated depths
   // Plain faces have nothing to correlate: their IOR regions are compared by the blob around
   // each region's peak (area within a factor, mean colour close, centroids within the y band);

@@ -1,5 +1,6 @@
 // LandmarkSelector on synthetic stereo pairs (parallel eyes): an object's face verified across
-// its occluding contour, and a face of another colour in the slave eye rejected.
+// its occluding contour, a face of another colour in the slave eye rejected, and a look-alike
+// within the y threshold but off the epipolar line rejected.
 #include "stereo/landmark_selector.h"
 
 #include <gtest/gtest.h>
@@ -87,6 +88,35 @@ TEST(LandmarkSelector, FaceOfAnotherColourInTheSlaveEyeIsRejected) {
   EXPECT_FALSE(s.landmark.has_value());
   ASSERT_EQ(s.rejected.size(), 1u);
   EXPECT_EQ(s.rejected[0].reason, "IOR regions differ (NCC below threshold)");
+}
+
+// A textured square on plain grey, 15 px of disparity; in the right eye dy px lower.
+Pair texturedSquarePair(int dy) {
+  const cv::Mat speckle = texture(30, 30);
+  Pair p;
+  for (int eye = 0; eye < 2; ++eye) {
+    p.images[eye] = cv::Mat(kHeight, kWidth, CV_8UC3, cv::Scalar(128, 128, 128));
+    const int x = eye == 0 ? 200 : 185, y = kHeight / 2 + (eye == 0 ? 0 : dy);
+    speckle.copyTo(p.images[eye](cv::Rect(x - 15, y - 15, 30, 30)));
+    p.regions[eye].regions = {region(x, y)};
+  }
+  p.regions[1].regions[0].saliency = 0.9;
+  return p;
+}
+
+TEST(LandmarkSelector, LookAlikeOffTheEpipolarLineIsRejected) {
+  Pair on_line = texturedSquarePair(0);
+  const LandmarkSelection verified = selectIn(on_line);
+  ASSERT_TRUE(verified.landmark.has_value())
+      << (verified.rejected.empty() ? "" : verified.rejected[0].reason);
+  EXPECT_NEAR(verified.landmark->position[1].x, 185, 0.5);
+  // 8 rows lower: within the paper's y threshold (5 % of 240 = 12 px) and a perfect fit, but
+  // with the eyes parallel at one height no point of the master's line of sight appears there.
+  Pair off_line = texturedSquarePair(8);
+  const LandmarkSelection s = selectIn(off_line);
+  EXPECT_FALSE(s.landmark.has_value());
+  ASSERT_EQ(s.rejected.size(), 1u);
+  EXPECT_EQ(s.rejected[0].reason, "the match lies off the epipolar line");
 }
 
 }  // namespace

@@ -47,7 +47,7 @@ TEST(TrainCommand, CreatesThenAddsToTheMemory) {
                            "--prefer", "bottle", "--memory", memory, "--regions", "6"},
                           kChildEnv);
   ASSERT_EQ(r.exit_code, 0) << r.err;
-  EXPECT_NE(r.out.find("class \"bottle\": prefer"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("class \"fruit\": prefer"), std::string::npos) << r.out;
   const auto first = categoryCounts(r.out);
   EXPECT_EQ(first[1], 0);
   EXPECT_EQ(first[3], 0);

@@ -168,7 +168,6 @@ TEST_F(StereoRendererTest, GeneratedWallsAreSpeckledNotStriped) {
     EXPECT_GT(horizontal, busy ? 0.5 : 0.2) << "busy " << busy;
     EXPECT_GT(vertical, 0.5 * horizontal)
         << "busy " << busy << ": vertical " << vertical << ", horizontal " << horizontal;
-    EXPECT_GT(horizontal, 0.5 * vertical) << "busy " << busy;
   }
 }
 

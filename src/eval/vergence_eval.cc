@@ -377,8 +377,9 @@ std::string VergenceEvalResult::markdown() const {
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
      << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
      << "| scenes whose first 5 fixations are on 5 different objects (" << m.scenes_short_of_5
-     << " scenes made fewer than 5) | " << cell(100 * m.first5_distinct_share, "%.0f %%")
-     << " | all | " << verdict(m.first5_distinct_share >= 1.0) << " |\n"
+     << (m.scenes_short_of_5 == 1 ? " scene" : " scenes") << " made fewer than 5) | "
+     << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
+     << verdict(m.first5_distinct_share >= 1.0) << " |\n"
      << "| control frames per wall second (one thread, rendering included) | "
      << cell(m.frames_per_wall_s, "%.1f") << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30)
      << " |\n\n"

@@ -102,6 +102,10 @@ void registerStereoCommand(CLI::App& app) {
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
   cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);
+  cmd->add_option("--epipolar-tolerance", args->pair.landmark.epipolar_tolerance_px,
+                  "How far (px) a match may lie from its epipolar line: raise it for a pair that "
+                  "is not rectified")
+      ->default_val(args->pair.landmark.epipolar_tolerance_px);
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--out", args->out, "Folder for landmarks.png and landmarks.json");

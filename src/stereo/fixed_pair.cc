@@ -20,6 +20,9 @@ FixedPairResult findFixedPairLandmarks(const cv::Mat& left, const cv::Mat& right
   require(o.baseline_m > 0, "stereo pair: --baseline must be > 0 m");
   require(o.hfov_deg > 1 && o.hfov_deg < 179, "stereo pair: --hfov must be in (1, 179) degrees");
   require(o.landmarks >= 1, "stereo pair: --landmarks must be >= 1");
+  require(o.landmark.epipolar_tolerance_px > 0,
+          "stereo pair: --epipolar-tolerance must be > 0 px, got " +
+              std::to_string(o.landmark.epipolar_tolerance_px));
 
   FixedPairResult out;
   out.camera = PinholeCamera::fromHorizontalFov(o.hfov_deg * M_PI / 180.0, left.cols, left.rows);

@@ -95,5 +95,16 @@ TEST_F(StereoCommandTest, RefusesAFieldOfViewOutOfRange) {
                      "--hfov must be in (1, 179) degrees");
 }
 
+TEST_F(StereoCommandTest, EpipolarToleranceIsAnOption) {
+  // A pair that is not rectified needs a wider band; zero or less is refused.
+  const auto wide = runSmart({"stereo", "--left", file("left.png"), "--right", file("right.png"),
+                              "--epipolar-tolerance", "12"});
+  ASSERT_EQ(wide.exit_code, 0) << wide.err;
+  EXPECT_GE(nlohmann::json::parse(wide.out)["landmarks"].size(), 1u);
+  expectOneLineError(runSmart({"stereo", "--left", file("left.png"), "--right", file("right.png"),
+                               "--epipolar-tolerance", "0"}),
+                     "--epipolar-tolerance must be > 0 px");
+}
+
 }  // namespace
 }  // namespace smart

@@ -54,8 +54,7 @@ void countMisses(const RenderedView& view, const std::vector<AttendedRegion>& re
 }  // namespace
 
 nlohmann::json Table1Misses::json() const {
-  nlohmann::json j = {{"surface", surface}, {"beside_object", beside_object}};
-  return j;
+  return {{"surface", surface}, {"beside_object", beside_object}};
 }
 
 void Table1Options::validate() const {
@@ -228,17 +227,16 @@ std::string Table1Result::markdown() const {
       [&](const ModelObjectCounts& m) { return percent(m.percent_tolerant); },
       [](const PaperRow&) { return std::string("-"); });
   // Where the misses landed, for each model and (when computed) each conspicuity map alone.
-  static const char* kSurfaces[] = {"wall", "floor", "pillar", "sky", "other"};
   md << "\n| areas off every object | misses |";
-  for (const char* surface : kSurfaces) md << " " << surface << " |";
+  for (const char* surface : kWorldSurfaces) md << " " << surface << " |";
   md << " within " << kTable1BesidePx << " px of an object |\n|---|---:|";
-  for (size_t i = 0; i < std::size(kSurfaces); ++i) md << "---:|";
+  for (size_t i = 0; i < kWorldSurfaces.size(); ++i) md << "---:|";
   md << "---:|\n";
   auto miss_row = [&](const std::string& label, const Table1Misses& misses) {
     int all = 0;
     for (const auto& [surface, n] : misses.surface) all += n;
     md << "| " << label << " | " << all << " |";
-    for (const char* surface : kSurfaces) {
+    for (const char* surface : kWorldSurfaces) {
       const auto it = misses.surface.find(surface);
       md << " " << (it == misses.surface.end() ? 0 : it->second) << " |";
     }

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <array>
 #include <optional>
 #include <string>
 
@@ -36,6 +37,8 @@ AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, dou
 
 // The world surface a ray met, by geom name: "sky" (nothing), "floor" ("floor", "ground"),
 // "wall" ("back_wall"), "pillar" ("pillar_*", the busy background's) or "other" (any other geom).
+inline constexpr std::array<const char*, 5> kWorldSurfaces = {"wall", "floor", "pillar", "sky",
+                                                              "other"};
 std::string worldSurfaceOf(const MujocoHead& head, const AxisHit& hit);
 
 FixationTruth fixationTruth(const MujocoHead& head);

@@ -128,8 +128,12 @@ const SceneObject* MujocoHead::objectOfBody(int body_id) const {
   return index < 0 ? nullptr : &objects_[index];
 }
 
-void MujocoHead::step(int steps) {
-  for (int i = 0; i < steps; ++i) mj_step(model_.get(), data_.get());
+void MujocoHead::step(int steps, const std::function<void(int)>& before_step) {
+  for (int i = 0; i < steps; ++i) {
+    if (before_step) before_step(i);
+    mj_step(model_.get(), data_.get());
+  }
+  mj_forward(model_.get(), data_.get());
 }
 
 double MujocoHead::time() const { return data_->time; }

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <array>
 #include <filesystem>
+#include <functional>
 #include <memory>
 #include <string>
 #include <vector>
@@ -43,8 +44,11 @@ class MujocoHead {
   const mjData_* data() const { return data_.get(); }
   const std::filesystem::path& sceneFile() const { return scene_file_; }
 
-  // Physics.
-  void step(int steps = 1);
+  // Physics: `steps` steps of mj_step (`before_step(k)` first, when given, e.g. to set the
+  // controls), then the poses of bodies and cameras and the sensors are recomputed at the new
+  // state. mj_step leaves them where they were before its last integration, so without that a
+  // render or the ground truth would show the joints one step (2 ms) behind jointAngles().
+  void step(int steps = 1, const std::function<void(int)>& before_step = {});
   double time() const;
   double timestep() const;
   // Back to the model's initial state (time 0, joints at 0, targets 0).

@@ -42,14 +42,13 @@ void SimHead::grab(StereoFrame& frame) { renderer_->render(frame, options_.chann
 void SimHead::wait(double seconds) {
   const double dt = mujoco_.timestep();
   const int steps = std::max(1, static_cast<int>(std::lround(seconds / dt)));
-  for (int k = 0; k < steps; ++k) {
+  const JointVector max_step = limits_.velocity * dt;
+  mujoco_.step(steps, [&](int) {
     // Velocity-limited trajectory to the goal, as the firmware's PID set-point generator.
     JointVector ctrl = mujoco_.jointTargets();
-    const JointVector step = limits_.velocity * dt;
-    ctrl += (goal_ - ctrl).cwiseMax(-step).cwiseMin(step);
+    ctrl += (goal_ - ctrl).cwiseMax(-max_step).cwiseMin(max_step);
     mujoco_.setJointTargets(limits_.clamp(ctrl));
-    mujoco_.step();
-  }
+  });
   if (options_.realtime) {
     const auto due = wall_start_ + std::chrono::duration<double>(mujoco_.time() - sim_start_);
     std::this_thread::sleep_until(due);

@@ -97,6 +97,24 @@ TEST(MujocoHead, ActuatorsReachTheirTargets) {
   EXPECT_LT(head.jointVelocities().norm(), 0.05);
 }
 
+// mj_step leaves body and camera poses at the state before its last integration: a render after
+// it showed a moving eye 2 ms behind the angle its encoder reported (0.3 degree at 3 rad/s).
+TEST(MujocoHead, CamerasAreWhereTheJointsAreAfterAStep) {
+  MujocoHead head(tableTop());
+  head.setJointTargets(JointVector(0, 0, 0.4, -0.4));
+  int calls = 0;
+  head.step(10, [&](int k) { EXPECT_EQ(k, calls++); });
+  EXPECT_EQ(calls, 10);
+  ASSERT_GT(std::abs(head.jointVelocities()[2]), 1.0) << "the eye must be moving";
+  const Eigen::Isometry3d after_step = head.cameraPose(Eye::Left);
+  head.setPose(head.jointAngles());  // recomputes the poses at the same joint angles
+  const Eigen::Isometry3d at_angles = head.cameraPose(Eye::Left);
+  const Eigen::Vector3d a = after_step.linear().col(2), b = at_angles.linear().col(2);
+  const double angle_deg = std::atan2(a.cross(b).norm(), a.dot(b)) * 180.0 / M_PI;
+  EXPECT_LT(angle_deg, 1e-6);
+  EXPECT_LT((after_step.translation() - at_angles.translation()).norm(), 1e-9);
+}
+
 TEST(MujocoHead, StepsDeterministically) {
   MujocoHead a(tableTop()), b(tableTop());
   for (MujocoHead* h : {&a, &b}) {

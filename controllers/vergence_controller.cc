@@ -577,10 +577,13 @@ struct VergenceController::Impl {
     times.grab_ms = msSince(t0);
     const bool was_tracking = tracking;
     ++frames_since_fixation;
-    if (tracking)
+    bool searched = false;
+    if (tracking) {
       track(state, obs, times);
-    else
+    } else if (std::abs(state.velocities[0]) <= params.search_max_neck_speed_rad_s) {
       search(state, obs, times);
+      searched = true;
+    }
     t0 = Clock::now();
     head.wait(params.control_period_s);
     times.command_ms += msSince(t0);
@@ -590,8 +593,8 @@ struct VergenceController::Impl {
       view.frame = summary.frames;
       view.t = state.time;
       view.images = &frame;
-      view.maps = was_tracking ? nullptr : &maps;
-      view.regions = was_tracking ? nullptr : &regions;
+      view.maps = searched ? &maps : nullptr;
+      view.regions = searched ? &regions : nullptr;
       view.tracking = tracking;
       view.landmark[0] = position[0];
       view.landmark[1] = position[1];
@@ -602,10 +605,10 @@ struct VergenceController::Impl {
     }
     ++summary.frames;
     t_grab.push_back(times.grab_ms);
-    if (!was_tracking) {
+    if (searched) {
       t_saliency.push_back(times.saliency_ms);
       t_select.push_back(times.select_ms);
-    } else {
+    } else if (was_tracking) {
       t_track.push_back(times.track_ms);
     }
     t_command.push_back(times.command_ms);

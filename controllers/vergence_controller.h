@@ -72,6 +72,11 @@ struct VergenceParams {
   // A stall's pose within this of the head's joints (every joint, degrees) is skipped.
   double stall_same_pose_deg = 2.0;
   int search_regions = 8;  // regions taken from each eye's scan path per search frame
+  // No landmark is looked for while the neck pans faster than this (rad/s): after a fixation it
+  // turns to recentre the eyes (neck_recenter_deg), and a landmark chosen then cannot converge
+  // before the neck has stopped, so its convergence time was the neck's settling, not the
+  // vergence (docs/STEREO.md, "Waiting for the neck"). Infinity: search on every frame.
+  double search_max_neck_speed_rad_s = 0.3;
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
   bool aim_at_object_centre = true;
@@ -121,8 +126,9 @@ struct FrameView {
   int frame = 0;
   double t = 0;
   const StereoFrame* images = nullptr;
-  const std::array<SaliencyMaps, 2>* maps = nullptr;   // null on tracking frames
-  const std::array<EyeRegions, 2>* regions = nullptr;  // null on tracking frames
+  // Null on frames without a search (tracking, or waiting for the neck).
+  const std::array<SaliencyMaps, 2>* maps = nullptr;
+  const std::array<EyeRegions, 2>* regions = nullptr;
   bool tracking = false;
   cv::Point2d landmark[2];  // current landmark estimate per eye (when tracking)
   Eye master = Eye::Left;

@@ -22,10 +22,9 @@ class FixationList : public VergenceObserver {
 };
 
 struct Loop {
-  Loop()
+  explicit Loop(const VergenceParams& params = {})
       : head(SimHeadOptions{.scene = projectDataDir() / "scenes" / "table_top.xml"}),
-        controller(head, HeadKinematics(head.mujoco().geometry()), VergenceParams{},
-                   SaliencyParams{}) {}
+        controller(head, HeadKinematics(head.mujoco().geometry()), params, SaliencyParams{}) {}
   SimHead head;
   VergenceController controller;
   FixationList seen;
@@ -57,6 +56,54 @@ TEST(VergenceStep, ResetAtRestStartsTheSearchOver) {
   EXPECT_EQ(again.index, 2) << "counts go on";
   EXPECT_NEAR(again.depth_m, first.depth_m, 1e-6) << "the first landmark again: IOR forgotten";
   EXPECT_EQ(again.frames, first.frames);
+}
+
+// Frames whose search ran (maps given to the observer) and whether a landmark was being verged on
+// after each, with the neck's speed the frame started at.
+class SearchLog : public VergenceObserver {
+ public:
+  void onFrame(const FrameView& v) override {
+    searched.push_back(v.maps != nullptr);
+    tracking.push_back(v.tracking);
+  }
+  std::vector<bool> searched, tracking;
+};
+
+// With the neck turning fast (as when it recentres the eyes after a fixation), the search waits:
+// a landmark chosen then would converge only once the neck has stopped.
+TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
+  for (const bool waits : {true, false}) {
+    VergenceParams params;
+    if (!waits) params.search_max_neck_speed_rad_s = INFINITY;
+    Loop l(params);
+    JointVector turn = JointVector::Zero();
+    turn[0] = 0.6;
+    l.head.write(turn);
+    l.head.wait(0.04);
+    SearchLog log;
+    std::vector<double> neck_speed;
+    for (int k = 0; k < 40 && (log.tracking.empty() || !log.tracking.back()); ++k) {
+      neck_speed.push_back(std::abs(l.head.read().velocities[0]));
+      l.controller.step(&log);
+    }
+    const double limit = VergenceParams{}.search_max_neck_speed_rad_s;
+    int fast = 0, fast_searched = 0, fast_chosen = 0;
+    for (size_t k = 0; k < neck_speed.size(); ++k) {
+      if (neck_speed[k] <= limit) continue;
+      ++fast;
+      fast_searched += log.searched[k];
+      fast_chosen += log.tracking[k];
+    }
+    if (waits) {
+      EXPECT_GE(fast, 3) << "the neck turned faster than " << limit << " rad/s for a few frames";
+      EXPECT_EQ(fast_searched, 0);
+      EXPECT_EQ(fast_chosen, 0);
+      ASSERT_FALSE(log.tracking.empty());
+      EXPECT_TRUE(log.tracking.back()) << "a landmark is chosen once the neck has slowed";
+    } else {
+      EXPECT_GT(fast_searched, 0) << "without the wait the search runs during the turn";
+    }
+  }
 }
 
 // Nothing to fixate: a plain wall. The run starts at home, so the first stall's turn (home)

@@ -84,9 +84,11 @@ struct VergenceController::Impl {
   // Each eye's horizontal errors (degrees) on the frames since the landmark was chosen or the
   // aim last moved, newest last (see VergenceParams::hunting_frames).
   std::array<std::vector<double>, 2> error_history;
-  double neck_pan_target = 0;     // held while verging on one landmark
-  int frames_since_fixation = 0;  // or since the last stall turn
-  int stalls = 0;                 // stalled searches since the last fixation
+  double neck_pan_target = 0;          // held while verging on one landmark
+  int frames_since_fixation = 0;       // or since the last stall turn
+  int stalls = 0;                      // stalled searches since the last fixation
+  int waited_frames = 0;               // search frames skipped in a row for the neck's turn
+  double unreached_neck_target = NAN;  // a neck target the search stopped waiting for
 
   int fixation_index = 0;
   double first_frame_time = 0;
@@ -193,6 +195,22 @@ struct VergenceController::Impl {
     target = limits.clamp(target);
     head.write(target);
     neck_pan_target = target[0];
+  }
+
+  // Whether the search waits this frame for the neck (VergenceParams::search_max_neck_speed_rad_s
+  // and the two after it).
+  bool neckStillTurning(const HeadState& state) {
+    if (std::abs(state.velocities[0]) > params.search_max_neck_speed_rad_s) return true;
+    const bool far =
+        std::abs(neck_pan_target - state.angles[0]) * 180 / M_PI > params.search_max_neck_turn_deg;
+    if (!far || neck_pan_target == unreached_neck_target) {
+      waited_frames = 0;
+      return false;
+    }
+    if (++waited_frames <= params.search_max_wait_frames) return true;
+    unreached_neck_target = neck_pan_target;  // not waited for again
+    waited_frames = 0;
+    return false;
   }
 
   void emitRejection(VergenceObserver* obs, const HeadState& state, Eye eye,
@@ -580,7 +598,7 @@ struct VergenceController::Impl {
     bool searched = false;
     if (tracking) {
       track(state, obs, times);
-    } else if (std::abs(state.velocities[0]) <= params.search_max_neck_speed_rad_s) {
+    } else if (!neckStillTurning(state)) {
       search(state, obs, times);
       searched = true;
     }
@@ -623,6 +641,10 @@ VergenceController::VergenceController(HeadBackend& head, const HeadKinematics& 
   require(params.control_period_s > 0 && params.control_period_s <= 1,
           "vergence: control period must be in (0, 1] s");
   require(params.max_frames_per_fixation >= 1, "vergence: max frames per fixation must be >= 1");
+  require(params.search_max_neck_speed_rad_s > 0 && params.search_max_neck_turn_deg > 0,
+          "vergence: the neck speed and turn the search waits for must be > 0 (infinity: never)");
+  require(params.search_max_wait_frames >= 0,
+          "vergence: the frames the search waits for the neck must be >= 0");
 }
 
 VergenceController::~VergenceController() = default;

@@ -72,11 +72,16 @@ struct VergenceParams {
   // A stall's pose within this of the head's joints (every joint, degrees) is skipped.
   double stall_same_pose_deg = 2.0;
   int search_regions = 8;  // regions taken from each eye's scan path per search frame
-  // No landmark is looked for while the neck pans faster than this (rad/s): after a fixation it
-  // turns to recentre the eyes (neck_recenter_deg), and a landmark chosen then cannot converge
-  // before the neck has stopped, so its convergence time was the neck's settling, not the
-  // vergence (docs/STEREO.md, "Waiting for the neck"). Infinity: search on every frame.
+  // No landmark is looked for while the neck pans faster than this (rad/s), or while it is
+  // still more than search_max_neck_turn_deg from its target (it has just been told to turn and
+  // not picked up speed yet), the latter for at most search_max_wait_frames in a row (a neck
+  // that cannot reach its target does not stop the search). After a fixation the neck turns to
+  // recentre the eyes (neck_recenter_deg), a stall turns it too; a landmark chosen then cannot
+  // converge before the neck has stopped, and its convergence time was the neck's settling, not
+  // the vergence (docs/STEREO.md, session 13). Infinity for both: search on every frame.
   double search_max_neck_speed_rad_s = 0.3;
+  double search_max_neck_turn_deg = 1.0;
+  int search_max_wait_frames = 25;
   // Verge on the middle of the object under a verified landmark (its disparity-specific pixels,
   // stereo/object_centre.h) rather than on the salient spot, which sits on edges and corners.
   bool aim_at_object_centre = true;

@@ -2,6 +2,7 @@
 // the head back at rest starts the search over, as on a fresh start; a stall at home looks aside.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <vector>
@@ -74,6 +75,8 @@ class SearchLog : public VergenceObserver {
 TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
   for (const bool waits : {true, false}) {
     VergenceParams params;
+    // The turn below is the test's, not the controller's: it waits for the neck's speed only.
+    params.search_max_neck_turn_deg = INFINITY;
     if (!waits) params.search_max_neck_speed_rad_s = INFINITY;
     Loop l(params);
     JointVector turn = JointVector::Zero();
@@ -104,6 +107,57 @@ TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
       EXPECT_GT(fast_searched, 0) << "without the wait the search runs during the turn";
     }
   }
+}
+
+// A head whose neck does not turn (a jammed joint, a dead motor): the neck keeps its angle
+// whatever is commanded; the rest is the simulated head's.
+class StuckNeckHead : public HeadBackend {
+ public:
+  explicit StuckNeckHead(SimHead& head) : head_(head), neck_(head.read().angles[0]) {}
+  std::string name() const override { return "stuck-neck"; }
+  HeadState read() override { return head_.read(); }
+  void write(const JointVector& targets) override {
+    JointVector t = targets;
+    t[0] = neck_;
+    head_.write(t);
+  }
+  void grab(StereoFrame& frame) override { head_.grab(frame); }
+  void wait(double seconds) override { head_.wait(seconds); }
+  void stop() override { head_.stop(); }
+  JointLimits limits() const override { return head_.limits(); }
+  EncoderCalibration encoder() const override { return head_.encoder(); }
+  double baseline() const override { return head_.baseline(); }
+
+ private:
+  SimHead& head_;
+  double neck_;
+};
+
+// A plain wall: the search stalls and the head is told to look aside; with a neck that cannot
+// turn, the search waits for it only search_max_wait_frames frames, then goes on.
+TEST(VergenceStep, ANeckThatCannotTurnDelaysTheSearchOnlyABoundedTime) {
+  const std::filesystem::path dir = test::makeTempDir("vergence-stuck-neck-test");
+  const std::filesystem::path scene = test::writeSceneWithHead(
+      dir, "plain_wall.xml",
+      "<geom name='wall' type='box' pos='3 0 1.2' size='0.05 6 3' rgba='0.7 0.72 0.75 1'/>");
+  SimHead sim(SimHeadOptions{.scene = scene});
+  StuckNeckHead head(sim);
+  VergenceParams params;
+  VergenceController controller(head, HeadKinematics(sim.mujoco().geometry()), params,
+                                SaliencyParams{});
+  SearchLog log;
+  for (int k = 0; k < params.stalled_frames + params.search_max_wait_frames + 10; ++k)
+    controller.step(&log);
+  EXPECT_NEAR(sim.read().angles[0], 0.0, 1e-3) << "the neck did not turn";
+  // The longest run of frames without a search.
+  int longest = 0, run = 0;
+  for (const bool searched : log.searched) {
+    run = searched ? 0 : run + 1;
+    longest = std::max(longest, run);
+  }
+  EXPECT_EQ(longest, params.search_max_wait_frames);
+  EXPECT_TRUE(log.searched.back()) << "the search goes on";
+  std::filesystem::remove_all(dir);
 }
 
 // Nothing to fixate: a plain wall. The run starts at home, so the first stall's turn (home)

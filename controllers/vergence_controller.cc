@@ -675,6 +675,8 @@ void VergenceController::reset() {
   s.frames = 0;
   s.frames_since_fixation = 0;
   s.stalls = 0;
+  s.waited_frames = 0;
+  s.unreached_neck_target = NAN;
   s.started = false;
 }
 

@@ -109,6 +109,13 @@ TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
   }
 }
 
+// Nothing to fixate: a plain grey wall 3 m ahead, filling the view.
+std::filesystem::path writePlainWallScene(const std::filesystem::path& dir) {
+  return test::writeSceneWithHead(
+      dir, "plain_wall.xml",
+      "<geom name='wall' type='box' pos='3 0 1.2' size='0.05 6 3' rgba='0.7 0.72 0.75 1'/>");
+}
+
 // A head whose neck does not turn (a jammed joint, a dead motor): the neck keeps its angle
 // whatever is commanded; the rest is the simulated head's.
 class StuckNeckHead : public HeadBackend {
@@ -137,9 +144,7 @@ class StuckNeckHead : public HeadBackend {
 // turn, the search waits for it only search_max_wait_frames frames, then goes on.
 TEST(VergenceStep, ANeckThatCannotTurnDelaysTheSearchOnlyABoundedTime) {
   const std::filesystem::path dir = test::makeTempDir("vergence-stuck-neck-test");
-  const std::filesystem::path scene = test::writeSceneWithHead(
-      dir, "plain_wall.xml",
-      "<geom name='wall' type='box' pos='3 0 1.2' size='0.05 6 3' rgba='0.7 0.72 0.75 1'/>");
+  const std::filesystem::path scene = writePlainWallScene(dir);
   SimHead sim(SimHeadOptions{.scene = scene});
   StuckNeckHead head(sim);
   VergenceParams params;
@@ -164,9 +169,7 @@ TEST(VergenceStep, ANeckThatCannotTurnDelaysTheSearchOnlyABoundedTime) {
 // would repeat the search that stalled; the head looks aside instead (stall_pans_deg[1]).
 TEST(VergenceStep, AStallAtHomeLooksAsideFirst) {
   const std::filesystem::path dir = test::makeTempDir("vergence-stall-test");
-  const std::filesystem::path scene = test::writeSceneWithHead(
-      dir, "plain_wall.xml",
-      "<geom name='wall' type='box' pos='3 0 1.2' size='0.05 6 3' rgba='0.7 0.72 0.75 1'/>");
+  const std::filesystem::path scene = writePlainWallScene(dir);
   SimHead head(SimHeadOptions{.scene = scene});
   VergenceParams params;
   ASSERT_GE(params.stall_pans_deg.size(), 2u);

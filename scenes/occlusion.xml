@@ -1,6 +1,10 @@
 <!-- Occlusion: a near post 0.40 m in front of the head hides the object "hidden_ball" from the
      right eye only; the left eye sees it past the post. Both eyes see the cards and the post.
-     The eyes turn about their optical centres, so panning an eye never uncovers the ball. -->
+     The eyes turn about their optical centres, so panning an eye never uncovers the ball.
+     The post is taller than the view (there is no bounded silhouette to fixate on it), so the
+     scene holds five other objects that both eyes see: the first-five-fixations bar of
+     `smart eval vergence` asks for five different objects, and before session 14 the scene had
+     three (it could not pass however well the loop worked). -->
 <mujoco model="occlusion">
   <include file="../models/smart_head.xml"/>
   <asset>
@@ -8,7 +12,10 @@
     <material name="floor_mat" texture="floor_tex" texrepeat="10 10"/>
     <texture name="wall_tex" type="2d" builtin="flat" rgb1="0.75 0.75 0.78" width="64" height="64" mark="random" random="0.04" markrgb="0.65 0.65 0.7"/>
     <material name="wall_mat" texture="wall_tex" texrepeat="6 6"/>
-    <texture name="card_tex" type="cube" builtin="flat" rgb1="0.95 0.95 0.9" width="128" height="128" mark="random" random="0.35" markrgb="0.05 0.1 0.2"/>
+    <texture name="card_tex" type="cube" builtin="flat" rgb1="0.95 0.95 0.9" width="16" height="16" mark="random" random="0.35" markrgb="0.05 0.1 0.2"/>
+    <!-- 16 texels across the card: at 1.5 m one mark is two pixels wide. With 128 (before session
+         14) the marks were a fifth of a pixel, the mipmapped card rendered as flat grey as light
+         as the wall, and nothing was left of the texture that makes it a textured card. -->
     <material name="card_mat" texture="card_tex"/>
   </asset>
   <worldbody>
@@ -31,6 +38,13 @@
     </body>
     <body name="box_red" pos="2.00 -0.15 1.00" euler="0 0 0.5">
       <geom type="box" size="0.08 0.08 0.08" rgba="0.85 0.1 0.1 1"/>
+    </body>
+    <!-- Both eyes see these two: the post's shadow on the eyes' rays lies at y < 0. -->
+    <body name="cylinder_green" pos="0.85 0.22 1.05">
+      <geom type="cylinder" size="0.035 0.06" rgba="0.1 0.7 0.25 1"/>
+    </body>
+    <body name="box_purple" pos="2.30 0.40 1.35" euler="0 0 0.3">
+      <geom type="box" size="0.07 0.07 0.07" rgba="0.55 0.2 0.75 1"/>
     </body>
   </worldbody>
 </mujoco>

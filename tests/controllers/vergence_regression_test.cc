@@ -55,15 +55,18 @@ TEST(VergenceRegression, CardsInTheNearFarSceneAreVergedAndRangedWithinTheBars) 
   EXPECT_LE(median(convergence_s), 0.5);
 }
 
-TEST(VergenceRegression, NoFixationOnWhatOnlyOneEyeSees) {
-  // The hidden ball is salient in the left eye only: it must never be fixated; what both eyes
-  // see (the post, the cards, the box) may be.
-  const auto fixations = run("occlusion", 3);
-  EXPECT_GE(fixations.size(), 1u) << "nothing fixated in 500 frames";
+TEST(VergenceRegression, NoFixationOnWhatOnlyOneEyeSeesAndTheFirstFiveOnFiveObjects) {
+  // The hidden ball is salient in the left eye only: it must never be fixated. Both eyes see the
+  // two cards, the two boxes and the cylinder (and the post, taller than the view): the first
+  // five fixations must land on five different objects, the first-5 bar of issue 5.
+  const auto fixations = run("occlusion", 5);
+  std::vector<std::string> objects;
   for (const ScoredFixation& f : fixations) {
     EXPECT_FALSE(f.monocular) << f.record.truth->object;
     EXPECT_NE(f.record.truth->object, "hidden_ball");
+    objects.push_back(f.record.truth ? f.record.truth->object : "");
   }
+  EXPECT_EQ(firstFiveShortfall(objects), "");
 }
 
 TEST(VergenceRegression, AnObjectLargerThanItsIorDiscIsNotFixatedTwice) {

@@ -79,6 +79,7 @@ struct VergenceController::Impl {
   cv::Point2d aim_offset;     // from the landmark to where the eyes verge (the object's middle)
   bool reaimed = false;       // the aim was checked once the eyes came close (see track)
   bool aimed_beside = false;  // converged beside the object once; the aim moved (see track)
+  bool rim_moved = false;     // ...or near its rim (VergenceParams::rim_share)
   cv::Point2d position[2];    // where the eyes verge: feature + aim_offset
   double depth_estimate = NAN;
   // Each eye's horizontal errors (degrees) on the frames since the landmark was chosen or the
@@ -344,6 +345,7 @@ struct VergenceController::Impl {
     aim_offset = objectCentreOffset(l);
     reaimed = false;
     aimed_beside = false;
+    rim_moved = false;
     for (auto& h : error_history) h.clear();
     updatePositions();
     saliency = l.saliency;
@@ -466,26 +468,40 @@ struct VergenceController::Impl {
       // The axes must meet on the object: when its silhouette is found around the aimed point
       // and the point is not on it, the eyes verge beside the object (on the wall behind, at
       // the object's depth); the aim moves onto the silhouette's middle once, else the landmark
-      // is given up.
+      // is given up. A point on the silhouette but near its rim (farther from the middle than
+      // rim_share of its radius) moves there too: the other eye's axis, a pixel or two off,
+      // passes beside a rim onto the background. After that move the slave eye's axis must be
+      // near its own silhouette's middle too, else the eyes are on two different outlines.
       const int mi = eyeIndex(master);
       const ObjectCentre here = silhouetteAround(master, position);
       if (params.require_silhouette && !(here.valid && here.filled)) {
         abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
         return;
       }
-      if (here.valid && here.filled && !here.landmark_on_silhouette) {
+      const double off_middle_px =
+          here.valid && here.filled
+              ? std::hypot(here.master.x - position[mi].x, here.master.y - position[mi].y)
+              : 0.0;
+      const bool near_rim = here.valid && here.filled && here.landmark_on_silhouette &&
+                            off_middle_px > params.rim_share * here.radius_px;
+      if (here.valid && here.filled && (!here.landmark_on_silhouette || near_rim)) {
         if (aimed_beside) {
-          abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
+          if (!near_rim) {
+            abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
+            return;
+          }
+        } else {
+          aimed_beside = true;
+          rim_moved = near_rim;
+          spdlog::debug("axes {} the object: aim moved by ({:.1f}, {:.1f}) px",
+                        near_rim ? "near the rim of" : "beside", here.master.x - position[mi].x,
+                        here.master.y - position[mi].y);
+          aim_offset += here.master - position[mi];
+          for (auto& h : error_history) h.clear();
+          updatePositions();
+          commandTowards(state);
           return;
         }
-        aimed_beside = true;
-        spdlog::debug("axes beside the object: aim moved by ({:.1f}, {:.1f}) px",
-                      here.master.x - position[mi].x, here.master.y - position[mi].y);
-        aim_offset += here.master - position[mi];
-        for (auto& h : error_history) h.clear();
-        updatePositions();
-        commandTowards(state);
-        return;
       }
       // Inhibition of return holds for where the eyes end up, not only for where the landmark
       // was chosen: a fixation inside a fixated region is a return. The chosen spot joins that
@@ -500,6 +516,14 @@ struct VergenceController::Impl {
       // The same in the slave eye: both axes must meet the object.
       const Eye slave = master == Eye::Left ? Eye::Right : Eye::Left;
       const ObjectCentre there = silhouetteAround(slave, position);
+      const double slave_off =
+          std::hypot(there.master.x - position[1 - mi].x, there.master.y - position[1 - mi].y);
+      if (rim_moved && !(there.valid && there.filled && there.landmark_on_silhouette &&
+                         slave_off <= params.rim_share * there.radius_px)) {
+        abandon(state, obs, "the slave eye's axis is not on the object's middle",
+                std::min(ncc[0], ncc[1]));
+        return;
+      }
       if (there.valid && there.filled && !there.landmark_on_silhouette) {
         abandon(state, obs, "the slave eye's axis passes beside the object",
                 std::min(ncc[0], ncc[1]));
@@ -645,6 +669,7 @@ VergenceController::VergenceController(HeadBackend& head, const HeadKinematics& 
           "vergence: the neck speed and turn the search waits for must be > 0 (infinity: never)");
   require(params.search_max_wait_frames >= 0,
           "vergence: the frames the search waits for the neck must be >= 0");
+  require(params.rim_share > 0, "vergence: rim_share must be > 0 (infinity: never)");
 }
 
 VergenceController::~VergenceController() = default;

@@ -44,6 +44,9 @@ struct VergenceParams {
   // silhouette is found (ObjectCentre::filled) lies on the background (a wall, the floor) or on
   // something larger than the window.
   bool require_silhouette = true;
+  // A converged point on the silhouette but farther than rim_share of its radius from its middle
+  // sits near the rim: the aim moves onto the middle (see track). Infinity: never.
+  double rim_share = 0.6;
   // ...tested too when a landmark farther than this is chosen (metres; infinity: never), around
   // the landmark: one with no bounded silhouette is rejected that frame, not after frames of
   // verging on it. A nearer object is large in the view and often cut by the image's edge until

@@ -69,6 +69,32 @@ TEST(VergenceRegression, NoFixationOnWhatOnlyOneEyeSeesAndTheFirstFiveOnFiveObje
   EXPECT_EQ(firstFiveShortfall(objects), "");
 }
 
+TEST(VergenceRegression, AxesNearAnObjectsRimMoveOntoItsMiddleAndMissNoObject) {
+  // Three generated scenes of session 13's evaluation (generated_016 of seed 501, _002 of 401,
+  // _017 of 101) where a fixation converged on a near object's rim: the master's axis on the
+  // silhouette's edge, the slave's a pixel beside it on the wall 4.5 m away. With
+  // VergenceParams::rim_share the aim moves onto the silhouette's middle and each fixation lands
+  // on an object; without (rim_share infinite) the last one of each run is on the background.
+  ScratchDir dir("smart-rim-test");
+  for (const auto& [seed, fixations] : {std::pair{517u, 1}, {403u, 4}, {118u, 2}}) {
+    SceneGeneratorOptions g;
+    g.seed = seed;
+    g.objects = 8;
+    VergenceEvalOptions o;
+    o.fixations_per_scene = fixations;
+    o.max_frames_per_scene = 500;
+    const auto scored = runVergenceScene(
+        writeGeneratedScene(dir.path(), "generated_" + std::to_string(seed) + ".xml", g), o,
+        nullptr);
+    EXPECT_EQ(scored.size(), size_t(fixations)) << "seed " << seed;
+    for (const ScoredFixation& f : scored) {
+      ASSERT_TRUE(f.record.truth.has_value());
+      EXPECT_FALSE(f.record.truth->object.empty())
+          << "seed " << seed << ": fixation " << f.record.event.index << " on the background";
+    }
+  }
+}
+
 TEST(VergenceRegression, AnObjectLargerThanItsIorDiscIsNotFixatedTwice) {
   // Two generated scenes (those of `smart eval vergence --seed 1`, generated_000 and _016) where
   // a checkered card and an ellipsoid were fixated twice: a landmark chosen on the object outside

@@ -315,6 +315,12 @@ struct VergenceController::Impl {
                         std::max(camera().width, camera().height), &silhouette_finder);
   }
 
+  // The aimed point in eye m lies within rim_share of silhouette c's radius of its middle.
+  bool nearMiddle(const ObjectCentre& c, Eye m) const {
+    const cv::Point2d d = c.master - position[eyeIndex(m)];
+    return std::hypot(d.x, d.y) <= params.rim_share * c.radius_px;
+  }
+
   // The fixation's figure-and-ground test (see track), made when a landmark is chosen: a landmark
   // with no bounded silhouette around it (a floor's checkers, a wall's edge) is not worth the
   // frames of verging on it.
@@ -478,30 +484,24 @@ struct VergenceController::Impl {
         abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
         return;
       }
-      const double off_middle_px =
-          here.valid && here.filled
-              ? std::hypot(here.master.x - position[mi].x, here.master.y - position[mi].y)
-              : 0.0;
-      const bool near_rim = here.valid && here.filled && here.landmark_on_silhouette &&
-                            off_middle_px > params.rim_share * here.radius_px;
-      if (here.valid && here.filled && (!here.landmark_on_silhouette || near_rim)) {
-        if (aimed_beside) {
-          if (!near_rim) {
-            abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
-            return;
-          }
-        } else {
-          aimed_beside = true;
-          rim_moved = near_rim;
-          spdlog::debug("axes {} the object: aim moved by ({:.1f}, {:.1f}) px",
-                        near_rim ? "near the rim of" : "beside", here.master.x - position[mi].x,
-                        here.master.y - position[mi].y);
-          aim_offset += here.master - position[mi];
-          for (auto& h : error_history) h.clear();
-          updatePositions();
-          commandTowards(state);
-          return;
-        }
+      const bool bounded = here.valid && here.filled;
+      const bool beside = bounded && !here.landmark_on_silhouette;
+      const bool near_rim = bounded && here.landmark_on_silhouette && !nearMiddle(here, master);
+      if (beside && aimed_beside) {
+        abandon(state, obs, "the axes pass beside the object", std::min(ncc[0], ncc[1]));
+        return;
+      }
+      if ((beside || near_rim) && !aimed_beside) {
+        aimed_beside = true;
+        rim_moved = near_rim;
+        const cv::Point2d d = here.master - position[mi];
+        spdlog::debug("axes {} the object: aim moved by ({:.1f}, {:.1f}) px",
+                      near_rim ? "near the rim of" : "beside", d.x, d.y);
+        aim_offset += d;
+        for (auto& h : error_history) h.clear();
+        updatePositions();
+        commandTowards(state);
+        return;
       }
       // Inhibition of return holds for where the eyes end up, not only for where the landmark
       // was chosen: a fixation inside a fixated region is a return. The chosen spot joins that
@@ -516,10 +516,8 @@ struct VergenceController::Impl {
       // The same in the slave eye: both axes must meet the object.
       const Eye slave = master == Eye::Left ? Eye::Right : Eye::Left;
       const ObjectCentre there = silhouetteAround(slave, position);
-      const double slave_off =
-          std::hypot(there.master.x - position[1 - mi].x, there.master.y - position[1 - mi].y);
       if (rim_moved && !(there.valid && there.filled && there.landmark_on_silhouette &&
-                         slave_off <= params.rim_share * there.radius_px)) {
+                         nearMiddle(there, slave))) {
         abandon(state, obs, "the slave eye's axis is not on the object's middle",
                 std::min(ncc[0], ncc[1]));
         return;

@@ -31,6 +31,8 @@ void registerTable1(CLI::App* eval) {
       ->default_str("ico icos icos-ica");
   cmd->add_option("--filters", o->ica_filters,
                   "ICA filter file of icos-ica (default: models/ica_filters_default.json)");
+  cmd->add_flag("--figure-gate", o->figure_gate,
+                "Gate the symmetry axes by figure and ground (not in the paper; docs/SALIENCY.md)");
   cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")
       ->required();
   cmd->callback([o, out] {

@@ -32,6 +32,7 @@ namespace fs = std::filesystem;
 struct IcaTrainArgs {
   std::string images, out;
   int scenes = 0, width = 320, height = 240;
+  bool figure_gate = false;  // SaliencyParams::symmetry_figure_gate
   IcaTrainingOptions training;
 };
 
@@ -69,6 +70,7 @@ void runIcaTrain(IcaTrainArgs a) {
   require(!a.images.empty() || a.scenes > 0, "ica-train: give --images and/or --scenes N > 0");
   SaliencyParams params;
   params.model = SaliencyModel::Icos;  // the four maps I, O, S, C; no filters needed to train
+  params.symmetry_figure_gate = a.figure_gate;
   SaliencyMapBuilder builder(params);
   std::vector<SaliencyMaps> training;
   if (!a.images.empty()) {
@@ -113,6 +115,7 @@ void runIcaTrain(IcaTrainArgs a) {
     what << " --patch-size " << a.training.patch_size << " --components " << a.training.components
          << " --patches-per-image " << a.training.patches_per_image << " --seed "
          << a.training.seed;
+    if (a.figure_gate) what << " --figure-gate";
     a.training.trained_on = what.str();
   }
   FastIcaResult diagnostics;
@@ -148,6 +151,8 @@ void registerIcaTrainCommand(CLI::App& app) {
       ->check(CLI::Range(1, 1000000))
       ->default_val(400);
   cmd->add_option("--seed", args->training.seed, "Patch sampling and FastICA seed")->default_val(1);
+  cmd->add_flag("--figure-gate", args->figure_gate,
+                "Learn on symmetry maps gated by figure and ground (not in the paper)");
   cmd->add_option("--out", args->out, "Output filter file (JSON)")->required();
   cmd->callback([args] { runIcaTrain(*args); });
 }

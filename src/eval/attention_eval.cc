@@ -99,6 +99,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
     SaliencyParams p;
     p.model = parseSaliencyModel(m);
     p.ica_filter_file = o.ica_filters;
+    p.symmetry_figure_gate = o.figure_gate;
     params.push_back(p);
     builders.emplace_back(p);
     result.models.push_back({m});

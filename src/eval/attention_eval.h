@@ -38,6 +38,7 @@ struct Table1Options {
   int width = 320, height = 240;
   std::vector<std::string> models = {"ico", "icos", "icos-ica"};
   std::filesystem::path ica_filters;  // icos-ica's filter file; empty: the default
+  bool figure_gate = false;           // SaliencyParams::symmetry_figure_gate
   std::filesystem::path out_dir;      // empty: nothing written
   void validate() const;              // throws SmartError naming the bad option
 };

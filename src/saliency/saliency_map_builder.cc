@@ -102,7 +102,8 @@ void SaliencyMapBuilder::Impl::compute(const cv::Mat& image, SaliencyMaps& out) 
   if (with_symmetry) {
     for (int s = kMapLevel; s <= kCoarsestSurround; ++s)
       symmetry_network.compute(features[s].orientation, features[s + 1].orientation,
-                               features[s + 2].orientation, symmetry[s]);
+                               features[s + 2].orientation, symmetry[s],
+                               params.symmetry_figure_gate ? &features[s] : nullptr, color);
     conspicuity([&](int l) -> const cv::Mat& { return symmetry[l]; }, out.symmetry);
   } else {
     out.symmetry.create(out.intensity.size(), CV_32FC1);

@@ -43,6 +43,9 @@ struct SaliencyParams {
   SaliencyModel model = SaliencyModel::IcosIca;
   // ICA filter file for IcosIca; empty = defaultIcaFilterFile() (models/ica_filters_default.json).
   std::filesystem::path ica_filter_file;
+  // Gate the symmetry network's axes by figure and ground (SymmetryNetwork::compute): not in the
+  // paper; off by default. The shipped ICA filters are learned on ungated maps (docs/SALIENCY.md).
+  bool symmetry_figure_gate = false;
   ScanPathParams scan_path;
 };
 

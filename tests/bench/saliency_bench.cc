@@ -121,14 +121,16 @@ void BM_SaliencyStage_CenterSurroundIntensity(benchmark::State& state) {
     csdn.normalize(acc);
   }
 }
+// Argument 1: with the figure-and-ground gate (SaliencyParams::symmetry_figure_gate).
 void BM_SaliencyStage_SymmetryNetwork(benchmark::State& state) {
   Stages s;
   SymmetryNetwork network;
   std::array<cv::Mat, kPyramidLevels> out;
+  const bool gate = state.range(0) != 0;
   for (auto _ : state)
     for (int l = kMapLevel; l <= kCoarsestSurround; ++l)
       network.compute(s.features[l].orientation, s.features[l + 1].orientation,
-                      s.features[l + 2].orientation, out[l]);
+                      s.features[l + 2].orientation, out[l], gate ? &s.features[l] : nullptr);
 }
 void BM_SaliencyStage_IcaEq1(benchmark::State& state) {
   SaliencyParams params;
@@ -154,7 +156,7 @@ void BM_SaliencyStage_ScanPath5(benchmark::State& state) {
 BENCHMARK(BM_SaliencyStage_Pyramid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_Features)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_CenterSurroundIntensity)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SaliencyStage_SymmetryNetwork)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SaliencyStage_SymmetryNetwork)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_IcaEq1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_ScanPath5)->Unit(benchmark::kMicrosecond);
 

@@ -64,12 +64,12 @@ void SymmetryNetwork::compute(const OrientationMaps& level_s, const OrientationM
   }
   // The figure gate's channels, padded once for every flank offset.
   const int figure_channels = figure ? (figure_color ? 3 : 1) : 0;
-  const std::array<const cv::Mat*, 3> channels = {figure ? &figure->intensity : nullptr,
-                                                  figure ? &figure->red_green : nullptr,
-                                                  figure ? &figure->blue_yellow : nullptr};
-  for (int i = 0; i < figure_channels; ++i)
-    cv::copyMakeBorder(*channels[i], figure_padded_[i], kFlankPad, kFlankPad, kFlankPad, kFlankPad,
-                       cv::BORDER_REPLICATE);
+  if (figure) {
+    const cv::Mat* channels[3] = {&figure->intensity, &figure->red_green, &figure->blue_yellow};
+    for (int i = 0; i < figure_channels; ++i)
+      cv::copyMakeBorder(*channels[i], figure_padded_[i], kFlankPad, kFlankPad, kFlankPad,
+                         kFlankPad, cv::BORDER_REPLICATE);
+  }
   out.create(size, CV_32FC1);
   out.setTo(0);
   const cv::Rect centre(kPad, kPad, size.width, size.height);

@@ -39,16 +39,20 @@ TEST(SymmetryNetwork, BarRespondsOnItsAxisMoreThanAStepEdge) {
   EXPECT_GT(on_axis, 2 * at_edge);
 }
 
+// The share of the plain network's response at (32, 40) that the figure gate keeps.
+double gatedShareAtAxis(const cv::Mat& picture) {
+  const float plain = symmetryOf(picture).at<float>(32, 40);
+  EXPECT_GT(plain, 0) << "the plain network must answer on the axis";
+  return symmetryOf(picture, true).at<float>(32, 40) / plain;
+}
+
 TEST(SymmetryNetwork, FigureGateKeepsABarsAxis) {
   // A dark bar on a uniform ground: its inside differs from the ground on both flanks alike.
   // The two coarser scales (edges 4 and 8 px from the axis, flanks twice as far, on the ground)
   // are kept; the finest (edges 2 px off, flanks on the bar's own edges) is not.
   cv::Mat picture(64, 128, CV_32FC1, cv::Scalar(0.5));
   cv::rectangle(picture, cv::Rect(36, 0, 8, 64), cv::Scalar(0.1), cv::FILLED);
-  const float plain = symmetryOf(picture).at<float>(32, 40);
-  const float gated = symmetryOf(picture, true).at<float>(32, 40);
-  ASSERT_GT(plain, 0);
-  EXPECT_GT(gated, 0.3 * plain);
+  EXPECT_GT(gatedShareAtAxis(picture), 0.3);
 }
 
 TEST(SymmetryNetwork, FigureGateVetoesTheGapBetweenTwoObjects) {
@@ -58,10 +62,7 @@ TEST(SymmetryNetwork, FigureGateVetoesTheGapBetweenTwoObjects) {
   cv::Mat picture(64, 128, CV_32FC1, cv::Scalar(0.5));
   cv::rectangle(picture, cv::Rect(12, 0, 24, 64), cv::Scalar(0.1), cv::FILLED);
   cv::rectangle(picture, cv::Rect(44, 0, 24, 64), cv::Scalar(0.9), cv::FILLED);
-  const float plain = symmetryOf(picture).at<float>(32, 40);
-  const float gated = symmetryOf(picture, true).at<float>(32, 40);
-  ASSERT_GT(plain, 0);
-  EXPECT_LT(gated, 0.1 * plain);
+  EXPECT_LT(gatedShareAtAxis(picture), 0.1);
 }
 
 TEST(SymmetryNetwork, FigureGateVetoesMostOfATexture) {

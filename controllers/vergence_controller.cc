@@ -480,11 +480,11 @@ struct VergenceController::Impl {
       // near its own silhouette's middle too, else the eyes are on two different outlines.
       const int mi = eyeIndex(master);
       const ObjectCentre here = silhouetteAround(master, position);
-      if (params.require_silhouette && !(here.valid && here.filled)) {
+      const bool bounded = here.valid && here.filled;
+      if (params.require_silhouette && !bounded) {
         abandon(state, obs, "no bounded object around the fixated point", std::min(ncc[0], ncc[1]));
         return;
       }
-      const bool bounded = here.valid && here.filled;
       const bool beside = bounded && !here.landmark_on_silhouette;
       const bool near_rim = bounded && here.landmark_on_silhouette && !nearMiddle(here, master);
       if (beside && aimed_beside) {

@@ -14,11 +14,24 @@
 namespace smart {
 namespace {
 
-std::vector<ScoredFixation> run(const std::string& scene, int fixations) {
+std::vector<ScoredFixation> runFile(const std::filesystem::path& scene, int fixations) {
   VergenceEvalOptions o;
   o.fixations_per_scene = fixations;
   o.max_frames_per_scene = 500;
-  return runVergenceScene(projectDataDir() / "scenes" / (scene + ".xml"), o, nullptr);
+  return runVergenceScene(scene, o, nullptr);
+}
+
+std::vector<ScoredFixation> run(const std::string& scene, int fixations) {
+  return runFile(projectDataDir() / "scenes" / (scene + ".xml"), fixations);
+}
+
+// The generated scene of `seed` (8 objects, as `smart eval vergence` makes them), written to dir.
+std::vector<ScoredFixation> runGenerated(const ScratchDir& dir, unsigned seed, int fixations) {
+  SceneGeneratorOptions g;
+  g.seed = seed;
+  g.objects = 8;
+  return runFile(writeGeneratedScene(dir.path(), "generated_" + std::to_string(seed) + ".xml", g),
+                 fixations);
 }
 
 double median(std::vector<double> v) {
@@ -77,15 +90,7 @@ TEST(VergenceRegression, AxesNearAnObjectsRimMoveOntoItsMiddleAndMissNoObject) {
   // on an object; without (rim_share infinite) the last one of each run is on the background.
   ScratchDir dir("smart-rim-test");
   for (const auto& [seed, fixations] : {std::pair{517u, 1}, {403u, 4}, {118u, 2}}) {
-    SceneGeneratorOptions g;
-    g.seed = seed;
-    g.objects = 8;
-    VergenceEvalOptions o;
-    o.fixations_per_scene = fixations;
-    o.max_frames_per_scene = 500;
-    const auto scored = runVergenceScene(
-        writeGeneratedScene(dir.path(), "generated_" + std::to_string(seed) + ".xml", g), o,
-        nullptr);
+    const auto scored = runGenerated(dir, seed, fixations);
     EXPECT_EQ(scored.size(), size_t(fixations)) << "seed " << seed;
     for (const ScoredFixation& f : scored) {
       ASSERT_TRUE(f.record.truth.has_value());
@@ -101,15 +106,7 @@ TEST(VergenceRegression, AnObjectLargerThanItsIorDiscIsNotFixatedTwice) {
   // its fixation's IOR disc, the aim then moved onto the object's middle, inside the disc.
   ScratchDir dir("smart-return-test");
   for (const unsigned seed : {1u, 17u}) {
-    SceneGeneratorOptions g;
-    g.seed = seed;
-    g.objects = 8;
-    VergenceEvalOptions o;
-    o.fixations_per_scene = 5;
-    o.max_frames_per_scene = 500;
-    const auto fixations = runVergenceScene(
-        writeGeneratedScene(dir.path(), "generated_" + std::to_string(seed) + ".xml", g), o,
-        nullptr);
+    const auto fixations = runGenerated(dir, seed, 5);
     EXPECT_GE(fixations.size(), 4u) << "seed " << seed;
     std::map<std::string, int> times;
     for (const ScoredFixation& f : fixations)

@@ -1,6 +1,6 @@
 // huntsAcrossZero: an eye whose error jumps across zero by less than a pixel is on its landmark;
-// one still approaching, or hunting by more than a pixel, is not. liesInFixatedRegion: a point
-// is a return to a fixated region only within its disc and at its depth.
+// one still approaching, or hunting by more than a pixel, is not. ConvergenceMonitor: both eyes
+// on the aimed point and still is converged; moving, off vertically or not approaching is not.
 #include "controllers/convergence.h"
 
 #include <gtest/gtest.h>
@@ -41,32 +41,57 @@ TEST(HuntsAcrossZero, OnlyTheLastFramesCount) {
   EXPECT_FALSE(huntsAcrossZero(std::vector<double>{0.1, -0.1}, 4, kPixelDeg)) << "too few frames";
 }
 
-// A region fixated 1 m ahead of an eye at (0, 0.06, 0), disc of 5 degrees.
-const Eigen::Vector3d kEye(0, 0.06, 0), kRegion(1.0, 0.06, 0);
-const double kRadius = 5 * M_PI / 180;
+PinholeCamera camera320() { return PinholeCamera::fromHorizontalFov(50 * M_PI / 180, 320, 240); }
 
-Eigen::Vector3d seenAt(double azimuth_deg, double distance) {
-  const double a = azimuth_deg * M_PI / 180;
-  return kEye + distance * Eigen::Vector3d(std::cos(a), std::sin(a), 0);
+// The aimed point `dx` pixels right of the image centre in both eyes, `dy` below in the master.
+struct Aimed {
+  cv::Point2d position[2];
+  Aimed(double dx, double dy) { position[0] = position[1] = {159.5 + dx, 119.5 + dy}; }
+};
+
+TEST(ConvergenceMonitor, OnTheAxesAndStillIsConverged) {
+  ConvergenceMonitor m(ConvergenceParams{}, 0.02);
+  const ConvergenceReading r =
+      m.update(camera320(), Aimed(0, 0).position, Eye::Left, JointVector::Zero());
+  EXPECT_TRUE(r.converged());
+  EXPECT_EQ(r.worstHorizontalDeg(), 0.0);
 }
 
-TEST(LiesInFixatedRegion, AnotherSpotOfTheSameObjectIsAReturn) {
-  EXPECT_TRUE(liesInFixatedRegion(kEye, seenAt(3, 1.04), kRegion, kRadius, 0.08));
-  EXPECT_TRUE(liesInFixatedRegion(kEye, seenAt(-4, 0.95), kRegion, kRadius, 0.08));
+TEST(ConvergenceMonitor, MovingEyesOrAVerticalErrorAreNot) {
+  ConvergenceMonitor m(ConvergenceParams{}, 0.02);
+  EXPECT_FALSE(m.update(camera320(), Aimed(0, 0).position, Eye::Left, JointVector(0, 0, 0.2, 0))
+                   .converged());
+  EXPECT_FALSE(
+      m.update(camera320(), Aimed(0, 3).position, Eye::Left, JointVector::Zero()).converged())
+      << "3 px below: about 0.47 degree";
+  // The tilt still moving: converged only if it stays within the bound next frame too.
+  EXPECT_FALSE(
+      m.update(camera320(), Aimed(0, 1).position, Eye::Left, JointVector(0, 5, 0, 0)).converged());
 }
 
-TEST(LiesInFixatedRegion, OutsideTheDiscIsNot) {
-  EXPECT_FALSE(liesInFixatedRegion(kEye, seenAt(6, 1.0), kRegion, kRadius, 0.08));
+TEST(ConvergenceMonitor, AnEyeHuntingByAPixelIsOnItsLandmarkWhileItMoves) {
+  ConvergenceMonitor m(ConvergenceParams{}, 0.02);
+  const JointVector moving(0, 0, 0.2, 0.2);
+  ConvergenceReading r;
+  for (int k = 0; k < 4; ++k)
+    r = m.update(camera320(), Aimed(k % 2 ? -0.5 : 0.5, 0).position, Eye::Left, moving);
+  EXPECT_TRUE(r.converged());
+  m.restart();
+  r = m.update(camera320(), Aimed(0.5, 0).position, Eye::Left, moving);
+  EXPECT_FALSE(r.converged()) << "restart forgets the history";
 }
 
-TEST(LiesInFixatedRegion, AnObjectInFrontOrBehindInsideTheDiscIsNot) {
-  // A bottle behind the fixated mug, a near ball in front of a far one.
-  EXPECT_FALSE(liesInFixatedRegion(kEye, seenAt(2, 1.17), kRegion, kRadius, 0.08));
-  EXPECT_FALSE(liesInFixatedRegion(kEye, seenAt(0, 0.3), kRegion, kRadius, 0.08));
-}
-
-TEST(LiesInFixatedRegion, ThePointAtTheEyeIsNot) {
-  EXPECT_FALSE(liesInFixatedRegion(kEye, kEye, kRegion, kRadius, 0.08));
+TEST(ConvergenceMonitor, StillFarOffAfterTheApproachFramesIsGivenUp) {
+  const ConvergenceParams p;
+  ConvergenceMonitor m(p, 0.02);
+  const ConvergenceReading far =
+      m.update(camera320(), Aimed(20, 0).position, Eye::Left, JointVector::Zero());
+  EXPECT_FALSE(m.notApproaching(p.approach_frames - 1, far));
+  EXPECT_TRUE(m.notApproaching(p.approach_frames, far));
+  const ConvergenceReading close =
+      m.update(camera320(), Aimed(2, 0).position, Eye::Left, JointVector::Zero());
+  EXPECT_FALSE(m.notApproaching(p.approach_frames, close));
+  EXPECT_TRUE(m.outOfFrames(p.max_frames));
 }
 
 }  // namespace

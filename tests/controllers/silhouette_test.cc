@@ -39,7 +39,7 @@ Rejections runOnTheEndOfAWall(bool test_at_choice) {
       "rgba=\"0.6 0.6 0.62 1\"/>");
   SimHead head(SimHeadOptions{.scene = scene});
   VergenceParams params;
-  if (!test_at_choice) params.silhouette_at_choice_beyond_m = INFINITY;
+  if (!test_at_choice) params.acceptance.silhouette_at_choice_beyond_m = INFINITY;
   VergenceController controller(head, HeadKinematics(head.mujoco().geometry()), params,
                                 SaliencyParams{});
   Rejections seen;

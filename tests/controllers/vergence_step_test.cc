@@ -76,8 +76,8 @@ TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
   for (const bool waits : {true, false}) {
     VergenceParams params;
     // The turn below is the test's, not the controller's: it waits for the neck's speed only.
-    params.search_max_neck_turn_deg = INFINITY;
-    if (!waits) params.search_max_neck_speed_rad_s = INFINITY;
+    params.neck.search_max_turn_deg = INFINITY;
+    if (!waits) params.neck.search_max_speed_rad_s = INFINITY;
     Loop l(params);
     JointVector turn = JointVector::Zero();
     turn[0] = 0.6;
@@ -89,7 +89,7 @@ TEST(VergenceStep, NoLandmarkIsChosenWhileTheNeckTurnsFast) {
       neck_speed.push_back(std::abs(l.head.read().velocities[0]));
       l.controller.step(&log);
     }
-    const double limit = VergenceParams{}.search_max_neck_speed_rad_s;
+    const double limit = VergenceParams{}.neck.search_max_speed_rad_s;
     int fast = 0, fast_searched = 0, fast_chosen = 0;
     for (size_t k = 0; k < neck_speed.size(); ++k) {
       if (neck_speed[k] <= limit) continue;
@@ -151,7 +151,7 @@ TEST(VergenceStep, ANeckThatCannotTurnDelaysTheSearchOnlyABoundedTime) {
   VergenceController controller(head, HeadKinematics(sim.mujoco().geometry()), params,
                                 SaliencyParams{});
   SearchLog log;
-  for (int k = 0; k < params.stalled_frames + params.search_max_wait_frames + 10; ++k)
+  for (int k = 0; k < params.neck.stalled_frames + params.neck.search_max_wait_frames + 10; ++k)
     controller.step(&log);
   EXPECT_NEAR(sim.read().angles[0], 0.0, 1e-3) << "the neck did not turn";
   // The longest run of frames without a search.
@@ -160,7 +160,7 @@ TEST(VergenceStep, ANeckThatCannotTurnDelaysTheSearchOnlyABoundedTime) {
     run = searched ? 0 : run + 1;
     longest = std::max(longest, run);
   }
-  EXPECT_EQ(longest, params.search_max_wait_frames);
+  EXPECT_EQ(longest, params.neck.search_max_wait_frames);
   EXPECT_TRUE(log.searched.back()) << "the search goes on";
   std::filesystem::remove_all(dir);
 }
@@ -172,15 +172,15 @@ TEST(VergenceStep, AStallAtHomeLooksAsideFirst) {
   const std::filesystem::path scene = writePlainWallScene(dir);
   SimHead head(SimHeadOptions{.scene = scene});
   VergenceParams params;
-  ASSERT_GE(params.stall_pans_deg.size(), 2u);
-  ASSERT_EQ(params.stall_pans_deg[0], 0.0) << "the first stall turns home";
+  ASSERT_GE(params.neck.stall_pans_deg.size(), 2u);
+  ASSERT_EQ(params.neck.stall_pans_deg[0], 0.0) << "the first stall turns home";
   VergenceController controller(head, HeadKinematics(head.mujoco().geometry()), params,
                                 SaliencyParams{});
-  const RunSummary ran = controller.run(1, params.stalled_frames + 20);
+  const RunSummary ran = controller.run(1, params.neck.stalled_frames + 20);
   EXPECT_EQ(ran.fixations, 0);
   const double pan_deg = head.read().angles[0] * 180 / M_PI;
-  EXPECT_GT(pan_deg * params.stall_pans_deg[1], 0) << "neck pan " << pan_deg << " deg";
-  EXPECT_GT(std::abs(pan_deg), 2.0) << "the neck turns towards " << params.stall_pans_deg[1];
+  EXPECT_GT(pan_deg * params.neck.stall_pans_deg[1], 0) << "neck pan " << pan_deg << " deg";
+  EXPECT_GT(std::abs(pan_deg), 2.0) << "the neck turns towards " << params.neck.stall_pans_deg[1];
   std::filesystem::remove_all(dir);
 }
 

@@ -1,0 +1,96 @@
+// ObjectAim on a rendered card both eyes verge on: a landmark chosen near the card's rim is aimed
+// towards its middle, a blob track at itself; the re-aim near convergence happens once per landmark
+// and only close to it.
+#include "controllers/object_aim.h"
+
+#include <gtest/gtest.h>
+
+#include "controllers/verged_card.h"
+
+namespace smart {
+namespace {
+
+constexpr double kIorPx = 40;
+
+StereoLandmark landmarkAt(double dx, double dy) {
+  StereoLandmark l;
+  l.master = Eye::Left;
+  l.position[0] = l.position[1] = {159.5 + dx, 119.5 + dy};
+  l.master_region.x = l.position[0].x;
+  l.master_region.y = l.position[0].y;
+  l.master_region.radius = kIorPx;
+  l.ncc = 0.95;
+  return l;
+}
+
+// At the choice the middle is looked for in a window of 0.6 IOR radii around the landmark, which
+// a landmark near the rim sees only part of the card in: the aim moves well towards the middle.
+TEST(ObjectAim, ALandmarkNearTheRimIsAimedTowardsTheMiddle) {
+  test::VergedCard card;
+  for (const double dx : {-30.0, 30.0}) {
+    ObjectAim aim(AimParams{}, ObjectCentreParams{});
+    LandmarkTracker tracker;
+    const StereoLandmark l = landmarkAt(dx, 0);
+    std::string reason;
+    ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+    ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Template) << "textured there";
+    const cv::Point2d offset = aim.offsetAtChoice(card.color, l, tracker, kIorPx);
+    EXPECT_LT(std::hypot(dx + offset.x, offset.y), 0.65 * std::abs(dx)) << dx;
+
+    AimParams off;
+    off.at_object_centre = false;
+    ObjectAim plain(off, ObjectCentreParams{});
+    EXPECT_EQ(plain.offsetAtChoice(card.color, l, tracker, kIorPx), cv::Point2d(0, 0));
+  }
+}
+
+TEST(ObjectAim, ABlobTrackAimsAtItsOwnCentroid) {
+  test::VergedCard card;
+  ObjectAim aim(AimParams{}, ObjectCentreParams{});
+  LandmarkTracker tracker;
+  const StereoLandmark l = landmarkAt(0, 0);
+  std::string reason;
+  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Blob) << "a plain patch of the card there";
+  EXPECT_EQ(aim.offsetAtChoice(card.color, l, tracker, kIorPx), cv::Point2d(0, 0));
+}
+
+TEST(ObjectAim, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
+  test::VergedCard card;
+  AimParams p;
+  p.reanchor_inside = false;
+  ObjectAim aim(p, ObjectCentreParams{});
+  LandmarkTracker tracker;
+  const StereoLandmark l = landmarkAt(-22, -20);
+  std::string reason;
+  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  AimedLandmark aimed;
+  aimed.master = Eye::Left;
+  aim.offsetAtChoice(card.color, l, tracker, kIorPx);  // arms the re-aim; the aim stays put
+  aimed.follow(tracker);
+  const double far[2] = {2.0, 0.2}, close[2] = {0.5, -0.4};
+  EXPECT_FALSE(aim.reaimNearConvergence(card.color, far, kIorPx, tracker, aimed));
+  ASSERT_TRUE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed));
+  EXPECT_NEAR(aimed.position[0].x, 159.5, 4) << "onto the card's middle";
+  EXPECT_NEAR(aimed.position[0].y, 119.5, 4);
+  EXPECT_EQ(aimed.position[0], aimed.feature[0] + aimed.offset);
+  EXPECT_FALSE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed)) << "once";
+}
+
+TEST(ObjectAim, TheConvergedExtentCoversTheCard) {
+  test::VergedCard card;
+  ObjectAim aim(AimParams{}, ObjectCentreParams{});
+  LandmarkTracker tracker;
+  const StereoLandmark l = landmarkAt(0, 0);
+  std::string reason;
+  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  AimedLandmark aimed;
+  aimed.follow(tracker);
+  const double extent = aim.convergedExtentPx(card.color, aimed, ObjectCentre{}, tracker, kIorPx);
+  EXPECT_GE(extent, tracker.extentPx());
+  EXPECT_GE(extent, 25) << "the card reaches about 33 px from its middle";
+  EXPECT_LE(extent, 1.5 * kIorPx + tracker.extentPx());
+}
+
+}  // namespace
+}  // namespace smart

@@ -36,6 +36,7 @@ find_package(glfw3 3.3 REQUIRED)
 set(SMART_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
 add_subdirectory(controllers)
+add_subdirectory(src/config)  # every parameter from one file (after the stages it configures)
 add_subdirectory(src/viewer)  # the picture of the loop (window and recordings)
 add_subdirectory(src/eval)
 add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend

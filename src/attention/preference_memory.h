@@ -63,6 +63,11 @@ class PreferenceMemory {
   const FeatureLayout& layout() const { return layout_; }
   const FuzzyArtParams& artParams() const { return preferred_.params(); }
   const PreferenceGainParams& gainParams() const { return gain_; }
+  // How the memory modulates (not stored in memory files: a configuration's); validated.
+  void setGainParams(const PreferenceGainParams& gain) {
+    gain.validate();
+    gain_ = gain;
+  }
   const HierarchicalArt& preferred() const { return preferred_; }
   const HierarchicalArt& refused() const { return refused_; }
   HierarchicalArt& memoryFor(Supervision s);

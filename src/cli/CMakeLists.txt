@@ -11,6 +11,7 @@ add_executable(smart
   stereo_command.cc
   view_command.cc
   backend_factory.cc
+  config_command.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and
@@ -23,4 +24,4 @@ target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
 target_link_libraries(smart PRIVATE smart_hw)
-target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo smart_viewer)
+target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo smart_viewer smart_config)

@@ -15,5 +15,6 @@ void registerRunCommand(CLI::App& app);
 void registerEvalCommand(CLI::App& app);
 void registerStereoCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
+void registerConfigCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -6,6 +6,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "eval/attention_eval.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
@@ -41,9 +42,20 @@ void registerTable1(CLI::App* eval) {
       ->default_str("disc");
   cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")
       ->required();
-  cmd->callback([o, out, ior] {
+  auto config_path = std::make_shared<std::string>();
+  addConfigOption(*cmd, *config_path);
+  cmd->callback([cmd, o, out, ior, config_path] {
     o->out_dir = *out;
-    o->ior_shape = parseIorShape(*ior);
+    // The configuration's saliency section where no flag says otherwise.
+    SmartConfig config = loadConfigOption(*config_path);
+    if (given(*cmd, "--filters")) config.saliency.ica_filter_file = o->ica_filters;
+    if (given(*cmd, "--figure-gate")) config.saliency.symmetry_figure_gate = o->figure_gate;
+    if (given(*cmd, "--ior")) config.saliency.scan_path.ior_shape = parseIorShape(*ior);
+    o->ica_filters = config.saliency.ica_filter_file;
+    o->figure_gate = config.saliency.symmetry_figure_gate;
+    o->ior_shape = config.saliency.scan_path.ior_shape;
+    o->saliency = config.saliency;
+    o->config = configJson(config);
     const auto result = evaluateObjectPreference(*o, [](int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table1: image %d/%d\n", i, n);
     });
@@ -80,8 +92,28 @@ void registerTable2(CLI::App* eval) {
       ->default_val(o->model);
   cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")
       ->required();
-  cmd->callback([o, out] {
+  auto config_path = std::make_shared<std::string>();
+  addConfigOption(*cmd, *config_path);
+  cmd->callback([cmd, o, out, config_path] {
     o->out_dir = *out;
+    // With --config, its top-down keys where no flag says otherwise.
+    SmartConfig config = loadConfigOption(*config_path);
+    ScanPathParams& sp = config.saliency.scan_path;
+    if (!config_path->empty()) {
+      if (!given(*cmd, "--retries")) o->modulation_retries = sp.max_modulation_retries;
+      if (!given(*cmd, "--candidates")) o->modulation_candidates = sp.modulation_candidates;
+      if (!given(*cmd, "--recognition-vigilance"))
+        o->recognition_vigilance = config.memory.gain.recognition_vigilance;
+    }
+    sp.max_modulation_retries = o->modulation_retries;
+    sp.modulation_candidates = o->modulation_candidates;
+    config.memory.gain.recognition_vigilance = o->recognition_vigilance;
+    config.memory.gain.preference_margin = o->preference_margin;
+    config.saliency.model = parseSaliencyModel(o->model);
+    o->saliency = config.saliency;
+    o->art = config.memory.art;
+    o->gain = config.memory.gain;
+    o->config = configJson(config);
     const auto result = evaluatePreference(*o, [](const std::string& phase, int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table2: %s image %d/%d\n", phase.c_str(), i, n);
     });
@@ -108,8 +140,22 @@ void registerPopout(CLI::App* eval) {
       ->default_val("icos-ica");
   cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")
       ->required();
-  cmd->callback([o, out] {
+  auto config_path = std::make_shared<std::string>();
+  addConfigOption(*cmd, *config_path);
+  cmd->callback([cmd, o, out, config_path] {
     o->out_dir = *out;
+    SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraFlags(*cmd, config, o->width, o->height);
+    resolveSaliencyFlags(*cmd, config, o->model, "");
+    LandmarkParams& lp = config.vergence.landmark;
+    if (given(*cmd, "--tau")) lp.tau_m = o->tau_m;
+    if (given(*cmd, "--master-regions")) lp.master_regions = o->master_regions;
+    o->tau_m = lp.tau_m;
+    o->master_regions = lp.master_regions;
+    o->model = std::string(saliencyModelName(config.saliency.model));
+    o->params = config.vergence;
+    o->saliency = config.saliency;
+    o->config = configJson(config);
     const auto result = evaluatePopout(*o, [](const std::string& condition, int i, int n) {
       std::fprintf(stderr, "popout: %s scene %d/%d\n", condition.c_str(), i, n);
     });
@@ -144,8 +190,17 @@ void registerEvalCommand(CLI::App& app) {
                   "the scenes rendered at the angles it reports");
   cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(57600);
   cmd->add_option("--out", *out, "Output folder")->required();
-  cmd->callback([o, out] {
+  auto config_path = std::make_shared<std::string>();
+  addConfigOption(*cmd, *config_path);
+  cmd->callback([cmd, o, out, config_path] {
     o->out_dir = *out;
+    SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraFlags(*cmd, config, o->width, o->height);
+    resolveSaliencyFlags(*cmd, config, o->model, "");
+    o->model = std::string(saliencyModelName(config.saliency.model));
+    o->params = config.vergence;
+    o->saliency = config.saliency;
+    o->config = configJson(config);
     if (!o->extra_scenes.empty()) {
       o->include_hand_made = false;
       o->generated_scenes = 0;

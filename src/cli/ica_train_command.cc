@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -30,7 +31,7 @@ namespace {
 namespace fs = std::filesystem;
 
 struct IcaTrainArgs {
-  std::string images, out;
+  std::string images, out, config;
   int scenes = 0, width = 320, height = 240;
   bool figure_gate = false;  // SaliencyParams::symmetry_figure_gate
   IcaTrainingOptions training;
@@ -66,11 +67,22 @@ std::vector<fs::path> listImages(const std::string& spec) {
   return files;
 }
 
-void runIcaTrain(IcaTrainArgs a) {
+void runIcaTrain(const CLI::App& cmd, IcaTrainArgs a) {
   require(!a.images.empty() || a.scenes > 0, "ica-train: give --images and/or --scenes N > 0");
-  SaliencyParams params;
+  // The configuration's ica_training and saliency keys where no flag says otherwise.
+  SmartConfig config = loadConfigOption(a.config);
+  resolveCameraFlags(cmd, config, a.width, a.height);
+  IcaTrainingOptions& t = config.ica_training;
+  if (given(cmd, "--patch-size")) t.patch_size = a.training.patch_size;
+  if (given(cmd, "--components")) t.components = a.training.components;
+  if (given(cmd, "--patches-per-image")) t.patches_per_image = a.training.patches_per_image;
+  if (given(cmd, "--seed")) t.seed = a.training.seed;
+  if (given(cmd, "--figure-gate")) config.saliency.symmetry_figure_gate = a.figure_gate;
+  t.trained_on = a.training.trained_on;
+  a.training = t;
+  a.figure_gate = config.saliency.symmetry_figure_gate;
+  SaliencyParams params = config.saliency;
   params.model = SaliencyModel::Icos;  // the four maps I, O, S, C; no filters needed to train
-  params.symmetry_figure_gate = a.figure_gate;
   SaliencyMapBuilder builder(params);
   std::vector<SaliencyMaps> training;
   if (!a.images.empty()) {
@@ -154,7 +166,8 @@ void registerIcaTrainCommand(CLI::App& app) {
   cmd->add_flag("--figure-gate", args->figure_gate,
                 "Learn on symmetry maps gated by figure and ground (not in the paper)");
   cmd->add_option("--out", args->out, "Output filter file (JSON)")->required();
-  cmd->callback([args] { runIcaTrain(*args); });
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runIcaTrain(*cmd, *args); });
 }
 
 }  // namespace smart::cli

@@ -24,6 +24,7 @@ int main(int argc, char** argv) {
   smart::cli::registerEvalCommand(app);
   smart::cli::registerStereoCommand(app);
   smart::cli::registerViewCommand(app);
+  smart::cli::registerConfigCommand(app);
   // The libraries' log goes to stderr: stdout carries the commands' JSON.
   spdlog::set_default_logger(spdlog::stderr_color_st("smart"));
   spdlog::set_pattern("[%l] %v");

@@ -9,6 +9,7 @@
 #include "attention/preference_modulator.h"
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
 #include "eval/frame_recorder.h"
@@ -23,7 +24,7 @@ struct RunArgs {
   BackendOptions backend;
   int fixations = 5;
   int max_frames = 0;  // 0: 40 frames per fixation
-  std::string memory, log, record, model = "icos-ica", filters;
+  std::string memory, log, record, model = "icos-ica", filters, config;
   uint64_t seed = 0;
 };
 
@@ -45,7 +46,10 @@ class ProgressPrinter : public VergenceObserver {
   int total_;
 };
 
-void runClosedLoop(const RunArgs& a) {
+void runClosedLoop(const CLI::App& cmd, RunArgs a) {
+  SmartConfig config = loadConfigOption(a.config);
+  resolveCameraFlags(cmd, config, a.backend.width, a.backend.height, &a.backend.baseline);
+  resolveSaliencyFlags(cmd, config, a.model, a.filters);
   Backend backend = makeBackend(a.backend);
   if (backend.sim && a.seed != 0) {
     // A seeded start pose: the eyes and neck a few degrees off, so runs differ but repeat.
@@ -53,16 +57,15 @@ void runClosedLoop(const RunArgs& a) {
     auto jitter = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5) * 0.1; };
     backend.sim->setPose(JointVector(jitter(), 0.5 * jitter(), jitter(), jitter()));
   }
-  SaliencyParams saliency;
-  saliency.model = parseSaliencyModel(a.model);
-  saliency.ica_filter_file = a.filters;
+  const SaliencyParams& saliency = config.saliency;
   std::optional<PreferenceMemory> memory;
   std::optional<PreferenceModulator> modulator;
   if (!a.memory.empty()) {
     memory.emplace(loadPreferenceMemory(a.memory, saliencyFeatureLayout()));
+    memory->setGainParams(config.memory.gain);
     modulator.emplace(*memory);
   }
-  VergenceParams params;
+  const VergenceParams& params = config.vergence;
   VergenceController controller(*backend.head, backend.kinematics, params, saliency,
                                 modulator ? &*modulator : nullptr);
   RunLog log(a.log, backend.truth, backend.right_object, a.backend.scene);
@@ -80,7 +83,10 @@ void runClosedLoop(const RunArgs& a) {
   const int max_frames = a.max_frames > 0 ? a.max_frames : 40 * a.fixations;
   const RunSummary s = controller.run(a.fixations, max_frames, &observers);
   backend.head->stop();
-  log.finish(s, {{"backend", a.backend.backend}, {"scene", a.backend.scene}, {"model", a.model}});
+  log.finish(s, {{"backend", a.backend.backend},
+                 {"scene", a.backend.scene},
+                 {"model", std::string(saliencyModelName(saliency.model))},
+                 {"config", configJson(config)}});
 
   std::printf(
       "%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
@@ -127,7 +133,8 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("--log", args->log, "JSON Lines log of every event");
   cmd->add_option("--record", args->record,
                   "Folder for per-frame PNGs and vergence.avi: what smart view shows");
-  cmd->callback([args] { runClosedLoop(*args); });
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runClosedLoop(*cmd, *args); });
 }
 
 }  // namespace smart::cli

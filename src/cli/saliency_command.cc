@@ -13,6 +13,7 @@
 #include "attention/memory_file.h"
 #include "attention/preference_modulator.h"
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "saliency/saliency_map_builder.h"
@@ -23,7 +24,7 @@ namespace smart::cli {
 namespace {
 
 struct SaliencyArgs {
-  std::string image, model = "icos-ica", filters, out;
+  std::string image, model = "icos-ica", filters, out, config;
   int regions = 5, repeat = 1;
   // --memory FILE (top-down attention stage): its option goes here, and the RegionModulator it
   // builds is passed to computeScanPath in runSaliency (modulator below).
@@ -33,10 +34,10 @@ struct SaliencyArgs {
 // Rounded to 1/per units so the JSON shows short numbers (228.68, not 228.68000000000001).
 double rounded(double value, double per) { return std::round(value * per) / per; }
 
-void runSaliency(const SaliencyArgs& a) {
-  SaliencyParams params;
-  params.model = parseSaliencyModel(a.model);
-  params.ica_filter_file = a.filters;
+void runSaliency(const CLI::App& cmd, const SaliencyArgs& a) {
+  SmartConfig config = loadConfigOption(a.config);
+  resolveSaliencyFlags(cmd, config, a.model, a.filters);
+  const SaliencyParams& params = config.saliency;
   const cv::Mat image = readColorImage(a.image, kMinSaliencyImageSide);
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
@@ -57,6 +58,7 @@ void runSaliency(const SaliencyArgs& a) {
   if (!a.memory.empty()) {
     memory =
         std::make_unique<PreferenceMemory>(loadPreferenceMemory(a.memory, saliencyFeatureLayout()));
+    memory->setGainParams(config.memory.gain);
     preference = std::make_unique<PreferenceModulator>(*memory);
     modulator = preference.get();
   }
@@ -112,7 +114,8 @@ void registerSaliencyCommand(CLI::App& app) {
                   "Preference/refusal memory (smart train) that modulates the scan path");
   cmd->add_option("--out", args->out,
                   "Folder for saliency.png scanpath.png I.png C.png O.png S.png");
-  cmd->callback([args] { runSaliency(*args); });
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runSaliency(*cmd, *args); });
 }
 
 }  // namespace smart::cli

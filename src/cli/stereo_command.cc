@@ -7,6 +7,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -18,7 +19,7 @@ namespace smart::cli {
 namespace {
 
 struct StereoArgs {
-  std::string left, right, out, model = "icos-ica";
+  std::string left, right, out, model = "icos-ica", config;
   FixedPairOptions pair;
 };
 
@@ -44,16 +45,24 @@ cv::Mat overlay(const cv::Mat& left, const cv::Mat& right, const FixedPairResult
   return canvas;
 }
 
-void runStereo(const StereoArgs& a) {
+void runStereo(const CLI::App& cmd, StereoArgs a) {
+  // The configuration's saliency, landmark and search keys where no flag says otherwise.
+  SmartConfig config = loadConfigOption(a.config);
+  resolveSaliencyFlags(cmd, config, a.model, "");
+  if (given(cmd, "--baseline")) config.head.baseline_m = a.pair.baseline_m;
+  if (given(cmd, "--epipolar-tolerance"))
+    config.vergence.landmark.epipolar_tolerance_px = a.pair.landmark.epipolar_tolerance_px;
+  a.pair.baseline_m = config.head.baseline_m;
+  a.pair.landmark = config.vergence.landmark;
+  a.pair.search_regions = config.vergence.search.regions;
+  a.pair.object_window_ior_radii = config.vergence.aim.object_window_ior_radii;
   const cv::Mat left = readColorImage(a.left, kMinSaliencyImageSide);
   const cv::Mat right = readColorImage(a.right, kMinSaliencyImageSide);
   require(left.size() == right.size(),
           a.left + " is " + std::to_string(left.cols) + "x" + std::to_string(left.rows) + " but " +
               a.right + " is " + std::to_string(right.cols) + "x" + std::to_string(right.rows) +
               ": a stereo pair has one size");
-  SaliencyParams saliency;
-  saliency.model = parseSaliencyModel(a.model);
-  const FixedPairResult r = findFixedPairLandmarks(left, right, a.pair, saliency);
+  const FixedPairResult r = findFixedPairLandmarks(left, right, a.pair, config.saliency);
 
   nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
   for (size_t i = 0; i < r.landmarks.size(); ++i) {
@@ -109,7 +118,8 @@ void registerStereoCommand(CLI::App& app) {
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--out", args->out, "Folder for landmarks.png and landmarks.json");
-  cmd->callback([args] { runStereo(*args); });
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runStereo(*cmd, *args); });
 }
 
 }  // namespace smart::cli

@@ -5,6 +5,7 @@
 
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "core/error.h"
 #include "viewer/viewer_app.h"
 
@@ -13,17 +14,20 @@ namespace {
 
 struct ViewArgs {
   BackendOptions backend;
-  std::string memory, model = "icos-ica", filters, script, screenshot_dir = ".";
+  std::string memory, model = "icos-ica", filters, script, screenshot_dir = ".", config;
   bool speak = false;
   double fps = 20;
 };
 
-void runView(const ViewArgs& a) {
+void runView(const CLI::App& cmd, ViewArgs a) {
   // Before anything is loaded: without a display there is nothing to show.
   requireDisplay();
+  SmartConfig config = loadConfigOption(a.config);
+  resolveCameraFlags(cmd, config, a.backend.width, a.backend.height, &a.backend.baseline);
+  resolveSaliencyFlags(cmd, config, a.model, a.filters);
   ViewerOptions o;
-  o.saliency.model = parseSaliencyModel(a.model);
-  o.saliency.ica_filter_file = a.filters;
+  o.saliency = config.saliency;
+  o.vergence = config.vergence;
   o.memory = a.memory;
   o.speak = a.speak;
   o.script = a.script;
@@ -62,7 +66,8 @@ void registerViewCommand(CLI::App& app) {
       ->default_val("icos-ica");
   cmd->add_option("--filters", args->filters,
                   "ICA filter file (default: models/ica_filters_default)");
-  cmd->callback([args] { runView(*args); });
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runView(*cmd, *args); });
 }
 
 }  // namespace smart::cli

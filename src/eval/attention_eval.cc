@@ -104,17 +104,19 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
   std::vector<SaliencyParams> params;
   Table1Result result;
   result.images = o.images;
-  result.settings = {{"busy_background", o.busy_background},
-                     {"ica_filters", o.ica_filters.empty() ? "default" : o.ica_filters.string()},
-                     {"figure_gate", o.figure_gate},
-                     {"ior", std::string(iorShapeName(o.ior_shape))}};
+  if (!o.config.is_null()) result.settings["config"] = o.config;
+  result.settings.update(
+      {{"busy_background", o.busy_background},
+       {"ica_filters", o.ica_filters.empty() ? "default" : o.ica_filters.string()},
+       {"figure_gate", o.figure_gate},
+       {"ior", std::string(iorShapeName(o.ior_shape))}});
   // The filter file may be a scratch file gone after the run: its own account of what it was
   // learned from says which filters they were.
   if (std::find(o.models.begin(), o.models.end(), "icos-ica") != o.models.end())
     result.settings["ica_filters_trained_on"] =
         readIcaFilters(o.ica_filters.empty() ? defaultIcaFilterFile() : o.ica_filters).trained_on;
   for (const std::string& m : o.models) {
-    SaliencyParams p;
+    SaliencyParams p = o.saliency;
     p.model = parseSaliencyModel(m);
     p.ica_filter_file = o.ica_filters;
     p.symmetry_figure_gate = o.figure_gate;

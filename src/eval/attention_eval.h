@@ -51,8 +51,11 @@ struct Table1Options {
   std::filesystem::path ica_filters;    // icos-ica's filter file; empty: the default
   bool figure_gate = false;             // SaliencyParams::symmetry_figure_gate
   IorShape ior_shape = IorShape::Disc;  // ScanPathParams::ior_shape of every model
-  std::filesystem::path out_dir;        // empty: nothing written
-  void validate() const;                // throws SmartError naming the bad option
+  // Every model's saliency parameters but those above (model, filters, gate, IOR shape).
+  SaliencyParams saliency;
+  nlohmann::json config;          // the full configuration, recorded in the settings
+  std::filesystem::path out_dir;  // empty: nothing written
+  void validate() const;          // throws SmartError naming the bad option
 };
 
 struct ModelObjectCounts {

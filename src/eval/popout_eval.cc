@@ -124,6 +124,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
   sharedEglContext();
   ScratchDir dir("smart-popout");
   PopoutResult result;
+  result.config = o.config;
   result.scenes = o.scenes;
   result.master_regions = o.master_regions;
   result.per_scene.resize(o.scenes);
@@ -146,6 +147,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
   for (PopoutCondition* c : {&result.with_depth, &result.without_depth}) {
     const auto start = std::chrono::steady_clock::now();
     VergenceEvalOptions vo;
+    vo.params = o.params;
+    vo.saliency = o.saliency;
     vo.fixations_per_scene = o.fixations;
     vo.max_frames_per_scene = o.max_frames;
     vo.model = o.model;
@@ -199,7 +202,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     // applied with the rendered depth everywhere, as a picture of what the term does), and the
     // fixations of the closed loop with and without the depth term.
     const RenderedView view = renderRestView(scenes[0], o.width, o.height);
-    SaliencyParams sp;
+    SaliencyParams sp = o.saliency;
     sp.model = parseSaliencyModel(o.model);
     SaliencyMapBuilder builder(sp);
     SaliencyMaps maps;
@@ -248,11 +251,13 @@ nlohmann::json PopoutResult::json() const {
                     {"visible_by_depth", s.by_depth},
                     {"with_depth_term", s.with_depth},
                     {"without_depth_term", s.without_depth}});
-  return {{"scenes", scenes},
-          {"master_regions", master_regions},
-          {"with_depth_term", cond(with_depth)},
-          {"without_depth_term", cond(without_depth)},
-          {"per_scene", list}};
+  nlohmann::json j = {{"scenes", scenes},
+                      {"master_regions", master_regions},
+                      {"with_depth_term", cond(with_depth)},
+                      {"without_depth_term", cond(without_depth)},
+                      {"per_scene", list}};
+  if (!config.is_null()) j["config"] = config;
+  return j;
 }
 
 std::string PopoutResult::markdown() const {

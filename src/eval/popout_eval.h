@@ -10,7 +10,9 @@
 #include <string>
 #include <vector>
 
+#include "controllers/vergence_params.h"
 #include "eval/paper_scenes.h"
+#include "saliency/saliency_params.h"
 #include "stereo/landmark_selector.h"
 
 namespace smart {
@@ -27,6 +29,9 @@ struct PopoutOptions {
   int master_regions = LandmarkParams{}.master_regions;
   std::string model = "icos-ica";
   int width = 320, height = 240;
+  VergenceParams params;          // the closed loop's, tau_m and master_regions set from above
+  SaliencyParams saliency;        // its model is replaced by `model`
+  nlohmann::json config;          // the full configuration, recorded in popout.json
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;
 };
@@ -56,6 +61,7 @@ struct PopoutResult {
   int master_regions = 0;
   std::vector<PopoutScene> per_scene;
   PopoutCondition with_depth, without_depth;
+  nlohmann::json config;  // PopoutOptions::config
   nlohmann::json json() const;
   std::string markdown() const;
 };

@@ -141,16 +141,16 @@ Table2Result evaluatePreference(const Table2Options& o,
   if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "table2");
   const auto start = std::chrono::steady_clock::now();
   sharedEglContext();
-  SaliencyParams params;
+  SaliencyParams params = o.saliency;
   params.model = parseSaliencyModel(o.model);
   params.scan_path.max_modulation_retries = o.modulation_retries;
   params.scan_path.modulation_candidates = o.modulation_candidates;
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
-  PreferenceGainParams gain;
+  PreferenceGainParams gain = o.gain;
   gain.recognition_vigilance = o.recognition_vigilance;
   gain.preference_margin = o.preference_margin;
-  PreferenceMemory memory(saliencyFeatureLayout(), kPreferenceArtDefaults, gain);
+  PreferenceMemory memory(saliencyFeatureLayout(), o.art, gain);
   ScratchDir scenes("smart-table2");
   auto render = [&](uint64_t seed) {
     SceneGeneratorOptions g;
@@ -160,6 +160,7 @@ Table2Result evaluatePreference(const Table2Options& o,
     return renderRestView(writeGeneratedScene(scenes.path(), "scene.xml", g), o.width, o.height);
   };
   Table2Result result;
+  result.config = o.config;
   result.train = o.train;
   result.test = o.test;
 
@@ -265,16 +266,19 @@ nlohmann::json Table2Result::json() const {
   auto hits = [](const HitCount& h) {
     return nlohmann::json{{"hits", h.hits}, {"percent", std::round(h.percent * 10) / 10}};
   };
-  return {{"train", train},
-          {"test", test},
-          {"target_class", kTargetClass},
-          {"train_target_in_judged_regions", train_target_in_path},
-          {"train_target_first", train_target_first},
-          {"test_target_visible", test_target_visible},
-          {"categories", {{"preferred", preferred_categories}, {"refused", refused_categories}}},
-          {"bottom_up", hits(bottom_up)},
-          {"top_down", hits(top_down)},
-          {"top_down_target_within_4px", hits(top_down_near)}};
+  nlohmann::json j = {
+      {"train", train},
+      {"test", test},
+      {"target_class", kTargetClass},
+      {"train_target_in_judged_regions", train_target_in_path},
+      {"train_target_first", train_target_first},
+      {"test_target_visible", test_target_visible},
+      {"categories", {{"preferred", preferred_categories}, {"refused", refused_categories}}},
+      {"bottom_up", hits(bottom_up)},
+      {"top_down", hits(top_down)},
+      {"top_down_target_within_4px", hits(top_down_near)}};
+  if (!config.is_null()) j["config"] = config;
+  return j;
 }
 
 std::string Table2Result::markdown() const {

@@ -35,6 +35,11 @@ struct Table2Options {
   int modulation_candidates = ScanPathParams{}.modulation_candidates;
   double recognition_vigilance = PreferenceGainParams{}.recognition_vigilance;
   double preference_margin = 0.0;
+  // The saliency and memory parameters but those above (model, modulation, vigilance, margin).
+  SaliencyParams saliency;
+  FuzzyArtParams art = kPreferenceArtDefaults;
+  PreferenceGainParams gain;
+  nlohmann::json config;          // the full configuration, recorded in table2.json
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
 };
@@ -53,6 +58,7 @@ struct Table2Result {
   HitCount bottom_up, top_down;
   HitCount top_down_near;  // top-down, a target pixel within kNearTargetPx of the centre
   double wall_s = 0;
+  nlohmann::json config;         // Table2Options::config
   nlohmann::json json() const;   // {"train":..,"test":..,"bottom_up":{..},"top_down":{..}}
   std::string markdown() const;  // the table beside the paper's
 };

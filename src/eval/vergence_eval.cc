@@ -84,7 +84,7 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
     moveToRest(*head);
   }
   const MujocoHead& world = *world_state;
-  SaliencyParams saliency;
+  SaliencyParams saliency = o.saliency;
   saliency.model = parseSaliencyModel(o.model);
   VergenceController controller(*head, HeadKinematics(world.geometry()), o.params, saliency);
   RunLog log({}, simulatorTruth(world), simulatorRightObject(world));
@@ -252,6 +252,7 @@ VergenceEvalResult evaluateVergence(
     if (progress)
       progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
   }
+  result.config = o.config;
   result.scenes = sceneOutcomes(names, result.fixations);
   const VergenceMetrics totals = result.metrics;
   result.metrics = scoreFixations(result.fixations, static_cast<int>(scenes.size()));
@@ -332,6 +333,7 @@ nlohmann::json VergenceEvalResult::json() const {
     list.push_back(e);
   }
   j["fixation_list"] = list;
+  if (!config.is_null()) j["config"] = config;
   nlohmann::json per_scene = nlohmann::json::array();
   for (const SceneOutcome& o : scenes)
     per_scene.push_back({{"scene", o.scene},

@@ -27,6 +27,8 @@ struct VergenceEvalOptions {
   std::filesystem::path out_dir;  // empty: nothing written
   bool plots = true;
   VergenceParams params;
+  SaliencyParams saliency;  // its model is replaced by `model`
+  nlohmann::json config;    // the full configuration, recorded in summary.json
   // Non-empty: drive the firmware over this serial port (the bench's pseudo-terminal or the real
   // head) and render each scene at the angles it reports, instead of simulating the head.
   std::string serial_port;
@@ -79,6 +81,7 @@ struct VergenceEvalResult {
   VergenceMetrics metrics;
   std::vector<ScoredFixation> fixations;
   std::vector<SceneOutcome> scenes;
+  nlohmann::json config;  // what it ran with (VergenceEvalOptions::config)
   nlohmann::json json() const;
   std::string markdown() const;  // the table with the bars and pass/fail
 };

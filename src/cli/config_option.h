@@ -1,0 +1,29 @@
+// `--config FILE` on a subcommand: the configuration file a command starts from; its own flags,
+// when given, override the file's keys. `smart config` prints the effective configuration.
+#pragma once
+
+#include <CLI/CLI.hpp>
+#include <string>
+
+#include "config/smart_config.h"
+
+namespace smart::cli {
+
+void addConfigOption(CLI::App& cmd, std::string& path);
+// The file's configuration, or every default when path is empty (SmartError for a bad file).
+SmartConfig loadConfigOption(const std::string& path);
+// Whether the command line gave this flag (so that it overrides the configuration file).
+// A flag the command does not have was not given.
+inline bool given(const CLI::App& cmd, const std::string& flag) {
+  const CLI::Option* o = cmd.get_option_no_throw(flag);
+  return o && o->count() > 0;
+}
+// The image size and baseline: the flags --width, --height, --baseline where given (they then
+// go into config too), else the configuration's.
+void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, int& height,
+                        double* baseline = nullptr);
+// --model and --filters where given, into config's saliency section.
+void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,
+                          const std::string& filters);
+
+}  // namespace smart::cli

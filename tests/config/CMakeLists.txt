@@ -1,0 +1,1 @@
+smart_add_test(smart_config_test unit smart_config_test.cc LIBS smart_config smart_test_support)

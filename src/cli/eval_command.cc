@@ -11,6 +11,7 @@
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
 #include "eval/vergence_eval.h"
+#include "head/head_defaults.h"
 
 namespace smart::cli {
 namespace {
@@ -188,7 +189,7 @@ void registerEvalCommand(CLI::App& app) {
   cmd->add_option("--port", o->serial_port,
                   "Run through the firmware on this serial port (hw bench pty or the real head), "
                   "the scenes rendered at the angles it reports");
-  cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(57600);
+  cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
   cmd->add_option("--out", *out, "Output folder")->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);

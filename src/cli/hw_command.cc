@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cli/commands.h"
+#include "head/head_defaults.h"
 #include "serial_link.h"
 
 namespace smart::cli {
@@ -49,7 +50,7 @@ void registerHwCommand(CLI::App& app) {
   auto options = std::make_shared<SerialLinkOptions>();
   auto count = std::make_shared<int>(5);
   ping->add_option("--port", options->port, "Serial device (or the bench's pty)")->required();
-  ping->add_option("--baud", options->baud, "Baud rate")->default_val(57600);
+  ping->add_option("--baud", options->baud, "Baud rate")->default_val(kDefaultBaud);
   ping->add_option("--count", *count, "Pings to send")->default_val(5)->check(CLI::Range(1, 10000));
   ping->callback([options, count] { runPing(*options, *count); });
 }

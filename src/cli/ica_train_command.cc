@@ -18,6 +18,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "head/head_defaults.h"
 #include "saliency/ica_training.h"
 #include "saliency/saliency_map_builder.h"
 #include "sim/egl_context.h"
@@ -32,7 +33,7 @@ namespace fs = std::filesystem;
 
 struct IcaTrainArgs {
   std::string images, out, config;
-  int scenes = 0, width = 320, height = 240;
+  int scenes = 0, width = kDefaultImageWidth, height = kDefaultImageHeight;
   bool figure_gate = false;  // SaliencyParams::symmetry_figure_gate
   IcaTrainingOptions training;
 };
@@ -150,8 +151,9 @@ void registerIcaTrainCommand(CLI::App& app) {
                   "Also render N generated scenes (seeds 1..N), both eyes")
       ->check(CLI::Range(0, 10000))
       ->default_val(0);
-  cmd->add_option("--width", args->width, "Rendered image width")->default_val(320);
-  cmd->add_option("--height", args->height, "Rendered image height")->default_val(240);
+  cmd->add_option("--width", args->width, "Rendered image width")->default_val(kDefaultImageWidth);
+  cmd->add_option("--height", args->height, "Rendered image height")
+      ->default_val(kDefaultImageHeight);
   cmd->add_option("--patch-size", args->training.patch_size, "Filter side in map pixels (odd)")
       ->check(CLI::Range(1, 31))
       ->default_val(5);

@@ -9,6 +9,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "head/head_defaults.h"
 #include "sim/egl_context.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
@@ -18,8 +19,8 @@ namespace {
 
 struct RenderArgs {
   std::string scene, out, joints;
-  int width = 320, height = 240;
-  double baseline = 0.12;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  double baseline = kDefaultBaselineM;
 };
 
 nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
@@ -97,12 +98,14 @@ void registerRenderCommand(CLI::App& app) {
   cmd->add_option("--scene", args->scene, "Scene MJCF file (includes models/smart_head.xml)")
       ->required();
   cmd->add_option("--out", args->out, "Output folder")->required();
-  cmd->add_option("--width", args->width, "Image width in pixels")->default_val(320);
-  cmd->add_option("--height", args->height, "Image height in pixels")->default_val(240);
+  cmd->add_option("--width", args->width, "Image width in pixels")->default_val(kDefaultImageWidth);
+  cmd->add_option("--height", args->height, "Image height in pixels")
+      ->default_val(kDefaultImageHeight);
   cmd->add_option("--joints", args->joints,
                   "Joint angles in radians: NP,NT,LP,RP or name=rad,... (neck_pan, neck_tilt, "
                   "left_eye_pan, right_eye_pan)");
-  cmd->add_option("--baseline", args->baseline, "Distance between the eyes, m")->default_val(0.12);
+  cmd->add_option("--baseline", args->baseline, "Distance between the eyes, m")
+      ->default_val(kDefaultBaselineM);
   cmd->callback([args] { runRender(*args); });
 }
 

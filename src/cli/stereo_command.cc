@@ -11,6 +11,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "head/head_defaults.h"
 #include "saliency/saliency_params.h"
 #include "saliency/scan_path_drawing.h"
 #include "stereo/fixed_pair.h"
@@ -107,7 +108,7 @@ void registerStereoCommand(CLI::App& app) {
   cmd->add_option("--left", args->left, "Left image")->required();
   cmd->add_option("--right", args->right, "Right image")->required();
   cmd->add_option("--baseline", args->pair.baseline_m, "Distance between the cameras, m")
-      ->default_val(0.12);
+      ->default_val(kDefaultBaselineM);
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
   cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "head/head_defaults.h"
 #include "saliency/scan_path.h"
 
 namespace smart {
@@ -46,7 +47,7 @@ struct Table1Options {
   uint64_t seed = 1;            // image i shows the scene generated with seed + i
   int objects = 8;              // objects per generated scene
   bool busy_background = true;  // SceneGeneratorOptions::busy_background
-  int width = 320, height = 240;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
   std::vector<std::string> models = {"ico", "icos", "icos-ica"};
   std::filesystem::path ica_filters;    // icos-ica's filter file; empty: the default
   bool figure_gate = false;             // SaliencyParams::symmetry_figure_gate

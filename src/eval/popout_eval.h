@@ -12,6 +12,7 @@
 
 #include "controllers/vergence_params.h"
 #include "eval/paper_scenes.h"
+#include "head/head_defaults.h"
 #include "saliency/saliency_params.h"
 #include "stereo/landmark_selector.h"
 
@@ -28,7 +29,7 @@ struct PopoutOptions {
   // controller's default unless changed).
   int master_regions = LandmarkParams{}.master_regions;
   std::string model = "icos-ica";
-  int width = 320, height = 240;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
   VergenceParams params;          // the closed loop's, tau_m and master_regions set from above
   SaliencyParams saliency;        // its model is replaced by `model`
   nlohmann::json config;          // the full configuration, recorded in popout.json

@@ -13,6 +13,7 @@
 
 #include "attention/preference_memory.h"
 #include "eval/paper_scenes.h"
+#include "head/head_defaults.h"
 #include "saliency/scan_path.h"
 
 namespace smart {
@@ -22,7 +23,7 @@ struct Table2Options {
   uint64_t seed = 1;      // training image i: scene seed + i; test image j: seed + train + j
   int objects = 8;        // per scene, the target included
   int train_regions = 8;  // bottom-up scan-path regions the supervisor judges per training image
-  int width = 320, height = 240;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
   // icos, not icos-ica: the ICA filters spread the SM, so the target is less often among the
   // judged and the asked regions (81 against 91 of 96 training images on seed 1). With icos the
   // closer memory decides (margin 0; the memory's default 0.15 was chosen for icos-ica). Chosen

@@ -8,13 +8,14 @@
 #include <vector>
 
 #include "core/error.h"
+#include "head/head_defaults.h"
 
 namespace smart {
 namespace {
 
 constexpr double kEyeHeight = 1.20;                   // models/smart_head.xml: eyes at z = 1.20 m
 constexpr double kEyeForward = 0.03;                  // and x = 0.03 m at zero neck pan
-constexpr double kBaseline = 0.12;                    // default eye separation
+constexpr double kBaseline = kDefaultBaselineM;       // default eye separation
 constexpr double kHalfHfovRad = 25.0 * M_PI / 180;    // half of each eye's 50-degree hfov
 constexpr double kHalfVfovRad = 19.275 * M_PI / 180;  // half of its fovy 38.55 degrees
 constexpr double kFovMarginRad = 1.0 * M_PI / 180;

@@ -7,18 +7,19 @@
 #include <vector>
 
 #include "core/pinhole_camera.h"
+#include "head/head_defaults.h"
 #include "saliency/saliency_map_builder.h"
 #include "stereo/landmark_selector.h"
 
 namespace smart {
 
 struct FixedPairOptions {
-  double baseline_m = 0.12;              // between the optical centres, cameras parallel
-  double hfov_deg = 50.0;                // horizontal field of view (the SMART head's eye cameras)
-  int landmarks = 5;                     // verified landmarks wanted
-  int search_regions = 8;                // regions taken from each eye's scan path per selection
-  int max_selections = 20;               // selections tried before giving up
-  double object_window_ior_radii = 0.6;  // ObjectCentre window half side, in IOR radii
+  double baseline_m = kDefaultBaselineM;  // between the optical centres, cameras parallel
+  double hfov_deg = 50.0;                 // horizontal field of view (the SMART head's eye cameras)
+  int landmarks = 5;                      // verified landmarks wanted
+  int search_regions = 8;                 // regions taken from each eye's scan path per selection
+  int max_selections = 20;                // selections tried before giving up
+  double object_window_ior_radii = 0.6;   // ObjectCentre window half side, in IOR radii
   LandmarkParams landmark;
 };
 

@@ -5,8 +5,7 @@ target_include_directories(smart_hw_bench_models PUBLIC ${CMAKE_CURRENT_SOURCE_D
 target_link_libraries(smart_hw_bench_models PUBLIC smart_core)
 
 add_library(smart_hw_head_bench STATIC head_bench.cc)
-add_dependencies(smart_hw_head_bench smart_head_constants)
-target_include_directories(smart_hw_head_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SMART_HW_GENERATED_DIR}
+target_include_directories(smart_hw_head_bench PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} ${SMART_HEAD_CONSTANTS_DIR}
                            PRIVATE /usr/include/simavr ${SMART_SOURCE_DIR}/hw/protocol)
 target_link_libraries(smart_hw_head_bench PUBLIC smart_hw_bench_models simavr util)
 

@@ -17,7 +17,7 @@ set(SMART_FW_SOURCES
 file(GLOB SMART_FW_HEADERS ${CMAKE_CURRENT_SOURCE_DIR}/*.h ${SMART_SOURCE_DIR}/hw/protocol/*.h)
 set(SMART_FW_FLAGS -mmcu=atmega128 -DF_CPU=16000000UL -DSMART_FW_BAUD=${SMART_FW_BAUD}UL
     -Os -std=gnu99 -Wall -Wextra -Werror -ffunction-sections -fdata-sections
-    -I${CMAKE_CURRENT_SOURCE_DIR} -I${SMART_SOURCE_DIR}/hw/protocol -I${SMART_HW_GENERATED_DIR}
+    -I${CMAKE_CURRENT_SOURCE_DIR} -I${SMART_SOURCE_DIR}/hw/protocol -I${SMART_HEAD_CONSTANTS_DIR}
     -I/usr/include/simavr/avr)
 
 add_custom_command(
@@ -29,4 +29,3 @@ add_custom_command(
   COMMENT "avr-gcc: ATmega128 firmware smart_head_fw.elf (baud ${SMART_FW_BAUD})"
   VERBATIM)
 add_custom_target(smart_firmware ALL DEPENDS ${SMART_FW_ELF} ${SMART_FW_HEX})
-add_dependencies(smart_firmware smart_head_constants)

@@ -1,7 +1,6 @@
 # The serial backend: termios port, protocol link with retries, SerialHead, stereo sources.
 add_library(smart_hw serial_port.cc serial_link.cc serial_head.cc stereo_source.cc)
-add_dependencies(smart_hw smart_head_constants)
 target_include_directories(smart_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
-                           PRIVATE ${SMART_HW_GENERATED_DIR} ${SMART_SOURCE_DIR}/hw/firmware)
+                           PRIVATE ${SMART_HEAD_CONSTANTS_DIR} ${SMART_SOURCE_DIR}/hw/firmware)
 target_link_libraries(smart_hw PUBLIC smart_head smart_hw_protocol smart_sim PRIVATE opencv_videoio
                       opencv_imgproc)

@@ -3,11 +3,18 @@
 smart_add_test(hw_protocol_test unit protocol_test.cc LIBS smart_hw_protocol)
 smart_add_test(hw_bench_models_test unit bench_models_test.cc LIBS smart_hw_bench_models)
 smart_add_test(hw_head_constants_test unit head_constants_test.cc LIBS smart_hw smart_sim)
-target_include_directories(hw_head_constants_test PRIVATE ${SMART_HW_GENERATED_DIR})
+target_include_directories(hw_head_constants_test PRIVATE ${SMART_HEAD_CONSTANTS_DIR})
+# The committed header is what the generator makes of the model now.
+add_test(NAME hw_head_constants_current
+         COMMAND ${CMAKE_COMMAND} -DGENERATOR=$<TARGET_FILE:smart_head_constants_gen>
+                 -DSOURCE_DIR=${SMART_SOURCE_DIR}
+                 -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smart_head_constants_now.h
+                 -P ${CMAKE_CURRENT_SOURCE_DIR}/check_head_constants.cmake)
+set_tests_properties(hw_head_constants_current PROPERTIES LABELS unit)
 
 smart_add_test(hw_hil_test hil hil_test.cc bench_process.cc LIBS smart_hw)
 add_dependencies(hw_hil_test smart_hw_bench smart_firmware)
-target_include_directories(hw_hil_test PRIVATE ${SMART_HW_GENERATED_DIR})
+target_include_directories(hw_hil_test PRIVATE ${SMART_HEAD_CONSTANTS_DIR})
 target_compile_definitions(hw_hil_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
 
 # libFuzzer needs clang; the project compiler may be GCC, so the target is built by hand.

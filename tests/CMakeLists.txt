@@ -34,7 +34,7 @@ function(smart_add_test name label)
                                   RUN_SERIAL ${serial})
 endfunction()
 
-foreach(area core head sim saliency attention stereo controllers eval hw cli viewer)
+foreach(area core head sim saliency attention stereo controllers backends eval hw cli viewer)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()
@@ -47,6 +47,14 @@ add_test(NAME SourceFormat
          COMMAND ${CMAKE_COMMAND} -DCLANG_FORMAT=${SMART_CLANG_FORMAT}
                  -DSOURCE_DIR=${SMART_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/check_format.cmake)
 set_tests_properties(SourceFormat PROPERTIES LABELS lint_nosan)
+
+# The folders include each other without cycles, and the seam, attention, the controller and the
+# serial backend include no simulator header.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+add_test(NAME IncludeGraph
+         COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.py
+                 ${SMART_SOURCE_DIR})
+set_tests_properties(IncludeGraph PROPERTIES LABELS unit)
 
 if(SMART_BUILD_BENCH)
   find_package(benchmark REQUIRED)

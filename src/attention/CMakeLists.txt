@@ -11,5 +11,5 @@ add_library(smart_attention
 target_link_libraries(smart_attention PUBLIC smart_core Eigen3::Eigen PRIVATE ZLIB::ZLIB)
 if(TARGET smart_saliency)
   target_sources(smart_attention PRIVATE preference_modulator.cc scan_path_training.cc)
-  target_link_libraries(smart_attention PUBLIC smart_saliency smart_sim)
+  target_link_libraries(smart_attention PUBLIC smart_saliency smart_head)
 endif()

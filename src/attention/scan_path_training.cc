@@ -20,17 +20,6 @@ Supervision ClassSupervisor::decide(const std::string& object_class) const {
   return Supervision::Ignore;
 }
 
-std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x, double y) {
-  require(eye.segmentation.type() == CV_16UC1,
-          "objectClassAt: the eye image has no segmentation (render with kRenderSegmentation)");
-  const int col = static_cast<int>(std::lround(x)), row = static_cast<int>(std::lround(y));
-  if (col < 0 || row < 0 || col >= eye.segmentation.cols || row >= eye.segmentation.rows) return "";
-  const int id = eye.segmentation.at<uint16_t>(row, col);
-  for (const SceneObject& o : head.objects())
-    if (o.id == id) return o.object_class;
-  return "";
-}
-
 std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps,
                                               const ScanPathParams& params, int regions,
                                               const RegionSupervisor& supervise,

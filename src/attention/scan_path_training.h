@@ -9,13 +9,12 @@
 #include <vector>
 
 #include "attention/preference_memory.h"
-#include "head/stereo_frame.h"
 #include "saliency/scan_path.h"
-#include "sim/mujoco_head.h"
 
 namespace smart {
 
-// The simulated supervisor: an object's class decides (the scene's own labels).
+// The simulated supervisor: an object's class decides (the scene's own labels, objectClassAt in
+// sim/ground_truth.h).
 class ClassSupervisor {
  public:
   // Throws SmartError when a class is both preferred and refused.
@@ -25,10 +24,6 @@ class ClassSupervisor {
  private:
   std::set<std::string> prefer_, refuse_;
 };
-
-// The class of the object under image point (x, y) of a rendered eye image (its segmentation),
-// or "" for background (floor, walls, sky, head) and points outside the image.
-std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x, double y);
 
 struct SupervisedRegion {
   AttendedRegion region;

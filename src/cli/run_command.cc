@@ -9,12 +9,13 @@
 #include "attention/preference_modulator.h"
 #include "cli/backend_factory.h"
 #include "cli/commands.h"
+#include "controllers/observer_list.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
-#include "eval/frame_recorder.h"
 #include "eval/run_log.h"
 #include "saliency/saliency_params.h"
 #include "sim/sim_head.h"
+#include "viewer/frame_recorder.h"
 
 namespace smart::cli {
 namespace {

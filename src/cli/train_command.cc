@@ -16,6 +16,7 @@
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path_drawing.h"
 #include "sim/egl_context.h"
+#include "sim/ground_truth.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
 

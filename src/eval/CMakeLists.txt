@@ -1,7 +1,6 @@
-# Running and judging the closed loop: logs with ground truth, recordings, evaluations.
+# Running and judging the closed loop: logs with ground truth, evaluations.
 add_library(smart_eval
   run_log.cc
-  frame_recorder.cc
   gnuplot.cc
   vergence_eval.cc
   paper_scenes.cc
@@ -11,5 +10,5 @@ add_library(smart_eval
   popout_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
-target_link_libraries(smart_eval PUBLIC smart_controllers smart_head_view smart_attention smart_sim smart_saliency smart_hw opencv_imgproc
-                      opencv_videoio nlohmann_json::nlohmann_json)
+target_link_libraries(smart_eval PUBLIC smart_controllers smart_attention smart_sim smart_saliency
+                      smart_hw opencv_imgproc nlohmann_json::nlohmann_json)

@@ -8,6 +8,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "sim/ground_truth.h"
 #include "sim/stereo_renderer.h"
 
 namespace smart {

@@ -67,24 +67,4 @@ class RunLog : public VergenceObserver {
   std::vector<RejectionEvent> rejections_;
 };
 
-// Forwards every event to several observers.
-class ObserverList : public VergenceObserver {
- public:
-  void add(VergenceObserver* o) {
-    if (o) observers_.push_back(o);
-  }
-  void onFixation(const FixationEvent& f) override {
-    for (auto* o : observers_) o->onFixation(f);
-  }
-  void onRejection(const RejectionEvent& r) override {
-    for (auto* o : observers_) o->onRejection(r);
-  }
-  void onFrame(const FrameView& v) override {
-    for (auto* o : observers_) o->onFrame(v);
-  }
-
- private:
-  std::vector<VergenceObserver*> observers_;
-};
-
 }  // namespace smart

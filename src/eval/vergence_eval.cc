@@ -10,6 +10,7 @@
 #include <set>
 #include <sstream>
 
+#include "controllers/observer_list.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"

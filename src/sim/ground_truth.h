@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
 
 namespace smart {
@@ -42,5 +43,9 @@ inline constexpr std::array<const char*, 5> kWorldSurfaces = {"wall", "floor", "
 std::string worldSurfaceOf(const MujocoHead& head, const AxisHit& hit);
 
 FixationTruth fixationTruth(const MujocoHead& head);
+
+// The class of the object under image point (x, y) of a rendered eye image (its segmentation),
+// or "" for background (floor, walls, sky, head) and points outside the image.
+std::string objectClassAt(const EyeImage& eye, const MujocoHead& head, double x, double y);
 
 }  // namespace smart

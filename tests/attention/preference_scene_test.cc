@@ -16,6 +16,7 @@
 #include "attention/scan_path_training.h"
 #include "saliency/saliency_map_builder.h"
 #include "sim/egl_context.h"
+#include "sim/ground_truth.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
 #include "support/run_smart.h"

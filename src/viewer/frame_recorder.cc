@@ -1,4 +1,4 @@
-#include "eval/frame_recorder.h"
+#include "viewer/frame_recorder.h"
 
 #include <cstdio>
 

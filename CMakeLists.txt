@@ -39,6 +39,7 @@ add_subdirectory(controllers)
 add_subdirectory(src/viewer)  # the picture of the loop (window and recordings)
 add_subdirectory(src/eval)
 add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend
+add_subdirectory(src/backends)  # the one place a head backend is made (sim or serial)
 add_subdirectory(src/cli)  # last: the smart binary links every stage
 
 if(SMART_BUILD_TESTS)

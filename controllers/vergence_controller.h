@@ -176,7 +176,7 @@ class VergenceController {
   // Counts and median stage times of every frame so far.
   RunSummary summary() const;
   // Back to searching with a fresh IOR: the landmark and every inhibited place are forgotten
-  // (counts and frame numbers go on). The head's pose is the caller's (SimHead::setPose).
+  // (counts and frame numbers go on). The head's pose is the caller's (HeadBackend::placeAt).
   void reset();
 
  private:

@@ -8,8 +8,9 @@ import os
 import re
 import sys
 
-# Folders that must not include the simulator: the seam, the attention stage, the controller.
-NO_SIM = ["head", "attention", "controllers"]
+# Folders that must not include the simulator: the seam, the attention stage, the controller
+# and the serial backend (which builds without MuJoCo).
+NO_SIM = ["head", "attention", "controllers", "hw/serial"]
 INCLUDE = re.compile(r'^\s*#\s*include\s+"([^"]+)"', re.MULTILINE)
 
 

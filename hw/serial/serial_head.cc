@@ -172,13 +172,33 @@ void SerialHead::stop() {
   require(ack.status == SMART_STATUS_OK, "serial: the firmware refused STOP");
 }
 
+// Polls every 10 ms (wait() keeps the period and the link alive), as the evaluation's move to
+// the rest pose did before it was part of the seam.
+void SerialHead::placeAt(const JointVector& q) {
+  write(q);
+  const auto deadline = std::chrono::steady_clock::now() + options_.place_timeout;
+  while (true) {
+    const HeadState s = read();
+    const JointVector off = (s.angles - q).cwiseAbs();
+    if (off.maxCoeff() < options_.place_tolerance &&
+        s.velocities.cwiseAbs().maxCoeff() < options_.place_speed)
+      return;
+    if (std::chrono::steady_clock::now() >= deadline) {
+      int j = 0;
+      off.maxCoeff(&j);
+      throw SmartError("serial: the head did not come to rest at its target within " +
+                       std::to_string(options_.place_timeout.count()) + " ms (" +
+                       std::string(kHeadJointNames[j]) + " at " + std::to_string(s.angles[j]) +
+                       " rad, target " + std::to_string(q[j]) + " rad)");
+    }
+    wait(0.01);
+  }
+}
+
 std::unique_ptr<SerialHead> makeSerialHead(const SerialHeadOptions& options) {
   std::unique_ptr<StereoSource> cameras;
-  if (!options.cameras.cameras.empty() && options.cameras.cameras != "none") {
-    StereoSourceOptions c = options.cameras;
-    c.baseline = options.baseline;
-    cameras = makeStereoSource(c);
-  }
+  if (!options.cameras.devices.empty() && options.cameras.devices != "none")
+    cameras = makeVideoStereoSource(options.cameras);
   return std::make_unique<SerialHead>(options, std::move(cameras));
 }
 

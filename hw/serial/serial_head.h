@@ -9,19 +9,24 @@
 #include <string>
 
 #include "head/head_backend.h"
+#include "head/stereo_source.h"
 #include "serial_link.h"
-#include "stereo_source.h"
+#include "video_stereo_source.h"
 
 namespace smart {
 
 struct SerialHeadOptions {
   SerialLinkOptions link;
-  StereoSourceOptions cameras;
+  VideoCameraOptions cameras;       // makeSerialHead's cameras; devices "" or "none": no cameras
   double baseline = 0.12;           // m, measured on the head
   bool calibrate_from_tilt = true;  // set neck_tilt's encoder offset from the tilt sensor at start
   // A frame's read() takes the state that came back with the previous frame's command when no
   // longer ago than this (no READ_STATE round trip); else it asks for the state.
   std::chrono::milliseconds reuse_state_within{5};
+  // placeAt(): done when every joint is this close to its target (rad) and slower than
+  // place_speed (rad/s); a SmartError after place_timeout.
+  double place_tolerance = 1e-3, place_speed = 1e-2;
+  std::chrono::milliseconds place_timeout{3000};
 };
 
 class SerialHead final : public HeadBackend {
@@ -37,13 +42,14 @@ class SerialHead final : public HeadBackend {
   void grab(StereoFrame& frame) override;
   void wait(double seconds) override;
   void stop() override;
+  // Sends q and waits (keeping the link alive) until every joint is within place_tolerance of it
+  // and still; throws SmartError naming the farthest joint after place_timeout.
+  void placeAt(const JointVector& q) override;
   JointLimits limits() const override { return limits_; }
   EncoderCalibration encoder() const override { return encoder_; }
   double baseline() const override { return options_.baseline; }
 
   SerialLink& link() { return link_; }
-  // The simulated world behind `--cameras sim` (posed at the angles of the last grab), or null.
-  const MujocoHead* simulatedWorld() const { return cameras_ ? cameras_->world() : nullptr; }
   const smart_pong& firmware() const { return pong_; }
 
  private:
@@ -74,7 +80,8 @@ JointLimits firmwareJointLimits();
 // neck_tilt angle (rad) a still head reads from the tilt sensor's 10-bit ADC value.
 double tiltAngleFromAdc(uint16_t adc);
 
-// The backend for `smart run --backend serial`: opens the link and the cameras.
+// A serial head with real cameras (or none): opens the link and options.cameras' video devices.
+// Cameras rendered by the simulator are given to the constructor instead (src/backends).
 std::unique_ptr<SerialHead> makeSerialHead(const SerialHeadOptions& options);
 
 }  // namespace smart

@@ -10,7 +10,7 @@ add_executable(smart
   eval_command.cc
   stereo_command.cc
   view_command.cc
-  backend_factory.cc
+  backend_options.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and
@@ -22,5 +22,5 @@ endif()
 target_link_libraries(smart PRIVATE smart_sim CLI11::CLI11 spdlog::spdlog)
 target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
-target_link_libraries(smart PRIVATE smart_hw)
+target_link_libraries(smart PRIVATE smart_hw smart_backends)
 target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo smart_viewer)

@@ -7,14 +7,13 @@
 
 #include "attention/memory_file.h"
 #include "attention/preference_modulator.h"
-#include "cli/backend_factory.h"
+#include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "controllers/observer_list.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
 #include "eval/run_log.h"
 #include "saliency/saliency_params.h"
-#include "sim/sim_head.h"
 #include "viewer/frame_recorder.h"
 
 namespace smart::cli {
@@ -48,11 +47,11 @@ class ProgressPrinter : public VergenceObserver {
 
 void runClosedLoop(const RunArgs& a) {
   Backend backend = makeBackend(a.backend);
-  if (backend.sim && a.seed != 0) {
+  if (a.seed != 0) {
     // A seeded start pose: the eyes and neck a few degrees off, so runs differ but repeat.
     std::mt19937_64 rng(a.seed);
     auto jitter = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5) * 0.1; };
-    backend.sim->setPose(JointVector(jitter(), 0.5 * jitter(), jitter(), jitter()));
+    backend.head->placeAt(JointVector(jitter(), 0.5 * jitter(), jitter(), jitter()));
   }
   SaliencyParams saliency;
   saliency.model = parseSaliencyModel(a.model);
@@ -66,13 +65,10 @@ void runClosedLoop(const RunArgs& a) {
   VergenceParams params;
   VergenceController controller(*backend.head, backend.kinematics, params, saliency,
                                 modulator ? &*modulator : nullptr);
-  RunLog log(a.log, backend.truth, backend.right_object, a.backend.scene);
-  log.setRegionObject(backend.region_object);
+  RunLog log(a.log, backend.truth.get(), a.backend.scene);
   ProgressPrinter progress(a.fixations);
   std::optional<FrameRecorder> recorder;
-  if (!a.record.empty())
-    recorder.emplace(a.record, 1.0 / params.control_period_s,
-                     backend.sim ? &backend.sim->mujoco() : nullptr);
+  if (!a.record.empty()) recorder.emplace(a.record, 1.0 / params.control_period_s, backend.world);
   ObserverList observers;
   observers.add(&log);
   observers.add(&progress);
@@ -86,7 +82,7 @@ void runClosedLoop(const RunArgs& a) {
   std::printf(
       "%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
       s.fixations, s.rejections, s.abandoned, s.frames, s.head_s,
-      backend.sim ? "simulation" : "head's");
+      backend.head->name() == "sim" ? "simulation" : "head's");
   std::printf("wall %.2f s: %.1f control frames per second\n", s.wall_s,
               s.wall_s > 0 ? s.frames / s.wall_s : 0.0);
   std::printf(

@@ -3,7 +3,7 @@
 // reset, take screenshots and train the preference memory on the attended region.
 #include <cstdio>
 
-#include "cli/backend_factory.h"
+#include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "core/error.h"
 #include "viewer/viewer_app.h"
@@ -30,7 +30,7 @@ void runView(const ViewArgs& a) {
   o.screenshot_dir = a.screenshot_dir;
   o.display_fps = a.fps;
   Backend backend = makeBackend(a.backend);
-  const RunSummary s = runViewer(*backend.head, backend.kinematics, backend.sim, o);
+  const RunSummary s = runViewer(*backend.head, backend.kinematics, backend.world, o);
   backend.head->stop();
   std::printf("%d fixations, %d rejected, %d abandoned in %d control frames\n", s.fixations,
               s.rejections, s.abandoned, s.frames);

@@ -10,5 +10,5 @@ add_library(smart_eval
   popout_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
-target_link_libraries(smart_eval PUBLIC smart_controllers smart_attention smart_sim smart_saliency
-                      smart_hw opencv_imgproc nlohmann_json::nlohmann_json)
+target_link_libraries(smart_eval PUBLIC smart_controllers smart_backends smart_attention smart_sim
+                      smart_saliency opencv_imgproc nlohmann_json::nlohmann_json)

@@ -13,12 +13,8 @@ nlohmann::json numberOrNull(double v) {
 
 }  // namespace
 
-RunLog::RunLog(const std::filesystem::path& path, TruthProvider truth,
-               RightObjectProvider right_object, std::string scene_label)
-    : path_(path),
-      truth_(std::move(truth)),
-      right_object_(std::move(right_object)),
-      scene_(std::move(scene_label)) {
+RunLog::RunLog(const std::filesystem::path& path, const GroundTruth* truth, std::string scene_label)
+    : path_(path), truth_(truth), scene_(std::move(scene_label)) {
   if (path_.empty()) return;
   std::error_code ec;
   if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), ec);
@@ -66,7 +62,11 @@ nlohmann::json RunLog::fixationJson(const FixationRecord& r) {
 }
 
 void RunLog::onFixation(const FixationEvent& f) {
-  FixationRecord r{f, truth_ ? truth_() : std::nullopt, right_object_ ? right_object_() : ""};
+  FixationRecord r{f, std::nullopt, ""};
+  if (truth_) {
+    r.truth = truth_->fixation();
+    r.right_object = truth_->objectOnAxis(Eye::Right);
+  }
   fixations_.push_back(r);
   nlohmann::json j = fixationJson(r);
   if (!scene_.empty()) j["scene"] = scene_;
@@ -83,7 +83,7 @@ void RunLog::onRejection(const RejectionEvent& r) {
                       {"saliency", r.region.saliency},
                       {"reason", r.reason},
                       {"ncc", numberOrNull(r.best_ncc)}};
-  if (region_object_) j["gt"] = {{"object", region_object_(r.master, r.region.x, r.region.y)}};
+  if (truth_) j["gt"] = {{"object", truth_->objectAt(r.master, r.region.x, r.region.y)}};
   if (!scene_.empty()) j["scene"] = scene_;
   writeLine(j);
 }
@@ -117,24 +117,6 @@ void RunLog::finish(const RunSummary& summary, const nlohmann::json& extra) {
   std::filesystem::rename(partial_, path_, ec);
   require(!ec,
           "cannot rename " + partial_.string() + " to " + path_.string() + ": " + ec.message());
-}
-
-TruthProvider simulatorTruth(const MujocoHead& world) {
-  return [w = &world] { return std::optional<FixationTruth>(fixationTruth(*w)); };
-}
-
-RightObjectProvider simulatorRightObject(const MujocoHead& world) {
-  return [w = &world] {
-    const AxisHit hit = castOpticalAxis(*w, Eye::Right);
-    return hit.object ? hit.object->name : std::string();
-  };
-}
-
-RegionObjectProvider simulatorRegionObject(const MujocoHead& world, int width, int height) {
-  return [w = &world, width, height](Eye eye, double x, double y) {
-    const AxisHit hit = castPixelRay(*w, eye, width, height, x, y);
-    return hit.object ? hit.object->name : std::string();
-  };
 }
 
 }  // namespace smart

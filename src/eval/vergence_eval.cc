@@ -10,16 +10,14 @@
 #include <set>
 #include <sstream>
 
+#include "backends/backend_factory.h"
 #include "controllers/observer_list.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "eval/gnuplot.h"
 #include "saliency/saliency_params.h"
-#include "serial_head.h"  // hw/serial
-#include "sim/ground_truth.h"
 #include "sim/scene_generator.h"
-#include "sim/sim_head.h"
 
 namespace smart {
 namespace {
@@ -42,78 +40,52 @@ std::string kindOfClass(const std::string& cls) {
 
 std::string stem(const std::filesystem::path& p) { return p.stem().string(); }
 
-// A real head keeps its pose from one scene to the next: bring it to the rest pose first, as
-// every simulated scene starts.
-void moveToRest(HeadBackend& head) {
-  const JointVector rest = head.limits().clamp(JointVector::Zero());
-  head.write(rest);
-  for (int k = 0; k < 300; ++k) {
-    const HeadState s = head.read();
-    if ((s.angles - rest).cwiseAbs().maxCoeff() < 1e-3 && s.velocities.cwiseAbs().maxCoeff() < 1e-2)
-      return;
-    head.wait(0.01);
+// Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
+class VisibilityProbe : public VergenceObserver {
+ public:
+  explicit VisibilityProbe(GroundTruth& truth) : truth_(truth) {}
+  void onFixation(const FixationEvent&) override {
+    const std::string object = truth_.objectOnAxis(Eye::Left);
+    monocular.push_back(!object.empty() && !truth_.objectInView(Eye::Right, object));
   }
-  throw SmartError("eval: the head did not reach its rest pose within 3 s");
-}
+  std::vector<bool> monocular;  // per fixation
+
+ private:
+  GroundTruth& truth_;
+};
 
 }  // namespace
 
 std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
                                              const VergenceEvalOptions& o, RunSummary* summary) {
   // The head: the simulator, or the firmware over a serial link with the scene rendered at the
-  // angles it reports. world is the simulator's state behind the images, for the ground truth.
-  std::unique_ptr<HeadBackend> head;
-  const MujocoHead* world_state = nullptr;
-  StereoRenderer* probe_renderer = nullptr;
-  if (o.serial_port.empty()) {
-    SimHeadOptions so;
-    so.scene = scene;
-    so.width = o.width;
-    so.height = o.height;
-    auto sim = std::make_unique<SimHead>(so);
-    world_state = &sim->mujoco();
-    probe_renderer = &sim->renderer();
-    head = std::move(sim);
-  } else {
-    SerialHeadOptions so;
-    so.link.port = o.serial_port;
-    so.link.baud = o.baud;
-    auto cameras = std::make_unique<SimStereoSource>(scene, o.width, o.height, so.baseline);
-    world_state = cameras->world();
-    probe_renderer = &cameras->renderer();
-    head = std::make_unique<SerialHead>(so, std::move(cameras));
-    moveToRest(*head);
+  // angles it reports; either way the simulator's ground truth at the frame's angles.
+  BackendOptions bo;
+  bo.scene = scene.string();
+  bo.width = o.width;
+  bo.height = o.height;
+  if (!o.serial_port.empty()) {
+    bo.backend = "serial";
+    bo.port = o.serial_port;
+    bo.baud = o.baud;
+    bo.cameras = "sim";
   }
-  const MujocoHead& world = *world_state;
+  Backend backend = makeBackend(bo);
+  require(backend.truth != nullptr, "eval: " + scene.string() + " has no simulator behind it");
+  HeadBackend& head = *backend.head;
+  // A real head keeps its pose from one scene to the next: bring it to the rest pose first, as
+  // every simulated scene starts.
+  if (!o.serial_port.empty()) head.placeAt(head.limits().clamp(JointVector::Zero()));
   SaliencyParams saliency;
   saliency.model = parseSaliencyModel(o.model);
-  VergenceController controller(*head, HeadKinematics(world.geometry()), o.params, saliency);
-  RunLog log({}, simulatorTruth(world), simulatorRightObject(world));
-  // Ground truth of visibility: is the left eye's object anywhere in the right eye's image?
-  std::vector<bool> monocular;
-  struct VisibilityProbe : VergenceObserver {
-    const MujocoHead* world;
-    StereoRenderer* renderer;
-    std::vector<bool>* out;
-    EyeImage scratch;
-    void onFixation(const FixationEvent&) override {
-      const AxisHit hit = castOpticalAxis(*world, Eye::Left);
-      bool seen = true;
-      if (hit.object) {
-        renderer->renderEye(Eye::Right, scratch, kRenderSegmentation);
-        seen = cv::countNonZero(scratch.segmentation == hit.object->id) > 0;
-      }
-      out->push_back(!seen);
-    }
-  } probe;
-  probe.world = world_state;
-  probe.renderer = probe_renderer;
-  probe.out = &monocular;
+  VergenceController controller(head, backend.kinematics, o.params, saliency);
+  RunLog log({}, backend.truth.get());
+  VisibilityProbe probe(*backend.truth);
   ObserverList observers;
   observers.add(&log);
   observers.add(&probe);
   const RunSummary s = controller.run(o.fixations_per_scene, o.max_frames_per_scene, &observers);
-  head->stop();
+  head.stop();
   if (summary) *summary = s;
   std::vector<ScoredFixation> out;
   for (size_t i = 0; i < log.fixations().size(); ++i) {
@@ -122,7 +94,7 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
     f.scene = stem(scene);
     f.record = r;
     f.same_object = r.truth && !r.truth->object.empty() && r.truth->object == r.right_object;
-    f.monocular = i < monocular.size() && monocular[i];
+    f.monocular = i < probe.monocular.size() && probe.monocular[i];
     f.kind = r.truth ? kindOfClass(r.truth->object_class) : "other";
     out.push_back(f);
   }

@@ -1,6 +1,7 @@
 // HeadBackend: the one seam between the controller and a head. The MuJoCo simulation and the
 // serial link to the Atmega128 firmware implement it; the controller cannot tell which it drives.
-// read() the state, write() joint targets, grab() a stereo pair, wait() for time to pass.
+// read() the state, write() joint targets, grab() a stereo pair, wait() for time to pass;
+// placeAt() a pose between runs. Made by src/backends; the camera source is head/stereo_source.h.
 #pragma once
 
 #include <Eigen/Core>
@@ -37,6 +38,9 @@ class HeadBackend {
   virtual void wait(double seconds) = 0;
   // Stops every motor where it is (targets := current angles).
   virtual void stop() = 0;
+  // Brings the head to rest at q (a start or rest pose, not a control step): the simulator puts
+  // it there at once, hardware drives there and waits. Throws SmartError when it cannot.
+  virtual void placeAt(const JointVector& q) = 0;
   virtual JointLimits limits() const = 0;
   virtual EncoderCalibration encoder() const = 0;
   // Distance between the optical centres at zero eye pan, metres.

@@ -6,6 +6,8 @@ add_library(smart_sim
   gl_pixels.cc
   sim_head.cc
   ground_truth.cc
+  simulator_ground_truth.cc
+  sim_stereo_source.cc
   scene_generator.cc
 )
 target_link_libraries(smart_sim PUBLIC smart_core smart_head mujoco::mujoco opencv_core

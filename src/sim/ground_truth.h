@@ -1,6 +1,7 @@
 // Ground truth of a fixation from the simulator, as issue 5 defines it: what the left eye's
 // optical axis hits, how far that is from the eyes' midpoint, the residual vergence error and each
-// eye's pointing error to the object's centre. Input: MujocoHead state; output: FixationTruth.
+// eye's pointing error to the object's centre. Input: MujocoHead state; output: FixationTruth
+// (head/ground_truth.h). SimulatorGroundTruth offers them through the GroundTruth interface.
 #pragma once
 
 #include <Eigen/Core>
@@ -8,20 +9,11 @@
 #include <optional>
 #include <string>
 
+#include "head/ground_truth.h"
 #include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
 
 namespace smart {
-
-struct FixationTruth {
-  std::string object;  // object under the left eye's optical axis ("" = none: world/sky)
-  std::string object_class;
-  double depth_m = NAN;  // midpoint of the two cameras -> where the left axis meets a surface
-  // Residual horizontal disparity at the image centre: per eye, the horizontal angle between its
-  // optical axis and the surface point the other eye's axis meets; the mean of both, degrees.
-  double vergence_error_deg = NAN;
-  double pointing_error_deg[2] = {NAN, NAN};  // left, right: axis vs ray to the object's centre
-};
 
 // The first surface along a camera's optical axis: its world point and object (may be none).
 struct AxisHit {

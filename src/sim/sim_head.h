@@ -34,11 +34,14 @@ class SimHead : public HeadBackend {
   void grab(StereoFrame& frame) override;
   void wait(double seconds) override;
   void stop() override;
+  // Places the joints (and targets) at q at rest at once (setPose).
+  void placeAt(const JointVector& q) override { setPose(q); }
   JointLimits limits() const override { return limits_; }
   EncoderCalibration encoder() const override { return encoder_; }
   double baseline() const override { return mujoco_.baseline(); }
 
-  // For ground truth and recording only: a controller must not use these.
+  // For the backend factory (ground truth, the free camera's world) and tests: a controller
+  // must not use these.
   MujocoHead& mujoco() { return mujoco_; }
   StereoRenderer& renderer() { return *renderer_; }
   // Places the joints (and targets) at q at rest: the start pose of a run.

@@ -57,8 +57,9 @@ class FixationCatcher : public VergenceObserver {
 
 class Viewer {
  public:
-  Viewer(HeadBackend& head, const HeadKinematics& kinematics, SimHead* sim, const ViewerOptions& o)
-      : head_(head), sim_(sim), options_(o), view_(sim != nullptr), builder_(o.saliency) {
+  Viewer(HeadBackend& head, const HeadKinematics& kinematics, const MujocoHead* world,
+         const ViewerOptions& o)
+      : head_(head), world_(world), options_(o), view_(world != nullptr), builder_(o.saliency) {
     const std::vector<ScriptItem> items = parseViewerScript(o.script);
     script_.assign(items.begin(), items.end());
     paused_ = !o.script.empty();
@@ -208,11 +209,9 @@ class Viewer {
   }
 
   void reset() {
-    // Back to the rest pose, searching with a fresh IOR.
-    if (sim_)
-      sim_->setPose(JointVector::Zero());
-    else
-      head_.write(JointVector::Zero());
+    // Back to the rest pose (the simulator at once, a real head when it has come to rest there),
+    // searching with a fresh IOR.
+    head_.placeAt(JointVector::Zero());
     controller_->reset();
     view_.reset();
     message_ = "reset: rest pose, IOR forgotten";
@@ -296,7 +295,7 @@ class Viewer {
     if (view_.layout().scene.area() > 0) {
       sharedEglContext();  // current for the scene's rendering (released while the window draws)
       if (!scene_camera_)
-        scene_camera_ = std::make_unique<SceneCamera>(sim_->mujoco(), view_.layout().scene.width,
+        scene_camera_ = std::make_unique<SceneCamera>(*world_, view_.layout().scene.width,
                                                       view_.layout().scene.height);
       scene_camera_->render(view_.gaze(), scene_image_);
     }
@@ -344,7 +343,7 @@ class Viewer {
   }
 
   HeadBackend& head_;
-  SimHead* sim_;
+  const MujocoHead* world_;  // the scene panel's world (null: real cameras, no panel)
   ViewerOptions options_;
   std::optional<PreferenceMemory> memory_;
   std::optional<PreferenceModulator> modulator_;
@@ -384,9 +383,9 @@ void requireDisplay() {
       "headless with `smart run --record DIR`, or run the viewer under xvfb-run");
 }
 
-RunSummary runViewer(HeadBackend& head, const HeadKinematics& kinematics, SimHead* sim,
+RunSummary runViewer(HeadBackend& head, const HeadKinematics& kinematics, const MujocoHead* world,
                      const ViewerOptions& options) {
-  Viewer viewer(head, kinematics, sim, options);
+  Viewer viewer(head, kinematics, world, options);
   return viewer.run();
 }
 

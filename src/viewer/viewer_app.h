@@ -11,9 +11,10 @@
 #include "head/head_backend.h"
 #include "head/head_kinematics.h"
 #include "saliency/saliency_params.h"
-#include "sim/sim_head.h"
 
 namespace smart {
+
+class MujocoHead;
 
 struct ViewerOptions {
   VergenceParams vergence;
@@ -31,10 +32,11 @@ struct ViewerOptions {
 // pointing to `smart run --record` otherwise.
 void requireDisplay();
 
-// Runs until the window is closed, q or Esc, a script's quit, or SIGINT. sim (may be null: a
-// real head) gives the scene panel and the reset pose. Throws SmartError for a bad script or
-// memory file before the window opens.
-RunSummary runViewer(HeadBackend& head, const HeadKinematics& kinematics, SimHead* sim,
+// Runs until the window is closed, q or Esc, a script's quit, or SIGINT. world (may be null: real
+// cameras) is the simulated scene behind the images, for the scene panel's free camera; the
+// reset key places the head at rest (HeadBackend::placeAt). Throws SmartError for a bad script
+// or memory file before the window opens.
+RunSummary runViewer(HeadBackend& head, const HeadKinematics& kinematics, const MujocoHead* world,
                      const ViewerOptions& options);
 
 }  // namespace smart

@@ -131,6 +131,7 @@ class StuckNeckHead : public HeadBackend {
   void grab(StereoFrame& frame) override { head_.grab(frame); }
   void wait(double seconds) override { head_.wait(seconds); }
   void stop() override { head_.stop(); }
+  void placeAt(const JointVector& q) override { head_.placeAt(q); }
   JointLimits limits() const override { return head_.limits(); }
   EncoderCalibration encoder() const override { return head_.encoder(); }
   double baseline() const override { return head_.baseline(); }

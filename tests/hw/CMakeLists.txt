@@ -11,6 +11,9 @@ add_test(NAME hw_head_constants_current
                  -DOUT=${CMAKE_CURRENT_BINARY_DIR}/smart_head_constants_now.h
                  -P ${CMAKE_CURRENT_SOURCE_DIR}/check_head_constants.cmake)
 set_tests_properties(hw_head_constants_current PROPERTIES LABELS unit)
+# The serial backend links no simulator: a binary of smart_hw alone lists what it needs.
+smart_add_test(hw_link_closure_test unit hw_link_closure_test.cc LIBS smart_hw)
+target_link_options(hw_link_closure_test PRIVATE -Wl,--no-as-needed)
 
 smart_add_test(hw_hil_test hil hil_test.cc bench_process.cc LIBS smart_hw)
 add_dependencies(hw_hil_test smart_hw_bench smart_firmware)
@@ -41,7 +44,7 @@ add_test(NAME hw_protocol_doc
 set_tests_properties(hw_protocol_doc PROPERTIES LABELS unit)
 
 # SerialHead (the backend) through the bench; one test renders with EGL.
-smart_add_test(hw_serial_head_test hil serial_head_test.cc bench_process.cc LIBS smart_hw)
+smart_add_test(hw_serial_head_test hil serial_head_test.cc bench_process.cc LIBS smart_hw smart_sim)
 add_dependencies(hw_serial_head_test smart_hw_bench smart_firmware)
 target_compile_definitions(hw_serial_head_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
 

@@ -1,6 +1,8 @@
 // SerialHead through the simavr bench: the tilt sensor calibrates neck_tilt at start, targets
 // beyond a limit are refused before anything is sent, a frame costs one exchange (MOVE), a dead
-// link ends in a clear SmartError, and `--cameras sim` renders at the reported angles.
+// link ends in a clear SmartError, placeAt() drives to a pose and waits (or says why not), and
+// `--cameras sim` (SimStereoSource, as the backend factory gives it) renders at the reported
+// angles.
 #include "serial_head.h"
 
 #include <gtest/gtest.h>
@@ -12,6 +14,7 @@
 #include "bench_process.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "sim/sim_stereo_source.h"
 
 namespace smart {
 namespace {
@@ -22,7 +25,7 @@ using test::BenchProcess;
 SerialHeadOptions optionsFor(const BenchProcess& bench) {
   SerialHeadOptions o;
   o.link.port = bench.pty();
-  o.cameras.cameras = "none";
+  o.cameras.devices = "none";
   return o;
 }
 
@@ -108,13 +111,40 @@ TEST(SerialHeadHil, ADeadLinkEndsInAClearError) {
   EXPECT_EQ(serial->link().stats().resends, 2u);
 }
 
+TEST(SerialHeadHil, PlaceAtDrivesThereAndWaitsUntilAtRest) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  auto head = makeSerialHead(o);
+  const JointVector q(0.1, 0.05, -0.05, 0.05);
+  head->placeAt(q);
+  const HeadState s = head->read();
+  EXPECT_LT((s.angles - q).cwiseAbs().maxCoeff(), o.place_tolerance);
+  EXPECT_LT(s.velocities.cwiseAbs().maxCoeff(), o.place_speed);
+}
+
+TEST(SerialHeadHil, PlaceAtThatTimesOutNamesTheJoint) {
+  BenchProcess bench({"--speed", "1"});
+  SerialHeadOptions o = optionsFor(bench);
+  o.calibrate_from_tilt = false;
+  o.place_timeout = milliseconds(30);  // far less than a 0.6 rad turn of the neck takes
+  auto head = makeSerialHead(o);
+  try {
+    head->placeAt(JointVector(0.6, 0, 0, 0));
+    FAIL() << "no SmartError";
+  } catch (const SmartError& e) {
+    EXPECT_NE(std::string(e.what()).find("did not come to rest"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("neck_pan"), std::string::npos) << e.what();
+  }
+}
+
 TEST(SerialHeadHil, SimCamerasRenderAtTheReportedAngles) {
   BenchProcess bench({"--speed", "1"});
   SerialHeadOptions o = optionsFor(bench);
   o.calibrate_from_tilt = false;
-  o.cameras.cameras = "sim";
-  o.cameras.scene = projectDataDir() / "scenes" / "table_top.xml";
-  auto head = makeSerialHead(o);
+  auto head = std::make_unique<SerialHead>(
+      o, std::make_unique<SimStereoSource>(projectDataDir() / "scenes" / "table_top.xml", 320, 240,
+                                           o.baseline));
   head->write(JointVector(0.2, 0, 0, 0));
   head->wait(0.8);
   const HeadState s = head->read();

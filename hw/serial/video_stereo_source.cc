@@ -1,13 +1,10 @@
-#include "stereo_source.h"
+#include "video_stereo_source.h"
 
 #include <array>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "core/error.h"
-#include "sim/egl_context.h"
-#include "sim/mujoco_head.h"
-#include "sim/stereo_renderer.h"
 
 namespace smart {
 namespace {
@@ -55,33 +52,12 @@ class VideoCaptureStereoSource final : public StereoSource {
 
 }  // namespace
 
-SimStereoSource::SimStereoSource(const std::filesystem::path& scene, int width, int height,
-                                 double baseline)
-    : head_(scene) {
-  sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
-  head_.setBaseline(baseline);
-  renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
-}
-
-SimStereoSource::~SimStereoSource() = default;
-
-void SimStereoSource::grab(const JointVector& head_angles, StereoFrame& frame) {
-  head_.setPose(head_.lowerLimits().cwiseMax(head_angles).cwiseMin(head_.upperLimits()));
-  // Colour only, as real cameras give; the ground truth casts rays in world() instead.
-  renderer_->render(frame, kRenderColor);
-}
-
-std::unique_ptr<StereoSource> makeStereoSource(const StereoSourceOptions& options) {
-  if (options.cameras == "sim") {
-    require(!options.scene.empty(), "cameras: --cameras sim needs --scene FILE");
-    return std::make_unique<SimStereoSource>(options.scene, options.width, options.height,
-                                             options.baseline);
-  }
-  const size_t comma = options.cameras.find(',');
+std::unique_ptr<StereoSource> makeVideoStereoSource(const VideoCameraOptions& options) {
+  const size_t comma = options.devices.find(',');
   require(comma != std::string::npos,
-          "cameras: '" + options.cameras + "' is neither 'sim' nor 'LEFT,RIGHT' video devices");
-  return std::make_unique<VideoCaptureStereoSource>(options.cameras.substr(0, comma),
-                                                    options.cameras.substr(comma + 1),
+          "cameras: '" + options.devices + "' is neither 'sim' nor 'LEFT,RIGHT' video devices");
+  return std::make_unique<VideoCaptureStereoSource>(options.devices.substr(0, comma),
+                                                    options.devices.substr(comma + 1),
                                                     options.width, options.height);
 }
 

@@ -1,0 +1,43 @@
+// The one place a head backend is made, for every `smart` subcommand and `smart eval`: the
+// simulated head (MuJoCo, EGL) or the firmware over a serial port with real or rendered cameras,
+// with the kinematics the controller needs and, where a simulator is behind the images, its
+// ground truth and world. In: BackendOptions. Out: a Backend.
+#pragma once
+
+#include <memory>
+#include <string>
+
+#include "head/ground_truth.h"
+#include "head/head_backend.h"
+#include "head/head_kinematics.h"
+
+namespace smart {
+
+class MujocoHead;
+
+struct BackendOptions {
+  std::string backend = "sim";  // sim | serial
+  std::string scene;  // MJCF scene: the world for sim, the cameras' world for --cameras sim
+  int width = 320, height = 240;
+  double baseline = 0.12;  // m
+  bool realtime = false;   // sim: wait() also waits on the wall clock
+  std::string port;        // serial
+  int baud = 57600;
+  std::string cameras = "sim";  // serial: "sim" (render scene at the encoder angles), "LEFT,RIGHT"
+};
+
+struct Backend {
+  std::unique_ptr<HeadBackend> head;
+  HeadKinematics kinematics;
+  // The simulator's ground truth at the frame's angles; null without a simulator (real cameras).
+  std::unique_ptr<GroundTruth> truth;
+  // The simulated scene behind the images, for pictures (the free camera view) only; null on
+  // real cameras. Owned by head.
+  const MujocoHead* world = nullptr;
+};
+
+// Throws SmartError for an unknown backend, a missing or head-less scene, a port that does not
+// open, a firmware that does not answer, or cameras that do not open.
+Backend makeBackend(const BackendOptions& options);
+
+}  // namespace smart

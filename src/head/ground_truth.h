@@ -1,0 +1,41 @@
+// GroundTruth: what a simulator knows about the scene behind a head's images and its cameras do
+// not: the object under a ray, its depth, the pointing error. For logs and evaluations only (the
+// controller never sees it); null where no simulator renders the images (the real cameras).
+#pragma once
+
+#include <cmath>
+#include <string>
+
+#include "head/head_joints.h"
+
+namespace smart {
+
+struct FixationTruth {
+  std::string object;  // object under the left eye's optical axis ("" = none: world/sky)
+  std::string object_class;
+  double depth_m = NAN;  // midpoint of the two cameras -> where the left axis meets a surface
+  // Residual horizontal disparity at the image centre: per eye, the horizontal angle between its
+  // optical axis and the surface point the other eye's axis meets; the mean of both, degrees.
+  double vergence_error_deg = NAN;
+  double pointing_error_deg[2] = {NAN, NAN};  // left, right: axis vs ray to the object's centre
+};
+
+class GroundTruth {
+ public:
+  virtual ~GroundTruth() = default;
+
+  // The fixation at the head's current pose (the angles the frame's images were taken at).
+  // Out: the object under the left axis, its depth, the vergence and pointing errors.
+  virtual FixationTruth fixation() const = 0;
+  // The object under an eye's optical axis at the current pose.
+  // In: the eye. Out: the object's name, "" for none (world, sky).
+  virtual std::string objectOnAxis(Eye eye) const = 0;
+  // The object seen at pixel (x, y) of an eye's image (pixel centre convention of the SM).
+  // In: the eye and the pixel. Out: the object's name, "" for none: what a candidate was on.
+  virtual std::string objectAt(Eye eye, double x, double y) const = 0;
+  // Whether any pixel of an eye's image at the current pose shows an object (renders its
+  // segmentation). In: the eye and the object's name. Out: true when seen; false for "".
+  virtual bool objectInView(Eye eye, const std::string& object) = 0;
+};
+
+}  // namespace smart

@@ -1,0 +1,18 @@
+// StereoSource: where a hardware head's stereo pair comes from, given to the serial backend from
+// outside. In: the head's joint angles (rad) as the encoders report them. Out: a StereoFrame.
+// Implementations: two OpenCV video devices (hw/serial), the MuJoCo render of a scene with the
+// head posed at the reported angles (SimStereoSource, src/sim: `--cameras sim --scene FILE`).
+#pragma once
+
+#include "head/head_joints.h"
+#include "head/stereo_frame.h"
+
+namespace smart {
+
+class StereoSource {
+ public:
+  virtual ~StereoSource() = default;
+  virtual void grab(const JointVector& head_angles, StereoFrame& frame) = 0;
+};
+
+}  // namespace smart

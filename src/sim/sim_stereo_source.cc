@@ -1,0 +1,23 @@
+#include "sim/sim_stereo_source.h"
+
+#include "sim/egl_context.h"
+
+namespace smart {
+
+SimStereoSource::SimStereoSource(const std::filesystem::path& scene, int width, int height,
+                                 double baseline)
+    : head_(scene) {
+  sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
+  head_.setBaseline(baseline);
+  renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
+}
+
+SimStereoSource::~SimStereoSource() = default;
+
+void SimStereoSource::grab(const JointVector& head_angles, StereoFrame& frame) {
+  head_.setPose(head_.lowerLimits().cwiseMax(head_angles).cwiseMin(head_.upperLimits()));
+  // Colour only, as real cameras give; the ground truth casts rays in world() instead.
+  renderer_->render(frame, kRenderColor);
+}
+
+}  // namespace smart

@@ -1,0 +1,32 @@
+// SimStereoSource: the cameras of a serial head rendered by MuJoCo: the scene with the head posed
+// at the angles the firmware reports, a whole closed loop through the real firmware and link
+// (`--cameras sim --scene FILE`). In: joint angles (rad). Out: colour images, as real cameras.
+#pragma once
+
+#include <filesystem>
+#include <memory>
+
+#include "head/stereo_source.h"
+#include "sim/mujoco_head.h"
+#include "sim/stereo_renderer.h"
+
+namespace smart {
+
+class SimStereoSource final : public StereoSource {
+ public:
+  // Throws SmartError for a missing or head-less scene, or a size beyond the offscreen buffer.
+  SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline);
+  ~SimStereoSource() override;
+  void grab(const JointVector& head_angles, StereoFrame& frame) override;
+
+  // For the backend factory and tests: the world behind the images (posed at the last grab's
+  // angles) and its renderer, for the ground truth and the free camera view.
+  const MujocoHead& world() const { return head_; }
+  StereoRenderer& renderer() { return *renderer_; }
+
+ private:
+  MujocoHead head_;
+  std::unique_ptr<StereoRenderer> renderer_;
+};
+
+}  // namespace smart

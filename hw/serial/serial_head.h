@@ -9,6 +9,7 @@
 #include <string>
 
 #include "head/head_backend.h"
+#include "head/head_defaults.h"
 #include "head/stereo_source.h"
 #include "serial_link.h"
 #include "video_stereo_source.h"
@@ -17,8 +18,8 @@ namespace smart {
 
 struct SerialHeadOptions {
   SerialLinkOptions link;
-  VideoCameraOptions cameras;       // makeSerialHead's cameras; devices "" or "none": no cameras
-  double baseline = 0.12;           // m, measured on the head
+  VideoCameraOptions cameras;  // makeSerialHead's cameras; devices "" or "none": no cameras
+  double baseline = kDefaultBaselineM;  // m, measured on the head
   bool calibrate_from_tilt = true;  // set neck_tilt's encoder offset from the tilt sensor at start
   // A frame's read() takes the state that came back with the previous frame's command when no
   // longer ago than this (no READ_STATE round trip); else it asks for the state.

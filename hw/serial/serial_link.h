@@ -8,6 +8,7 @@
 #include <string>
 
 #include "head/encoder.h"
+#include "head/head_defaults.h"
 #include "serial_port.h"
 #include "smart_protocol.h"
 
@@ -15,7 +16,7 @@ namespace smart {
 
 struct SerialLinkOptions {
   std::string port;  // device, e.g. /dev/ttyUSB0 or the bench's pty
-  int baud = 57600;
+  int baud = kDefaultBaud;
   // A 66-byte state frame takes 11.5 ms at 57600 baud; the ZigBee modules add latency.
   std::chrono::milliseconds reply_timeout{80};
   int retries = 3;  // resends of an unanswered request before giving up

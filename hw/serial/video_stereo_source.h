@@ -6,13 +6,14 @@
 #include <memory>
 #include <string>
 
+#include "head/head_defaults.h"
 #include "head/stereo_source.h"
 
 namespace smart {
 
 struct VideoCameraOptions {
   std::string devices;  // "LEFT,RIGHT" video device indices or paths
-  int width = 320, height = 240;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
 };
 
 // Throws SmartError naming the device that does not open or a malformed device list.

@@ -9,6 +9,7 @@
 
 #include "head/ground_truth.h"
 #include "head/head_backend.h"
+#include "head/head_defaults.h"
 #include "head/head_kinematics.h"
 
 namespace smart {
@@ -18,11 +19,11 @@ class MujocoHead;
 struct BackendOptions {
   std::string backend = "sim";  // sim | serial
   std::string scene;  // MJCF scene: the world for sim, the cameras' world for --cameras sim
-  int width = 320, height = 240;
-  double baseline = 0.12;  // m
-  bool realtime = false;   // sim: wait() also waits on the wall clock
-  std::string port;        // serial
-  int baud = 57600;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  double baseline = kDefaultBaselineM;  // m
+  bool realtime = false;                // sim: wait() also waits on the wall clock
+  std::string port;                     // serial
+  int baud = kDefaultBaud;
   std::string cameras = "sim";  // serial: "sim" (render scene at the encoder angles), "LEFT,RIGHT"
 };
 

@@ -146,7 +146,7 @@ void registerPopout(CLI::App* eval) {
   cmd->callback([cmd, o, out, config_path] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraFlags(*cmd, config, o->width, o->height);
+    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
     resolveSaliencyFlags(*cmd, config, o->model, "");
     LandmarkParams& lp = config.vergence.landmark;
     if (given(*cmd, "--tau")) lp.tau_m = o->tau_m;
@@ -196,7 +196,7 @@ void registerEvalCommand(CLI::App& app) {
   cmd->callback([cmd, o, out, config_path] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraFlags(*cmd, config, o->width, o->height);
+    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
     resolveSaliencyFlags(*cmd, config, o->model, "");
     o->model = std::string(saliencyModelName(config.saliency.model));
     o->params = config.vergence;

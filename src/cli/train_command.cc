@@ -11,8 +11,10 @@
 #include "attention/preference_modulator.h"
 #include "attention/scan_path_training.h"
 #include "cli/commands.h"
+#include "cli/config_option.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "head/head_defaults.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path_drawing.h"
 #include "sim/egl_context.h"
@@ -27,9 +29,9 @@ namespace fs = std::filesystem;
 
 struct TrainArgs {
   std::vector<std::string> scenes, prefer, refuse;
-  std::string memory, model = "icos-ica", filters, review_dir;
+  std::string memory, model = "icos-ica", filters, review_dir, config;
   bool interactive = false;
-  int regions = 5, width = 320, height = 240;
+  int regions = 5, width = kDefaultImageWidth, height = kDefaultImageHeight;
   double vigilance = kPreferenceArtDefaults.vigilance;
 };
 
@@ -54,23 +56,23 @@ Supervision askPerson(const fs::path& png, const AttendedRegion& r, const std::s
   }
 }
 
-PreferenceMemory openMemory(const TrainArgs& a) {
-  FuzzyArtParams art = kPreferenceArtDefaults;
-  art.vigilance = a.vigilance;
-  return loadOrCreatePreferenceMemory(a.memory, saliencyFeatureLayout(), art);
-}
-
-void runTrain(const TrainArgs& a) {
+void runTrain(const CLI::App& cmd, TrainArgs a) {
   require(a.interactive || !a.prefer.empty() || !a.refuse.empty(),
           "train: name a --prefer or --refuse class, or answer with --interactive");
+  // The configuration's memory, saliency and camera keys where no flag says otherwise.
+  SmartConfig config = loadConfigOption(a.config);
+  resolveCameraFlags(cmd, config, a.width, a.height);
+  resolveSaliencyFlags(cmd, config, a.model, a.filters);
+  if (given(cmd, "--vigilance")) config.memory.art.vigilance = a.vigilance;
   const ClassSupervisor classes(a.prefer, a.refuse);
-  PreferenceMemory memory = openMemory(a);
+  // A new memory's fuzzy ART comes from the configuration; an existing one keeps its own.
+  PreferenceMemory memory =
+      loadOrCreatePreferenceMemory(a.memory, saliencyFeatureLayout(), config.memory.art);
+  memory.setGainParams(config.memory.gain);
   const int preferred_before = memory.preferred().categoryCount();
   const int refused_before = memory.refused().categoryCount();
 
-  SaliencyParams params;
-  params.model = parseSaliencyModel(a.model);
-  params.ica_filter_file = a.filters;
+  const SaliencyParams& params = config.saliency;
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
   sharedEglContext();  // one per process, never destroyed (see egl_context.h)
@@ -136,9 +138,11 @@ void registerTrainCommand(CLI::App& app) {
       ->check(CLI::IsMember({"ico", "icos", "icos-ica"}))
       ->default_val("icos-ica");
   cmd->add_option("--filters", args->filters, "ICA filter file (icos-ica)");
-  cmd->add_option("--width", args->width, "Image width in pixels")->default_val(320);
-  cmd->add_option("--height", args->height, "Image height in pixels")->default_val(240);
-  cmd->callback([args] { runTrain(*args); });
+  cmd->add_option("--width", args->width, "Image width in pixels")->default_val(kDefaultImageWidth);
+  cmd->add_option("--height", args->height, "Image height in pixels")
+      ->default_val(kDefaultImageHeight);
+  addConfigOption(*cmd, args->config);
+  cmd->callback([cmd, args] { runTrain(*cmd, *args); });
 }
 
 }  // namespace smart::cli

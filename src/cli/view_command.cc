@@ -28,6 +28,8 @@ void runView(const CLI::App& cmd, ViewArgs a) {
   ViewerOptions o;
   o.saliency = config.saliency;
   o.vergence = config.vergence;
+  o.memory_art = config.memory.art;
+  o.memory_gain = config.memory.gain;
   o.memory = a.memory;
   o.speak = a.speak;
   o.script = a.script;

@@ -154,6 +154,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     vo.model = o.model;
     vo.width = o.width;
     vo.height = o.height;
+    vo.baseline_m = o.baseline_m;
     vo.params.landmark.tau_m = c->tau_m;
     vo.params.landmark.master_regions = o.master_regions;
     std::vector<double> correlations, first_depths;

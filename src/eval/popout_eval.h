@@ -30,6 +30,7 @@ struct PopoutOptions {
   int master_regions = LandmarkParams{}.master_regions;
   std::string model = "icos-ica";
   int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  double baseline_m = kDefaultBaselineM;
   VergenceParams params;          // the closed loop's, tau_m and master_regions set from above
   SaliencyParams saliency;        // its model is replaced by `model`
   nlohmann::json config;          // the full configuration, recorded in popout.json

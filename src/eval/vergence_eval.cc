@@ -64,6 +64,7 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   bo.scene = scene.string();
   bo.width = o.width;
   bo.height = o.height;
+  bo.baseline = o.baseline_m;
   if (!o.serial_port.empty()) {
     bo.backend = "serial";
     bo.port = o.serial_port;

@@ -12,6 +12,7 @@
 
 #include "controllers/vergence_controller.h"
 #include "eval/run_log.h"
+#include "head/head_defaults.h"
 
 namespace smart {
 
@@ -22,7 +23,8 @@ struct VergenceEvalOptions {
   int max_frames_per_scene = 500;
   bool include_hand_made = true;
   std::vector<std::filesystem::path> extra_scenes;  // instead of / besides the hand-made ones
-  int width = 320, height = 240;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  double baseline_m = kDefaultBaselineM;  // the simulated head's (SimHeadOptions::baseline_m)
   std::string model = "icos-ica";
   std::filesystem::path out_dir;  // empty: nothing written
   bool plots = true;
@@ -32,7 +34,7 @@ struct VergenceEvalOptions {
   // Non-empty: drive the firmware over this serial port (the bench's pseudo-terminal or the real
   // head) and render each scene at the angles it reports, instead of simulating the head.
   std::string serial_port;
-  int baud = 57600;
+  int baud = kDefaultBaud;
 };
 
 struct ScoredFixation {

@@ -8,6 +8,7 @@
 #include <memory>
 
 #include "head/head_backend.h"
+#include "head/head_defaults.h"
 #include "head/head_kinematics.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
@@ -16,8 +17,8 @@ namespace smart {
 
 struct SimHeadOptions {
   std::filesystem::path scene;
-  int width = 320, height = 240;
-  double baseline_m = 0.12;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  double baseline_m = kDefaultBaselineM;
   bool realtime = false;  // wait() also waits on the wall clock
   // Channels grab() renders; segmentation costs one more pass and is only for ground truth.
   unsigned channels = kRenderColor | kRenderDepth;

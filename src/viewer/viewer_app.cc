@@ -68,7 +68,9 @@ class Viewer {
     draw_interval_ = std::chrono::duration_cast<Clock::duration>(
         std::chrono::duration<double>(1.0 / o.display_fps));
     if (!o.memory.empty()) {
-      memory_.emplace(loadOrCreatePreferenceMemory(o.memory, saliencyFeatureLayout()));
+      memory_.emplace(
+          loadOrCreatePreferenceMemory(o.memory, saliencyFeatureLayout(), o.memory_art));
+      memory_->setGainParams(o.memory_gain);
       modulator_.emplace(*memory_);
     }
     controller_.emplace(head, kinematics, o.vergence, o.saliency,

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "attention/preference_memory.h"
 #include "controllers/vergence_controller.h"
 #include "head/head_backend.h"
 #include "head/head_kinematics.h"
@@ -19,8 +20,11 @@ class MujocoHead;
 struct ViewerOptions {
   VergenceParams vergence;
   SaliencyParams saliency;
-  // Preference memory: loaded when the file exists, else new; trained by the keys and the
-  // answers; written (atomically) on exit when anything was trained. Empty: no training.
+  // Preference memory: loaded when the file exists, else new (with memory_art); trained by the
+  // keys and the answers; written (atomically) on exit when anything was trained. Empty: no
+  // training. memory_gain: how it modulates the saliency map.
+  FuzzyArtParams memory_art = kPreferenceArtDefaults;
+  PreferenceGainParams memory_gain;
   std::filesystem::path memory;
   bool speak = false;                          // ask about each fixation (espeak-ng), answers typed
   std::string script;                          // viewer_script.h; the loop starts paused when given

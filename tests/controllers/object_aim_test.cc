@@ -23,51 +23,53 @@ StereoLandmark landmarkAt(double dx, double dy) {
   return l;
 }
 
+// The card rendered once per test, and a tracker started on a landmark of it.
+class ObjectAimTest : public ::testing::Test {
+ protected:
+  // Starts the tracker on the landmark (dx, dy) px from the card's middle; false with the reason.
+  ::testing::AssertionResult startAt(double dx, double dy) {
+    landmark = landmarkAt(dx, dy);
+    std::string reason;
+    if (tracker.start(card.color, landmark, &reason)) return ::testing::AssertionSuccess();
+    return ::testing::AssertionFailure() << reason;
+  }
+  test::VergedCard card;
+  LandmarkTracker tracker;
+  StereoLandmark landmark;
+};
+
 // At the choice the middle is looked for in a window of 0.6 IOR radii around the landmark, which
 // a landmark near the rim sees only part of the card in: the aim moves well towards the middle.
-TEST(ObjectAim, ALandmarkNearTheRimIsAimedTowardsTheMiddle) {
-  test::VergedCard card;
+TEST_F(ObjectAimTest, ALandmarkNearTheRimIsAimedTowardsTheMiddle) {
   for (const double dx : {-30.0, 30.0}) {
     ObjectAim aim(AimParams{}, ObjectCentreParams{});
-    LandmarkTracker tracker;
-    const StereoLandmark l = landmarkAt(dx, 0);
-    std::string reason;
-    ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+    ASSERT_TRUE(startAt(dx, 0));
     ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Template) << "textured there";
-    const cv::Point2d offset = aim.offsetAtChoice(card.color, l, tracker, kIorPx);
+    const cv::Point2d offset = aim.offsetAtChoice(card.color, landmark, tracker, kIorPx);
     EXPECT_LT(std::hypot(dx + offset.x, offset.y), 0.65 * std::abs(dx)) << dx;
 
     AimParams off;
     off.at_object_centre = false;
     ObjectAim plain(off, ObjectCentreParams{});
-    EXPECT_EQ(plain.offsetAtChoice(card.color, l, tracker, kIorPx), cv::Point2d(0, 0));
+    EXPECT_EQ(plain.offsetAtChoice(card.color, landmark, tracker, kIorPx), cv::Point2d(0, 0));
   }
 }
 
-TEST(ObjectAim, ABlobTrackAimsAtItsOwnCentroid) {
-  test::VergedCard card;
+TEST_F(ObjectAimTest, ABlobTrackAimsAtItsOwnCentroid) {
   ObjectAim aim(AimParams{}, ObjectCentreParams{});
-  LandmarkTracker tracker;
-  const StereoLandmark l = landmarkAt(0, 0);
-  std::string reason;
-  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  ASSERT_TRUE(startAt(0, 0));
   ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Blob) << "a plain patch of the card there";
-  EXPECT_EQ(aim.offsetAtChoice(card.color, l, tracker, kIorPx), cv::Point2d(0, 0));
+  EXPECT_EQ(aim.offsetAtChoice(card.color, landmark, tracker, kIorPx), cv::Point2d(0, 0));
 }
 
-TEST(ObjectAim, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
-  test::VergedCard card;
+TEST_F(ObjectAimTest, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
   AimParams p;
   p.reanchor_inside = false;
   ObjectAim aim(p, ObjectCentreParams{});
-  LandmarkTracker tracker;
-  const StereoLandmark l = landmarkAt(-22, -20);
-  std::string reason;
-  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  ASSERT_TRUE(startAt(-22, -20));
   AimedLandmark aimed;
-  aimed.master = Eye::Left;
-  aim.offsetAtChoice(card.color, l, tracker, kIorPx);  // arms the re-aim; the aim stays put
-  aimed.follow(tracker);
+  aim.offsetAtChoice(card.color, landmark, tracker, kIorPx);  // arms the re-aim
+  aimed.follow(tracker);  // the aim stays on the landmark (no offset)
   const double far[2] = {2.0, 0.2}, close[2] = {0.5, -0.4};
   EXPECT_FALSE(aim.reaimNearConvergence(card.color, far, kIorPx, tracker, aimed));
   ASSERT_TRUE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed));
@@ -77,18 +79,14 @@ TEST(ObjectAim, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
   EXPECT_FALSE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed)) << "once";
 }
 
-TEST(ObjectAim, TheConvergedExtentCoversTheCard) {
-  test::VergedCard card;
+TEST_F(ObjectAimTest, TheConvergedExtentCoversTheCard) {
   ObjectAim aim(AimParams{}, ObjectCentreParams{});
-  LandmarkTracker tracker;
-  const StereoLandmark l = landmarkAt(0, 0);
-  std::string reason;
-  ASSERT_TRUE(tracker.start(card.color, l, &reason)) << reason;
+  ASSERT_TRUE(startAt(0, 0));
   AimedLandmark aimed;
   aimed.follow(tracker);
   const double extent = aim.convergedExtentPx(card.color, aimed, ObjectCentre{}, tracker, kIorPx);
   EXPECT_GE(extent, tracker.extentPx());
-  EXPECT_GE(extent, 25) << "the card reaches about 33 px from its middle";
+  EXPECT_GE(extent, 25) << "the card reaches about 35 px from its middle";
   EXPECT_LE(extent, 1.5 * kIorPx + tracker.extentPx());
 }
 

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <vector>
 
+#include "controllers/test_camera.h"
+
 namespace smart {
 namespace {
 
@@ -41,7 +43,7 @@ TEST(HuntsAcrossZero, OnlyTheLastFramesCount) {
   EXPECT_FALSE(huntsAcrossZero(std::vector<double>{0.1, -0.1}, 4, kPixelDeg)) << "too few frames";
 }
 
-PinholeCamera camera320() { return PinholeCamera::fromHorizontalFov(50 * M_PI / 180, 320, 240); }
+using test::camera320;
 
 // The aimed point `dx` pixels right of the image centre in both eyes, `dy` below in the master.
 struct Aimed {

@@ -8,12 +8,13 @@
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
+#include "controllers/test_camera.h"
 #include "saliency/saliency_map_builder.h"
 
 namespace smart {
 namespace {
 
-PinholeCamera camera320() { return PinholeCamera::fromHorizontalFov(50 * M_PI / 180, 320, 240); }
+using test::camera320;
 
 TEST(HeadIor, TemporaryPlacesExpireAndFixationsStay) {
   HeadIor ior(HeadKinematics{}, IorParams{});

@@ -6,10 +6,12 @@
 
 #include <cmath>
 
+#include "controllers/test_camera.h"
+
 namespace smart {
 namespace {
 
-PinholeCamera camera320() { return PinholeCamera::fromHorizontalFov(50 * M_PI / 180, 320, 240); }
+using test::camera320;
 
 TEST(VergenceTargets, PointsOnTheAxesLeaveTheJointsWhereTheyAre) {
   const JointVector q(0.1, -0.05, 0.03, -0.02);

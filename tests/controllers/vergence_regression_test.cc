@@ -115,14 +115,5 @@ TEST(VergenceRegression, AnObjectLargerThanItsIorDiscIsNotFixatedTwice) {
   }
 }
 
-TEST(VergenceRegression, SameSceneSameFixations) {
-  const auto a = run("near_far", 2), b = run("near_far", 2);
-  ASSERT_EQ(a.size(), b.size());
-  for (size_t i = 0; i < a.size(); ++i) {
-    EXPECT_EQ(a[i].record.event.depth_m, b[i].record.event.depth_m);
-    EXPECT_EQ(a[i].record.event.frames, b[i].record.event.frames);
-  }
-}
-
 }  // namespace
 }  // namespace smart

@@ -34,7 +34,9 @@ if(SMART_CLANG)
     COMMENT "clang libFuzzer: hw_parser_fuzzer")
   add_custom_target(hw_parser_fuzzer ALL DEPENDS ${fuzzer})
   add_test(NAME hw_parser_fuzz COMMAND ${fuzzer} -max_total_time=20 -seed=1 -max_len=512)
-  set_tests_properties(hw_parser_fuzz PROPERTIES LABELS unit TIMEOUT 120)
+  # The fuzzer is its own ASan+UBSan build and its seed is fixed: the sanitizer tree's pass would
+  # repeat the Release tree's 20 s run exactly, so it runs once (the label ends in nosan).
+  set_tests_properties(hw_parser_fuzz PROPERTIES LABELS fuzz_nosan TIMEOUT 120)
 endif()
 
 # docs/PROTOCOL.md's byte-level examples are the real encoder's output.

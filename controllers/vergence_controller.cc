@@ -265,8 +265,7 @@ struct VergenceController::Impl {
     f.position[0] = aim.position[0];
     f.position[1] = aim.position[1];
     ++summary.fixations;
-    const double extent =
-        aim_finder.convergedExtentPx(color, aim, here, tracker, search.iorRadiusPx(camera()));
+    const double extent = aim_finder.convergedExtentPx(color, aim, here, tracker, iorRadiusPx());
     ior.add(p.base_point, iorAngle(extent), INFINITY, f.index);
     spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f})", p.base_point.x(), p.base_point.y(),
                   p.base_point.z());

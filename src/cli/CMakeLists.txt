@@ -12,6 +12,7 @@ add_executable(smart
   view_command.cc
   backend_options.cc
   config_command.cc
+  config_option.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and

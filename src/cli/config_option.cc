@@ -1,0 +1,32 @@
+#include "cli/config_option.h"
+
+namespace smart::cli {
+
+void addConfigOption(CLI::App& cmd, std::string& path) {
+  cmd.add_option("--config", path,
+                 "Configuration file (JSON; `smart config` prints every key); flags override it")
+      ->check(CLI::ExistingFile);
+}
+
+SmartConfig loadConfigOption(const std::string& path) {
+  return path.empty() ? SmartConfig{} : loadConfig(path);
+}
+
+void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, int& height,
+                        double* baseline) {
+  if (given(cmd, "--width")) config.camera.width = width;
+  if (given(cmd, "--height")) config.camera.height = height;
+  width = config.camera.width;
+  height = config.camera.height;
+  if (!baseline) return;
+  if (given(cmd, "--baseline")) config.head.baseline_m = *baseline;
+  *baseline = config.head.baseline_m;
+}
+
+void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,
+                          const std::string& filters) {
+  if (given(cmd, "--model")) config.saliency.model = parseSaliencyModel(model);
+  if (given(cmd, "--filters")) config.saliency.ica_filter_file = filters;
+}
+
+}  // namespace smart::cli

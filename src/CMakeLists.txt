@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(head)
 add_subdirectory(sim)
+add_subdirectory(camera)
 foreach(stage saliency attention stereo)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

@@ -1,0 +1,3 @@
+smart_add_test(camera_unit_test unit
+  lens_model_test.cc
+  LIBS smart_camera smart_test_support)

@@ -3,6 +3,7 @@
 # the presets and per-eye draws of docs/CAMERAS.md.
 add_library(smart_camera
   lens_model.cc
+  distortion_remap.cc
 )
 target_link_libraries(smart_camera PUBLIC smart_core opencv_core opencv_imgproc opencv_calib3d
                       nlohmann_json::nlohmann_json)

@@ -5,6 +5,7 @@ add_library(smart_camera
   lens_model.cc
   distortion_remap.cc
   sensor_model.cc
+  motion_blur.cc
 )
 target_link_libraries(smart_camera PUBLIC smart_core opencv_core opencv_imgproc opencv_calib3d
                       nlohmann_json::nlohmann_json)

@@ -6,6 +6,7 @@ add_library(smart_camera
   distortion_remap.cc
   sensor_model.cc
   motion_blur.cc
+  camera_model.cc
 )
 target_link_libraries(smart_camera PUBLIC smart_core opencv_core opencv_imgproc opencv_calib3d
                       nlohmann_json::nlohmann_json)

@@ -1,0 +1,12 @@
+# Stereo calibration with OpenCV's calib3d: chessboards, the calibration, its file, image pairs on
+# disk and the choice of live views. No simulator and no hardware in it.
+find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
+add_library(smart_calibration
+  chessboard.cc
+  stereo_calibration.cc
+  calibration_file.cc
+  image_pairs.cc
+  view_collector.cc
+)
+target_link_libraries(smart_calibration PUBLIC smart_core opencv_core
+                      PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d)

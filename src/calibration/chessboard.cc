@@ -1,0 +1,97 @@
+#include "calibration/chessboard.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+// The shortest distance between two neighbouring corners of the grid, pixels.
+double shortestCornerSpacing(const std::vector<cv::Point2f>& corners, cv::Size grid) {
+  double shortest = std::numeric_limits<double>::infinity();
+  for (int r = 0; r < grid.height; ++r)
+    for (int c = 0; c < grid.width; ++c) {
+      const cv::Point2f p = corners[r * grid.width + c];
+      if (c + 1 < grid.width)
+        shortest = std::min(shortest, cv::norm(corners[r * grid.width + c + 1] - p));
+      if (r + 1 < grid.height)
+        shortest = std::min(shortest, cv::norm(corners[(r + 1) * grid.width + c] - p));
+    }
+  return shortest;
+}
+
+}  // namespace
+
+ChessboardSpec ChessboardSpec::parse(const std::string& corners, double square_m) {
+  const std::string what = "--board '" + corners +
+                           "': expected inner corners as COLSxROWS, both at least 3, e.g. 9x6 "
+                           "for a board of 10x7 squares";
+  const size_t x = corners.find_first_of("xX");
+  require(x != std::string::npos && x > 0 && x + 1 < corners.size(), what);
+  const std::string cols = corners.substr(0, x), rows = corners.substr(x + 1);
+  const auto digits = [](const std::string& s) {
+    return s.size() <= 4 && s.find_first_not_of("0123456789") == std::string::npos;
+  };
+  require(digits(cols) && digits(rows), what);
+  ChessboardSpec spec;
+  spec.inner_corners = cv::Size(std::stoi(cols), std::stoi(rows));
+  require(spec.inner_corners.width >= 3 && spec.inner_corners.height >= 3, what);
+  require(std::isfinite(square_m) && square_m > 0,
+          "--square " + cv::format("%g", square_m) +
+              ": expected the side of one square in metres, > 0 (e.g. 0.025)");
+  spec.square_m = square_m;
+  return spec;
+}
+
+std::vector<cv::Point3f> ChessboardSpec::objectPoints() const {
+  std::vector<cv::Point3f> points;
+  points.reserve(inner_corners.area());
+  for (int r = 0; r < inner_corners.height; ++r)
+    for (int c = 0; c < inner_corners.width; ++c)
+      points.emplace_back(static_cast<float>(c * square_m), static_cast<float>(r * square_m), 0.f);
+  return points;
+}
+
+std::string ChessboardSpec::text() const {
+  return std::to_string(inner_corners.width) + "x" + std::to_string(inner_corners.height);
+}
+
+std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image,
+                                                       const ChessboardSpec& board) {
+  require(
+      !image.empty() && image.depth() == CV_8U && (image.channels() == 1 || image.channels() == 3),
+      "findChessboard: expected an 8-bit grey or BGR image");
+  cv::Mat grey;
+  if (image.channels() == 3)
+    cv::cvtColor(image, grey, cv::COLOR_BGR2GRAY);
+  else
+    grey = image;
+  constexpr int kFlags = cv::CALIB_CB_ADAPTIVE_THRESH | cv::CALIB_CB_NORMALIZE_IMAGE;
+  std::vector<cv::Point2f> corners;
+  bool found = cv::findChessboardCorners(grey, board.inner_corners, corners, kFlags);
+  // A board whose squares are only a few pixels wide is often found at twice the size (as
+  // OpenCV's stereo_calib sample does); large images are not worth enlarging.
+  if (!found && std::max(grey.cols, grey.rows) < 1000) {
+    cv::Mat twice;
+    cv::resize(grey, twice, cv::Size(), 2, 2, cv::INTER_LINEAR_EXACT);
+    found = cv::findChessboardCorners(twice, board.inner_corners, corners, kFlags);
+    for (cv::Point2f& p : corners) p *= 0.5f;
+  }
+  if (!found || static_cast<int>(corners.size()) != board.inner_corners.area()) return std::nullopt;
+  // Half-window: 0.3 of the shortest corner spacing, so that the window holds only the two edges
+  // through its corner. A window fixed by the image size does not: OpenCV's sample's 11 px (a 23 px
+  // window) at 640x480 spans whole squares of a board 0.5 m away, and on the sample's own images
+  // it doubles the stereo RMS (docs/CALIBRATION.md). Beyond 0.4 the error rose on those images.
+  const double spacing = shortestCornerSpacing(corners, board.inner_corners);
+  const int half = std::max(2, static_cast<int>(std::lround(0.3 * spacing)));
+  cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
+                   cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
+  return corners;
+}
+
+}  // namespace smart

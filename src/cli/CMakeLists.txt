@@ -13,6 +13,7 @@ add_executable(smart
   backend_options.cc
   config_command.cc
   config_option.cc
+  calibrate_command.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and
@@ -26,3 +27,4 @@ target_link_libraries(smart PRIVATE smart_saliency)
 target_link_libraries(smart PRIVATE smart_attention)
 target_link_libraries(smart PRIVATE smart_hw smart_backends)
 target_link_libraries(smart PRIVATE smart_eval smart_controllers smart_stereo smart_viewer smart_config)
+target_link_libraries(smart PRIVATE smart_calibration opencv_calib3d)

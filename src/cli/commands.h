@@ -16,5 +16,6 @@ void registerEvalCommand(CLI::App& app);
 void registerStereoCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
 void registerConfigCommand(CLI::App& app);
+void registerCalibrateCommand(CLI::App& app);
 
 }  // namespace smart::cli

@@ -25,6 +25,7 @@ int main(int argc, char** argv) {
   smart::cli::registerStereoCommand(app);
   smart::cli::registerViewCommand(app);
   smart::cli::registerConfigCommand(app);
+  smart::cli::registerCalibrateCommand(app);
   // The libraries' log goes to stderr: stdout carries the commands' JSON.
   spdlog::set_default_logger(spdlog::stderr_color_st("smart"));
   spdlog::set_pattern("[%l] %v");

@@ -1,0 +1,222 @@
+// `smart calibrate`: stereo calibration from chessboard pairs, from image files (--images, --list)
+// or grabbed live from two cameras (--cameras); prints what it found and writes the calibration.
+#include <algorithm>
+#include <chrono>
+#include <filesystem>
+#include <iostream>
+#include <opencv2/calib3d.hpp>
+
+#include "calibration/calibration_file.h"
+#include "calibration/chessboard.h"
+#include "calibration/image_pairs.h"
+#include "calibration/stereo_calibration.h"
+#include "calibration/view_collector.h"
+#include "cli/commands.h"
+#include "core/error.h"
+#include "head/head_defaults.h"
+#include "video_stereo_source.h"
+
+namespace smart::cli {
+namespace {
+
+struct CalibrateArgs {
+  std::string images, list, cameras, out, board = "9x6";
+  double square_m = 0.025;
+  int min_views = 6;
+  int views = 20;
+  double timeout_s = 120;
+  int width = kDefaultImageWidth, height = kDefaultImageHeight;
+  bool free_k3 = false, zero_tangent = false;
+};
+
+std::string fixedText(double value, int decimals) { return cv::format("%.*f", decimals, value); }
+
+// The command line's own mistakes, before any image is read or camera opened.
+void requireCalibrateArgs(const CalibrateArgs& a) {
+  const int modes = !a.images.empty() + !a.list.empty() + !a.cameras.empty();
+  require(modes == 1, "calibrate: give exactly one of --images DIR, --list FILE, --cameras L,R");
+  require(a.min_views >= 2, "--min-views " + std::to_string(a.min_views) + ": expected at least 2");
+  namespace fs = std::filesystem;
+  const fs::path out(a.out);
+  const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::error_code ec;
+  require(fs::is_directory(folder, ec),
+          "--out " + a.out + ": the folder " + folder.string() + " does not exist");
+  require(!fs::is_directory(out, ec), "--out " + a.out + ": is a folder, expected a file name");
+  if (!a.cameras.empty()) {
+    require(a.cameras.find(',') != std::string::npos,
+            "--cameras '" + a.cameras + "': expected LEFT,RIGHT video device indices or paths");
+    require(a.views >= a.min_views, "--views " + std::to_string(a.views) +
+                                        " is below --min-views " + std::to_string(a.min_views));
+    require(a.timeout_s > 0, "--timeout " + cv::format("%g", a.timeout_s) + ": expected > 0 s");
+    require(a.width > 0 && a.height > 0, "--width, --height: expected > 0");
+  }
+}
+
+// Grabs pairs from two cameras until options.views pairs show the board in both images, each at
+// least 0.5 s after the last and moved by more than 5 % of the width from every kept one.
+BoardViews collectCameraViews(const CalibrateArgs& a, const ChessboardSpec& board) {
+  const std::unique_ptr<StereoSource> cameras =
+      makeVideoStereoSource({a.cameras, a.width, a.height});
+  ViewCollectorOptions options;
+  options.views = a.views;
+  BoardViewCollector collector(cv::Size(a.width, a.height), options);
+  std::cerr << "calibrate: show the " << board.text()
+            << " board to both cameras, at varied distances and tilts, into the corners; "
+            << a.views << " views wanted\n";
+  const auto start = std::chrono::steady_clock::now();
+  const auto elapsed = [&] {
+    return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  };
+  StereoFrame frame;
+  double last_status_s = 0;
+  while (!collector.done()) {
+    const double t = elapsed();
+    require(t < a.timeout_s, "cameras " + a.cameras + ": only " + std::to_string(collector.kept()) +
+                                 " of " + std::to_string(a.views) +
+                                 " views with the board in both images "
+                                 "after " +
+                                 cv::format("%g", a.timeout_s) + " s (--timeout); nothing written");
+    cameras->grab(JointVector::Zero(), frame);
+    if (!collector.wantsPairAt(t)) continue;
+    const auto left = findChessboard(frame.left.color, board);
+    const auto right = findChessboard(frame.right.color, board);
+    const BoardViewCollector::Verdict verdict = collector.offer(t, left, right);
+    if (verdict == BoardViewCollector::Verdict::kKept) {
+      std::cerr << "calibrate: view " << collector.kept() << "/" << a.views << " kept at "
+                << fixedText(t, 1) << " s\n";
+    } else if (t - last_status_s >= 2) {
+      last_status_s = t;
+      const char* seen = left && right ? "both cameras"
+                         : left        ? "the left camera only"
+                         : right       ? "the right camera only"
+                                       : "neither camera";
+      std::cerr << "calibrate: " << collector.kept() << "/" << a.views << " views; "
+                << (verdict == BoardViewCollector::Verdict::kNotMoved
+                        ? std::string("move the board: it is where a kept view had it")
+                        : std::string("board seen by ") + seen)
+                << "\n";
+    }
+  }
+  return collector.views();
+}
+
+double medianRms(std::vector<double> values) {
+  if (values.empty()) return 0;
+  std::nth_element(values.begin(), values.begin() + values.size() / 2, values.end());
+  return values[values.size() / 2];
+}
+
+void printReport(const StereoCalibration& c, const StereoCalibrationReport& r,
+                 const BoardViews& views, const ChessboardSpec& board) {
+  std::cout << "calibrated " << c.image_width << "x" << c.image_height << " from " << c.source
+            << ", board " << board.text() << " inner corners, square " << board.square_m << " m\n";
+  std::cout << "views: " << c.views << " used, " << views.skipped.size() << " skipped\n";
+  for (const std::string& s : views.skipped) std::cout << "  skipped " << s << "\n";
+  std::cout << "camera        fx        fy        cx        cy        k1        k2        p1"
+               "        p2  mono rms px\n";
+  const std::pair<const char*, int> eyes[] = {{"left ", 0}, {"right", 1}};
+  for (const auto& [name, e] : eyes) {
+    const cv::Matx33d& K = e == 0 ? c.K_left : c.K_right;
+    const cv::Mat& D = e == 0 ? c.D_left : c.D_right;
+    std::cout << name << "    "
+              << cv::format("%9.2f %9.2f %9.2f %9.2f", K(0, 0), K(1, 1), K(0, 2), K(1, 2))
+              << cv::format(" %9.5f %9.5f %9.5f %9.5f", D.at<double>(0), D.at<double>(1),
+                            D.at<double>(2), D.at<double>(3))
+              << cv::format(" %12.3f", r.mono_rms_px[e]) << "\n";
+  }
+  cv::Vec3d axis_angle;
+  cv::Rodrigues(c.R, axis_angle);
+  std::cout << "baseline " << fixedText(c.baseline(), 4) << " m, T ["
+            << cv::format("%.4f, %.4f, %.4f", c.T[0], c.T[1], c.T[2]) << "] m, rotation "
+            << fixedText(cv::norm(axis_angle) * 180 / CV_PI, 2) << " deg\n";
+  std::cout << "stereo rms " << fixedText(c.rms_px, 4) << " px over " << c.views << " views\n";
+  std::vector<double> worst;
+  for (const cv::Vec2d& v : r.per_view_rms_px) worst.push_back(std::max(v[0], v[1]));
+  const double median = medianRms(worst);
+  std::cout << "per-view rms px (left, right); '<-' marks a view above twice the median:\n";
+  for (size_t i = 0; i < r.per_view_rms_px.size(); ++i) {
+    const std::string name = i < views.names.size() ? views.names[i] : "";
+    std::cout << cv::format("  %3zu %7.3f %7.3f  ", i + 1, r.per_view_rms_px[i][0],
+                            r.per_view_rms_px[i][1])
+              << name << (worst[i] > 2 * median ? "  <-" : "") << "\n";
+  }
+}
+
+// ---------------------------------------------------------------------------------------------
+// Where every mode ends: the views of the board, whichever way they were collected, become the
+// calibration. THE SIMULATOR MODES PLUG IN HERE: --scene (chessboards rendered in MuJoCo) builds
+// BoardViews and a source ("simulator scene X camera typical seed 1") and calls
+// calibrateAndReport; --head then sets c.has_head, zero_offset_deg, pitch_offset_deg before
+// writeCalibration. Nothing is written when anything before the write fails.
+StereoCalibration calibrateAndReport(const BoardViews& views, const std::string& source,
+                                     const CalibrateArgs& a, const ChessboardSpec& board) {
+  StereoCalibrationOptions options;
+  options.min_views = a.min_views;
+  options.fix_k3 = !a.free_k3;
+  options.zero_tangent = a.zero_tangent;
+  StereoCalibrationReport report;
+  StereoCalibration c = calibrateStereo(views, board, options, &report);
+  c.created = utcTimestamp();
+  c.source = source + " (" + std::to_string(c.views) + " of " +
+             std::to_string(std::max(views.offered, c.views)) + " pairs)";
+  printReport(c, report, views, board);
+  return c;
+}
+// ---------------------------------------------------------------------------------------------
+
+void runCalibrate(const CalibrateArgs& a) {
+  requireCalibrateArgs(a);
+  const ChessboardSpec board = ChessboardSpec::parse(a.board, a.square_m);
+  namespace fs = std::filesystem;
+  BoardViews views;
+  std::string source;
+  if (!a.images.empty()) {
+    source = "images " + fs::absolute(a.images).lexically_normal().string();
+    views = findBoardViews(listImagePairs(a.images), board, "--images " + a.images);
+  } else if (!a.list.empty()) {
+    source = "image list " + fs::absolute(a.list).lexically_normal().string();
+    views = findBoardViews(readImageList(a.list), board, "--list " + a.list);
+  } else {
+    source = "cameras " + a.cameras;
+    views = collectCameraViews(a, board);
+  }
+  const StereoCalibration c = calibrateAndReport(views, source, a, board);
+  writeCalibration(a.out, c);
+  std::cout << "wrote " << a.out << "\n";
+}
+
+}  // namespace
+
+void registerCalibrateCommand(CLI::App& app) {
+  auto* cmd = app.add_subcommand(
+      "calibrate", "Stereo calibration from chessboard pairs (image files or two live cameras)");
+  auto args = std::make_shared<CalibrateArgs>();
+  cmd->add_option("--images", args->images,
+                  "Folder of pairs left<suffix>.jpg/png and right<suffix>.jpg/png");
+  cmd->add_option("--list", args->list,
+                  "OpenCV image list (like stereo_calib.xml): left and right names alternating, "
+                  "relative to the list's folder");
+  cmd->add_option("--cameras", args->cameras,
+                  "Two video devices LEFT,RIGHT (indices or paths): grab pairs live");
+  cmd->add_option("--board", args->board, "Inner corners of the chessboard, COLSxROWS")
+      ->default_val("9x6");
+  cmd->add_option("--square", args->square_m, "Side of one square, metres (measure it)")
+      ->default_val(0.025);
+  cmd->add_option("--out", args->out, "Calibration file to write (YAML)")->required();
+  cmd->add_option("--min-views", args->min_views, "Fewest usable pairs to calibrate from")
+      ->default_val(6);
+  cmd->add_option("--views", args->views, "--cameras: pairs to grab with the board in both")
+      ->default_val(20);
+  cmd->add_option("--timeout", args->timeout_s, "--cameras: give up after this many seconds")
+      ->default_val(120);
+  cmd->add_option("--width", args->width, "--cameras: image width in pixels")
+      ->default_val(kDefaultImageWidth);
+  cmd->add_option("--height", args->height, "--cameras: image height in pixels")
+      ->default_val(kDefaultImageHeight);
+  cmd->add_flag("--free-k3", args->free_k3, "Estimate k3 too (default: k3 = 0)");
+  cmd->add_flag("--zero-tangent", args->zero_tangent, "Fix the tangential distortion p1 p2 at 0");
+  cmd->callback([args] { runCalibrate(*args); });
+}
+
+}  // namespace smart::cli

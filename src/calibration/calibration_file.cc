@@ -184,11 +184,15 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
   try {
     fs.open(file, cv::FileStorage::READ);
   } catch (const cv::Exception& e) {
-    throw SmartError(file + ": not an OpenCV FileStorage YAML/XML file (" + oneLine(e.err) + ")");
+    // OpenCV's parse errors are sentences ("Input file is invalid"), its failed asserts one word.
+    const std::string why = oneLine(e.err);
+    throw SmartError(file + ": not an OpenCV FileStorage YAML/XML file" +
+                     (why.find(' ') != std::string::npos ? " (" + why + ")" : ""));
   }
   require(fs.isOpened() && fs.root().isMap() && fs.root().size() > 0,
           file + ": not an OpenCV FileStorage YAML/XML file");
-  for (const char* key : kCalibrationKeys) require(!fs[key].empty(), file + ": missing key " + key);
+  for (const char* key : kCalibrationKeys)
+    require(!fs[key].empty(), file + ": " + key + ": missing key");
 
   StereoCalibration c;
   c.image_width = readIntField(fs, "image_width", file);
@@ -206,7 +210,7 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
   const bool zero = !fs["head_zero_offset_deg"].empty();
   const bool pitch = !fs["head_pitch_offset_deg"].empty();
   require(zero == pitch, file + ": " + (zero ? "head_pitch_offset_deg" : "head_zero_offset_deg") +
-                             ": missing key (the head's offsets come together)");
+                             ": missing key (the head's two offsets come together)");
   if (zero) {
     c.has_head = true;
     readPairField(fs, "head_zero_offset_deg", file, c.zero_offset_deg);

@@ -84,11 +84,13 @@ std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image,
   }
   if (!found || static_cast<int>(corners.size()) != board.inner_corners.area()) return std::nullopt;
   // Half-window: 0.3 of the shortest corner spacing, so that the window holds only the two edges
-  // through its corner. A window fixed by the image size does not: OpenCV's sample's 11 px (a 23 px
-  // window) at 640x480 spans whole squares of a board 0.5 m away, and on the sample's own images
-  // it doubles the stereo RMS (docs/CALIBRATION.md). Beyond 0.4 the error rose on those images.
+  // through its corner, and at least 3 px, as the detector's corners can be 2-3 px off (and
+  // cornerSubPix leaves a corner where it was when it would move out of the window). A window fixed
+  // by the image size does not fit: OpenCV's sample's 11 px (a 23 px window) at 640x480 spans
+  // whole squares of a board 0.5 m away and doubles the stereo RMS on its own images; beyond 0.4
+  // of the spacing the error rose there too (docs/CALIBRATION.md).
   const double spacing = shortestCornerSpacing(corners, board.inner_corners);
-  const int half = std::max(2, static_cast<int>(std::lround(0.3 * spacing)));
+  const int half = std::max(3, static_cast<int>(std::lround(0.3 * spacing)));
   cv::cornerSubPix(grey, corners, cv::Size(half, half), cv::Size(-1, -1),
                    cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01));
   return corners;

@@ -77,7 +77,12 @@ BoardViews collectCameraViews(const CalibrateArgs& a, const ChessboardSpec& boar
                                  " views with the board in both images "
                                  "after " +
                                  cv::format("%g", a.timeout_s) + " s (--timeout); nothing written");
-    cameras->grab(JointVector::Zero(), frame);
+    try {
+      cameras->grab(JointVector::Zero(), frame);
+    } catch (const SmartError& e) {
+      throw SmartError(std::string(e.what()) + " after " + std::to_string(collector.kept()) +
+                       " of " + std::to_string(a.views) + " views; nothing written");
+    }
     if (!collector.wantsPairAt(t)) continue;
     const auto left = findChessboard(frame.left.color, board);
     const auto right = findChessboard(frame.right.color, board);

@@ -185,5 +185,29 @@ TEST_F(CalibrateCommandTest, ACameraThatDoesNotOpenIsNamed) {
   EXPECT_TRUE(fs::is_empty(out_));
 }
 
+// OpenCV opens an image sequence (left%02d.png) like a camera: the live mode end to end without
+// cameras. The ten frames come faster than the half second between kept views (on a fast machine),
+// so it keeps the first, runs out of frames and says so; with a tiny --timeout it gives up on time.
+TEST_F(CalibrateCommandTest, LiveModeOnImageSequencesGivesUpClearly) {
+  const std::string devices = (root_ / "pairs" / "left%02d.png").string() + "," +
+                              (root_ / "pairs" / "right%02d.png").string();
+  const auto lastLine = [](const std::string& err) {
+    const std::string text = err.substr(0, err.size() - 1);
+    return text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
+  };
+  test::CommandResult r = runSmart({"calibrate", "--cameras", devices, "--out", outFile()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(r.err, HasSubstr("view 1/20 kept"));
+  EXPECT_THAT(lastLine(r.err), AllOf(HasSubstr("the left camera gave no frame after "),
+                                     HasSubstr("nothing written")))
+      << r.err;
+  r = runSmart({"calibrate", "--cameras", devices, "--timeout", "0.001", "--out", outFile()});
+  EXPECT_EQ(r.exit_code, 1);
+  EXPECT_THAT(lastLine(r.err), HasSubstr("views with the board in both images after 0.001 s "
+                                         "(--timeout); nothing written"))
+      << r.err;
+  EXPECT_TRUE(fs::is_empty(out_));
+}
+
 }  // namespace
 }  // namespace smart

@@ -72,11 +72,11 @@ BoardViews collectCameraViews(const CalibrateArgs& a, const ChessboardSpec& boar
   double last_status_s = 0;
   while (!collector.done()) {
     const double t = elapsed();
-    require(t < a.timeout_s, "cameras " + a.cameras + ": only " + std::to_string(collector.kept()) +
-                                 " of " + std::to_string(a.views) +
-                                 " views with the board in both images "
-                                 "after " +
-                                 cv::format("%g", a.timeout_s) + " s (--timeout); nothing written");
+    if (t >= a.timeout_s)
+      throw SmartError("cameras " + a.cameras + ": only " + std::to_string(collector.kept()) +
+                       " of " + std::to_string(a.views) + " views with the board in both images " +
+                       "after " + cv::format("%g", a.timeout_s) +
+                       " s (--timeout); nothing written");
     try {
       cameras->grab(JointVector::Zero(), frame);
     } catch (const SmartError& e) {

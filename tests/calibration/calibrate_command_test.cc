@@ -34,6 +34,14 @@ void writeRenderedPairs(const fs::path& dir, int count, uint32_t seed) {
   }
 }
 
+// smart's own error line among what the live mode prints on stderr: its progress, the warnings of
+// OpenCV's video backends, and in the sanitizer tree LeakSanitizer's report of what those backends'
+// device probing (libusb) never frees.
+std::string smartErrorLine(const std::string& err) {
+  const size_t at = err.find("smart: error: ");
+  return at == std::string::npos ? "" : err.substr(at, err.find('\n', at) - at);
+}
+
 class CalibrateCommandTest : public ::testing::Test {
  protected:
   static void SetUpTestSuite() {
@@ -178,10 +186,9 @@ TEST_F(CalibrateCommandTest, ACameraThatDoesNotOpenIsNamed) {
       runSmart({"calibrate", "--cameras", "/nonexistent/left-camera,/nonexistent/right-camera",
                 "--out", outFile()});
   EXPECT_EQ(r.exit_code, 1);
-  // OpenCV's video backends may warn first; smart's own error is the last line.
-  std::string last = r.err.substr(0, r.err.size() - 1);
-  last = last.substr(last.rfind('\n') == std::string::npos ? 0 : last.rfind('\n') + 1);
-  EXPECT_THAT(last, HasSubstr("cannot open video device '/nonexistent/left-camera'")) << r.err;
+  EXPECT_THAT(smartErrorLine(r.err),
+              HasSubstr("cannot open video device '/nonexistent/left-camera'"))
+      << r.err;
   EXPECT_TRUE(fs::is_empty(out_));
 }
 
@@ -191,20 +198,16 @@ TEST_F(CalibrateCommandTest, ACameraThatDoesNotOpenIsNamed) {
 TEST_F(CalibrateCommandTest, LiveModeOnImageSequencesGivesUpClearly) {
   const std::string devices = (root_ / "pairs" / "left%02d.png").string() + "," +
                               (root_ / "pairs" / "right%02d.png").string();
-  const auto lastLine = [](const std::string& err) {
-    const std::string text = err.substr(0, err.size() - 1);
-    return text.substr(text.rfind('\n') == std::string::npos ? 0 : text.rfind('\n') + 1);
-  };
   test::CommandResult r = runSmart({"calibrate", "--cameras", devices, "--out", outFile()});
   EXPECT_EQ(r.exit_code, 1);
   EXPECT_THAT(r.err, HasSubstr("view 1/20 kept"));
-  EXPECT_THAT(lastLine(r.err), AllOf(HasSubstr("the left camera gave no frame after "),
-                                     HasSubstr("nothing written")))
+  EXPECT_THAT(smartErrorLine(r.err), AllOf(HasSubstr("the left camera gave no frame after "),
+                                           HasSubstr("nothing written")))
       << r.err;
   r = runSmart({"calibrate", "--cameras", devices, "--timeout", "0.001", "--out", outFile()});
   EXPECT_EQ(r.exit_code, 1);
-  EXPECT_THAT(lastLine(r.err), HasSubstr("views with the board in both images after 0.001 s "
-                                         "(--timeout); nothing written"))
+  EXPECT_THAT(smartErrorLine(r.err), HasSubstr("views with the board in both images after 0.001 s "
+                                               "(--timeout); nothing written"))
       << r.err;
   EXPECT_TRUE(fs::is_empty(out_));
 }

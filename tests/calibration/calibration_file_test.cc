@@ -8,7 +8,6 @@
 #include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
-#include <regex>
 
 #include "core/error.h"
 #include "support/run_smart.h"
@@ -43,16 +42,25 @@ class CalibrationFileTest : public ::testing::Test {
   void TearDown() override { fs::remove_all(dir_); }
 
   // The example's file with one top-level key's block replaced by text ("" removes it).
-  fs::path editedFile(const std::string& key, const std::string& text) {
+  fs::path editedFile(const std::string& key, const std::string& text,
+                      const StereoCalibration& c = exampleCalibration()) {
     const fs::path good = dir_ / "good.yml";
-    writeCalibration(good, exampleCalibration());
-    const std::string yaml = test::readFileBytes(good.string());
-    const std::regex block("(^|\n)" + key + ":[^\n]*(\n[ \t][^\n]*)*");
-    EXPECT_TRUE(std::regex_search(yaml, block)) << key;
+    writeCalibration(good, c);
     const fs::path edited = dir_ / ("edited_" + key + ".yml");
-    std::ofstream(edited) << std::regex_replace(yaml, block, "$1" + text,
-                                                std::regex_constants::format_first_only);
+    std::ofstream(edited) << replaceBlock(test::readFileBytes(good.string()), key, text);
     return edited;
+  }
+
+  // A top-level key's block runs from its line to the next line that does not start with a space.
+  static std::string replaceBlock(const std::string& yaml, const std::string& key,
+                                  const std::string& text) {
+    const size_t start = yaml.find("\n" + key + ":");
+    EXPECT_NE(start, std::string::npos) << key;
+    if (start == std::string::npos) return yaml;
+    size_t end = yaml.find('\n', start + 1);
+    while (end != std::string::npos && end + 1 < yaml.size() && yaml[end + 1] == ' ')
+      end = yaml.find('\n', end + 1);
+    return yaml.substr(0, start + 1) + text + (end == std::string::npos ? "" : yaml.substr(end));
   }
 
   static std::string readError(const fs::path& path) {
@@ -186,11 +194,8 @@ TEST_F(CalibrationFileTest, EachBadFieldIsNamed) {
 TEST_F(CalibrationFileTest, OneHeadOffsetWithoutTheOtherIsRefused) {
   StereoCalibration c = exampleCalibration();
   c.has_head = true;
-  writeCalibration(dir_ / "head.yml", c);
-  const std::string yaml = test::readFileBytes((dir_ / "head.yml").string());
-  const std::regex pitch("\nhead_pitch_offset_deg:[^\n]*");
-  std::ofstream(dir_ / "half.yml") << std::regex_replace(yaml, pitch, "");
-  EXPECT_THAT(readError(dir_ / "half.yml"), HasSubstr("head_pitch_offset_deg"));
+  EXPECT_THAT(readError(editedFile("head_pitch_offset_deg", "", c)),
+              HasSubstr("head_pitch_offset_deg: missing key"));
 }
 
 TEST_F(CalibrationFileTest, AFileThatIsNotFileStorageIsRefused) {

@@ -4,10 +4,10 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cctype>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
-#include <regex>
 
 #include "calibration/calibration_file.h"
 #include "support/run_smart.h"
@@ -32,7 +32,10 @@ TEST(OpenCvSample, OurStereoRmsIsWithinTenPercentOfTheSample) {
   int images = 0;
   for (const fs::directory_entry& e : fs::directory_iterator(data)) {
     const std::string name = e.path().filename().string();
-    if (std::regex_match(name, std::regex("(left|right)[0-9]+\\.jpg"))) {
+    const bool pair_image = (name.rfind("left", 0) == 0 || name.rfind("right", 0) == 0) &&
+                            name.size() > 4 && name.compare(name.size() - 4, 4, ".jpg") == 0 &&
+                            std::isdigit(static_cast<unsigned char>(name[name.size() - 5]));
+    if (pair_image) {
       fs::copy_file(e.path(), dir / name);
       ++images;
     }
@@ -42,10 +45,10 @@ TEST(OpenCvSample, OurStereoRmsIsWithinTenPercentOfTheSample) {
                               "' -w=9 -h=6 -s=0.025 -nr stereo_calib.xml > sample.txt 2>&1";
   ASSERT_EQ(std::system(command.c_str()), 0) << test::readFileBytes((dir / "sample.txt").string());
   const std::string printed = test::readFileBytes((dir / "sample.txt").string());
-  std::smatch m;
-  ASSERT_TRUE(std::regex_search(printed, m, std::regex("done with RMS error=([0-9.eE+-]+)")))
-      << printed;
-  const double sample_rms = std::stod(m[1]);
+  const std::string tag = "done with RMS error=";
+  const size_t at = printed.find(tag);
+  ASSERT_NE(at, std::string::npos) << printed;
+  const double sample_rms = std::stod(printed.substr(at + tag.size()));
 
   const test::CommandResult r =
       runSmart({"calibrate", "--list", (dir / "stereo_calib.xml").string(), "--board", "9x6",

@@ -33,29 +33,6 @@ class ModelRng {
   uint64_t state_;
 };
 
-// Every key of CameraModelParams but "preset", once: what the JSON reader and writer walk.
-template <class P, class F>
-void visitCameraModelFields(P& p, F&& f) {
-  f("focal_error", p.focal_error);
-  f("principal_offset_px", p.principal_offset_px);
-  f("k1", p.k1);
-  f("k2", p.k2);
-  f("k3", p.k3);
-  f("p1", p.p1);
-  f("p2", p.p2);
-  f("distortion_spread", p.distortion_spread);
-  f("read_noise_sigma", p.read_noise_sigma);
-  f("shot_noise_gain", p.shot_noise_gain);
-  f("vignetting", p.vignetting);
-  f("exposure_difference", p.exposure_difference);
-  f("white_balance_difference", p.white_balance_difference);
-  f("exposure_time_s", p.exposure_time_s);
-  f("latency_frames", p.latency_frames);
-  f("zero_offset_max_deg", p.zero_offset_max_deg);
-  f("vertical_misalignment_max_deg", p.vertical_misalignment_max_deg);
-  f("seed", p.seed);
-}
-
 constexpr double kDegToRad = M_PI / 180.0;
 
 nlohmann::json eyeJson(const EyeCameraTruth& e) {
@@ -150,8 +127,6 @@ void validate(const CameraModelParams& p, const std::string& source) {
                        modelNumber(value));
     }
   };
-  require(p.preset == "ideal" || p.preset == "typical" || p.preset == "harsh",
-          source + ": camera.preset must be one of ideal, typical, harsh, got '" + p.preset + "'");
   check(p.focal_error >= 0 && p.focal_error < 0.5, "focal_error", "in [0, 0.5)", p.focal_error);
   check(p.principal_offset_px >= 0, "principal_offset_px", ">= 0 (pixels)", p.principal_offset_px);
   check(true, "k1", "finite", p.k1);
@@ -176,57 +151,6 @@ void validate(const CameraModelParams& p, const std::string& source) {
         "in [0, 10] degrees", p.zero_offset_max_deg);
   check(p.vertical_misalignment_max_deg >= 0 && p.vertical_misalignment_max_deg <= 10,
         "vertical_misalignment_max_deg", "in [0, 10] degrees", p.vertical_misalignment_max_deg);
-}
-
-CameraModelParams cameraModelParamsFromJson(const nlohmann::json& j, const std::string& source) {
-  require(j.is_object(), source + ": the camera model must be a JSON object");
-  std::string preset = "ideal";
-  if (j.contains("preset")) {
-    require(j["preset"].is_string(),
-            source + ": camera.preset must be a string (ideal, typical, harsh)");
-    preset = j["preset"].get<std::string>();
-  }
-  CameraModelParams p;
-  try {
-    p = cameraPreset(preset);
-  } catch (const SmartError& e) {
-    throw SmartError(source + ": " + e.what());
-  }
-  for (const auto& [key, value] : j.items()) {
-    if (key == "preset") continue;
-    bool known = false;
-    visitCameraModelFields(p, [&](const char* name, auto& field) {
-      if (key != name) return;
-      known = true;
-      using T = std::decay_t<decltype(field)>;
-      if constexpr (std::is_same_v<T, double>) {
-        require(value.is_number(), source + ": camera." + key + " must be a number");
-        field = value.get<double>();
-      } else if constexpr (std::is_same_v<T, int>) {
-        require(value.is_number_integer(), source + ": camera." + key + " must be an integer");
-        field = value.get<int>();
-      } else {
-        require(value.is_number_unsigned(),
-                source + ": camera." + key + " must be a non-negative integer");
-        field = value.get<uint64_t>();
-      }
-    });
-    if (!known) {
-      std::string keys = "preset";
-      visitCameraModelFields(p, [&](const char* name, auto&) { keys += std::string(", ") + name; });
-      throw SmartError(source + ": camera." + key + " is not a camera model key; expected one of " +
-                       keys);
-    }
-  }
-  validate(p, source);
-  return p;
-}
-
-nlohmann::json toJson(const CameraModelParams& p) {
-  nlohmann::json j;
-  j["preset"] = p.preset;
-  visitCameraModelFields(p, [&](const char* name, const auto& field) { j[name] = field; });
-  return j;
 }
 
 CameraPairTruth drawCameraPair(const CameraModelParams& p, const PinholeCamera& nominal) {

@@ -35,14 +35,9 @@ struct CameraModelParams {  // what a preset or a `--camera FILE` (JSON) sets
 // ideal (all zero), typical, harsh (docs/CAMERAS.md); unknown names -> SmartError listing the
 // three.
 CameraModelParams cameraPreset(const std::string& name);
-// Negative noise, vignetting >= 1, latency < 0, an unknown preset ... -> SmartError naming
+// Negative noise, vignetting >= 1, latency < 0 ... -> SmartError naming
 // source and the field.
 void validate(const CameraModelParams& p, const std::string& source);
-// A JSON object: "preset" (default "ideal") gives the starting values, every other key of
-// CameraModelParams overrides one; an unknown key or a wrong type -> SmartError naming source and
-// the key. Validated.
-CameraModelParams cameraModelParamsFromJson(const nlohmann::json& j, const std::string& source);
-nlohmann::json toJson(const CameraModelParams& p);
 
 struct EyeCameraTruth {
   LensModel lens;

@@ -55,7 +55,34 @@ DistortionRemap::DistortionRemap(const LensModel& lens, int max_width, int max_h
   wide_.camera.cx = 0.5 * wide_w;
   wide_.camera.cy = 0.5 * wide_h;
   wide_.fovy_rad = 2.0 * std::atan(0.5 * wide_h / f);
+  computeMaps();
+}
 
+DistortionRemap::DistortionRemap(const LensModel& lens, const WideRender& wide)
+    : lens_(lens), wide_(wide) {
+  requireUnfolded(lens_, "DistortionRemap lens");
+  const PinholeCamera& c = lens_.pinhole;
+  // Every border ray of the lens must land inside the given render.
+  auto inside = [&](double u, double v) {
+    const Eigen::Vector2d w = widePixelOf(u, v);
+    require(w.x() >= 0 && w.y() >= 0 && w.x() <= wide_.camera.width && w.y() <= wide_.camera.height,
+            "DistortionRemap: the wide render " +
+                remapSize(wide_.camera.width, wide_.camera.height) +
+                " does not cover this lens's image border");
+  };
+  for (double u = 0; u <= c.width; u += 0.25) {
+    inside(u, 0);
+    inside(u, c.height);
+  }
+  for (double v = 0; v <= c.height; v += 0.25) {
+    inside(0, v);
+    inside(c.width, v);
+  }
+  computeMaps();
+}
+
+void DistortionRemap::computeMaps() {
+  const PinholeCamera& c = lens_.pinhole;
   // Each distorted pixel centre's wide pixel, in OpenCV's convention (integer centres).
   cv::Mat map_x(c.height, c.width, CV_32F), map_y(c.height, c.width, CV_32F);
   for (int i = 0; i < c.height; ++i) {

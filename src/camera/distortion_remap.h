@@ -24,6 +24,9 @@ class DistortionRemap {
   // offscreen buffer). Maps are computed once: fixed point (CV_16SC2 + CV_16UC1) for bilinear,
   // a rounded CV_16SC2 map for nearest.
   DistortionRemap(const LensModel& lens, int max_width, int max_height);
+  // Through a given wide render (one both eyes share: one renderer, one size); SmartError when
+  // it does not cover the lens's image border.
+  DistortionRemap(const LensModel& lens, const WideRender& wide);
 
   const WideRender& wide() const { return wide_; }
   const LensModel& lens() const { return lens_; }
@@ -36,6 +39,7 @@ class DistortionRemap {
   Eigen::Vector2d widePixelOf(double u, double v) const;
 
  private:
+  void computeMaps();
   void requireWideInput(const cv::Mat& wide, const char* what) const;
 
   LensModel lens_;

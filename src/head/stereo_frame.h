@@ -23,6 +23,9 @@ struct EyeImage {
 struct StereoFrame {
   EyeImage left, right;
   double time = 0;  // seconds on the backend's clock
+  // The images were exposed this many grabs before this one (the cameras' latency in frames):
+  // the controller pairs them with the joint angles read then.
+  int frames_late = 0;
   EyeImage& eye(Eye e) { return e == Eye::Left ? left : right; }
   const EyeImage& eye(Eye e) const { return e == Eye::Left ? left : right; }
 };

@@ -44,10 +44,12 @@ AxisHit castOpticalAxis(const MujocoHead& head, Eye eye) {
 }
 
 AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, double x, double y) {
+  return castCameraRay(head, eye, head.cameraIntrinsics(eye, width, height).ray(x + 0.5, y + 0.5));
+}
+
+AxisHit castCameraRay(const MujocoHead& head, Eye eye, const Eigen::Vector3d& ray_camera) {
   const Eigen::Isometry3d pose = head.cameraPose(eye);
-  const PinholeCamera camera = head.cameraIntrinsics(eye, width, height);
-  const Eigen::Vector3d direction = (pose.linear() * camera.ray(x + 0.5, y + 0.5)).normalized();
-  return castRay(head, pose.translation(), direction);
+  return castRay(head, pose.translation(), (pose.linear() * ray_camera).normalized());
 }
 
 std::string worldSurfaceOf(const MujocoHead& head, const AxisHit& hit) {

@@ -27,6 +27,9 @@ AxisHit castOpticalAxis(const MujocoHead& head, Eye eye);
 // pixel (x, y) is the ray through continuous coordinates (x + 0.5, y + 0.5)) of an image of
 // width x height: what a rejected candidate's master region was on.
 AxisHit castPixelRay(const MujocoHead& head, Eye eye, int width, int height, double x, double y);
+// The first surface along a ray given in an eye's camera frame (x right, y down, z forward):
+// the ray of a pixel through a lens model (SimulatedCameras::ray).
+AxisHit castCameraRay(const MujocoHead& head, Eye eye, const Eigen::Vector3d& ray_camera);
 
 // The world surface a ray met, by geom name: "sky" (nothing), "floor" ("floor", "ground"),
 // "wall" ("back_wall"), "pillar" ("pillar_*", the busy background's) or "other" (any other geom).

@@ -83,6 +83,8 @@ void MujocoHead::validateHead() {
   }
   for (int e = 0; e < 2; ++e) {
     camera_ids_[e] = requireId(m, mjOBJ_CAMERA, kEyeCameraNames[e], "camera", scene_file_);
+    const mjtNum* q = m->cam_quat + 4 * camera_ids_[e];
+    model_camera_quat_[e] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
     eye_body_ids_[e] = requireId(m, mjOBJ_BODY, kEyeCameraNames[e], "body", scene_file_);
   }
   head_body_id_ = requireId(m, mjOBJ_BODY, "head_base", "body", scene_file_);
@@ -192,6 +194,34 @@ Eigen::Isometry3d MujocoHead::cameraPose(Eye eye) const {
   pose.translation() = Eigen::Vector3d(data_->cam_xpos[3 * id], data_->cam_xpos[3 * id + 1],
                                        data_->cam_xpos[3 * id + 2]);
   return pose;
+}
+
+void MujocoHead::setCameraMounting(Eye eye, double zero_offset_rad, double pitch_offset_rad) {
+  require(std::isfinite(zero_offset_rad) && std::isfinite(pitch_offset_rad),
+          "camera mounting offsets must be finite");
+  const int id = cameraId(eye);
+  // Eye body frame: +x forward, +y left, +z up (the pan axis). A camera pitched down turns about
+  // the body's +y axis; the zero offset turns it about +z, after the pitch, as the shaft would.
+  const Eigen::Quaterniond q = Eigen::AngleAxisd(zero_offset_rad, Eigen::Vector3d::UnitZ()) *
+                               Eigen::AngleAxisd(pitch_offset_rad, Eigen::Vector3d::UnitY()) *
+                               model_camera_quat_[static_cast<int>(eye)];
+  mjtNum* dst = model_->cam_quat + 4 * id;
+  dst[0] = q.w();
+  dst[1] = q.x();
+  dst[2] = q.y();
+  dst[3] = q.z();
+  mj_forward(model_.get(), data_.get());
+}
+
+void MujocoHead::setCameraFovy(Eye eye, double fovy_rad) {
+  require(std::isfinite(fovy_rad) && fovy_rad > 0 && fovy_rad < M_PI,
+          "camera field of view must be in (0, 180) degrees");
+  model_->cam_fovy[cameraId(eye)] = fovy_rad * 180.0 / M_PI;
+}
+
+void MujocoHead::setOffscreenSamples(int samples) {
+  require(samples >= 0 && samples <= 16, "offscreen samples must be in [0, 16]");
+  model_->vis.quality.offsamples = samples;
 }
 
 PinholeCamera MujocoHead::cameraIntrinsics(Eye eye, int width, int height) const {

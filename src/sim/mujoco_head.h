@@ -77,6 +77,16 @@ class MujocoHead {
   int cameraId(Eye eye) const { return camera_ids_[static_cast<int>(eye)]; }
   Eigen::Isometry3d cameraPose(Eye eye) const;
   PinholeCamera cameraIntrinsics(Eye eye, int width, int height) const;
+  // Mounting errors of a real head (camera model): the camera turned on its eye's shaft by
+  // zero_offset (rad, about the pan axis: the true pan is the encoder's angle + zero_offset) and
+  // pitched by pitch_offset (rad, positive looks down) from the model's mounting. Kinematics are
+  // recomputed; (0, 0) restores the model's camera.
+  void setCameraMounting(Eye eye, double zero_offset_rad, double pitch_offset_rad);
+  // The vertical field of view renders use (rad): the camera model renders a wider pinhole.
+  void setCameraFovy(Eye eye, double fovy_rad);
+  // Multisampling of offscreen renders made after this (<visual><quality offsamples>): a camera
+  // integrates light over each pixel, edges are never aliased as a single sample makes them.
+  void setOffscreenSamples(int samples);
 
   // Distance between the optical centres at zero eye pan, and a new one (moves the eye bodies
   // symmetrically about the head's mid-plane; kinematics recomputed).
@@ -108,6 +118,7 @@ class MujocoHead {
   std::unique_ptr<mjData_, DataDeleter> data_;
   std::array<int, kHeadJointCount> qpos_adr_{}, dof_adr_{}, actuator_ids_{};
   std::array<int, 2> camera_ids_{}, eye_body_ids_{};
+  std::array<Eigen::Quaterniond, 2> model_camera_quat_;  // cam_quat as the model has it
   int head_body_id_ = -1;
   int tilt_body_id_ = -1;
   int tilt_sensor_adr_ = -1;

@@ -10,7 +10,8 @@ namespace smart {
 SimHead::SimHead(const SimHeadOptions& options) : options_(options), mujoco_(options.scene) {
   mujoco_.setBaseline(options.baseline_m);
   sharedEglContext();
-  renderer_ = std::make_unique<StereoRenderer>(mujoco_, options.width, options.height);
+  cameras_ =
+      std::make_unique<SimulatedCameras>(mujoco_, options.width, options.height, options.camera);
   limits_ = mujoco_.limits();
   encoder_.counts_per_revolution = mujoco_.encoderCountsPerRevolution();
   goal_ = mujoco_.jointTargets();
@@ -37,7 +38,7 @@ void SimHead::write(const JointVector& targets) {
   goal_ = limits_.clamp(encoder_.toRadians(encoder_.toCounts(targets)));
 }
 
-void SimHead::grab(StereoFrame& frame) { renderer_->render(frame, options_.channels); }
+void SimHead::grab(StereoFrame& frame) { cameras_->grab(frame, options_.channels); }
 
 void SimHead::wait(double seconds) {
   const double dt = mujoco_.timestep();
@@ -63,6 +64,7 @@ void SimHead::stop() {
 void SimHead::setPose(const JointVector& q) {
   mujoco_.setPose(q);
   goal_ = q;
+  cameras_->flush();  // a pose placed at once: no frame of the old pose is still in flight
 }
 
 }  // namespace smart

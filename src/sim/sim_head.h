@@ -7,11 +7,12 @@
 #include <filesystem>
 #include <memory>
 
+#include "camera/camera_model.h"
 #include "head/head_backend.h"
 #include "head/head_defaults.h"
 #include "head/head_kinematics.h"
 #include "sim/mujoco_head.h"
-#include "sim/stereo_renderer.h"
+#include "sim/simulated_cameras.h"
 
 namespace smart {
 
@@ -22,6 +23,7 @@ struct SimHeadOptions {
   bool realtime = false;  // wait() also waits on the wall clock
   // Channels grab() renders; segmentation costs one more pass and is only for ground truth.
   unsigned channels = kRenderColor | kRenderDepth;
+  CameraModelParams camera;  // the eyes' camera model (camera/camera_model.h); ideal by default
 };
 
 class SimHead : public HeadBackend {
@@ -44,14 +46,14 @@ class SimHead : public HeadBackend {
   // For the backend factory (ground truth, the free camera's world) and tests: a controller
   // must not use these.
   MujocoHead& mujoco() { return mujoco_; }
-  StereoRenderer& renderer() { return *renderer_; }
+  SimulatedCameras& cameras() { return *cameras_; }
   // Places the joints (and targets) at q at rest: the start pose of a run.
   void setPose(const JointVector& q);
 
  private:
   SimHeadOptions options_;
   MujocoHead mujoco_;
-  std::unique_ptr<StereoRenderer> renderer_;
+  std::unique_ptr<SimulatedCameras> cameras_;
   JointLimits limits_;
   EncoderCalibration encoder_;
   JointVector goal_;  // last commanded targets (count-quantised); ctrl slews towards it

@@ -5,11 +5,11 @@
 namespace smart {
 
 SimStereoSource::SimStereoSource(const std::filesystem::path& scene, int width, int height,
-                                 double baseline)
+                                 double baseline, const CameraModelParams& camera)
     : head_(scene) {
   sharedEglContext().makeCurrent();  // the process's one context, as SimHead uses
   head_.setBaseline(baseline);
-  renderer_ = std::make_unique<StereoRenderer>(head_, width, height);
+  cameras_ = std::make_unique<SimulatedCameras>(head_, width, height, camera);
 }
 
 SimStereoSource::~SimStereoSource() = default;
@@ -17,7 +17,7 @@ SimStereoSource::~SimStereoSource() = default;
 void SimStereoSource::grab(const JointVector& head_angles, StereoFrame& frame) {
   head_.setPose(head_.lowerLimits().cwiseMax(head_angles).cwiseMin(head_.upperLimits()));
   // Colour only, as real cameras give; the ground truth casts rays in world() instead.
-  renderer_->render(frame, kRenderColor);
+  cameras_->grab(frame, kRenderColor);
 }
 
 }  // namespace smart

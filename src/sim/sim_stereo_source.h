@@ -6,27 +6,29 @@
 #include <filesystem>
 #include <memory>
 
+#include "camera/camera_model.h"
 #include "head/stereo_source.h"
 #include "sim/mujoco_head.h"
-#include "sim/stereo_renderer.h"
+#include "sim/simulated_cameras.h"
 
 namespace smart {
 
 class SimStereoSource final : public StereoSource {
  public:
   // Throws SmartError for a missing or head-less scene, or a size beyond the offscreen buffer.
-  SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline);
+  SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline,
+                  const CameraModelParams& camera = {});
   ~SimStereoSource() override;
   void grab(const JointVector& head_angles, StereoFrame& frame) override;
 
   // For the backend factory and tests: the world behind the images (posed at the last grab's
   // angles) and its renderer, for the ground truth and the free camera view.
   const MujocoHead& world() const { return head_; }
-  StereoRenderer& renderer() { return *renderer_; }
+  SimulatedCameras& cameras() { return *cameras_; }
 
  private:
   MujocoHead head_;
-  std::unique_ptr<StereoRenderer> renderer_;
+  std::unique_ptr<SimulatedCameras> cameras_;
 };
 
 }  // namespace smart

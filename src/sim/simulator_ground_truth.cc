@@ -6,8 +6,8 @@
 
 namespace smart {
 
-SimulatorGroundTruth::SimulatorGroundTruth(const MujocoHead& world, StereoRenderer& renderer)
-    : world_(world), renderer_(renderer) {}
+SimulatorGroundTruth::SimulatorGroundTruth(const MujocoHead& world, SimulatedCameras& cameras)
+    : world_(world), cameras_(cameras) {}
 
 FixationTruth SimulatorGroundTruth::fixation() const { return fixationTruth(world_); }
 
@@ -17,7 +17,8 @@ std::string SimulatorGroundTruth::objectOnAxis(Eye eye) const {
 }
 
 std::string SimulatorGroundTruth::objectAt(Eye eye, double x, double y) const {
-  const AxisHit hit = castPixelRay(world_, eye, renderer_.width(), renderer_.height(), x, y);
+  // Through the true lens: the pixel (x, y) of the image as delivered (pixel-centre convention).
+  const AxisHit hit = castCameraRay(world_, eye, cameras_.ray(eye, x + 0.5, y + 0.5));
   return hit.object ? hit.object->name : std::string();
 }
 
@@ -25,7 +26,7 @@ bool SimulatorGroundTruth::objectInView(Eye eye, const std::string& object) {
   if (object.empty()) return false;
   for (const SceneObject& o : world_.objects()) {
     if (o.name != object) continue;
-    renderer_.renderEye(eye, scratch_, kRenderSegmentation);
+    cameras_.renderSegmentation(eye, scratch_);
     return cv::countNonZero(scratch_.segmentation == o.id) > 0;
   }
   return false;

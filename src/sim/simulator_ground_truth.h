@@ -6,15 +6,15 @@
 #include "head/ground_truth.h"
 #include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
-#include "sim/stereo_renderer.h"
+#include "sim/simulated_cameras.h"
 
 namespace smart {
 
 class SimulatorGroundTruth final : public GroundTruth {
  public:
-  // world and renderer (which renders world at the images' size) are not owned and must outlive
+  // world and cameras (which render world as the images show it) are not owned and must outlive
   // this; whoever poses world at the frame's angles (SimHead, SimStereoSource) keeps it current.
-  SimulatorGroundTruth(const MujocoHead& world, StereoRenderer& renderer);
+  SimulatorGroundTruth(const MujocoHead& world, SimulatedCameras& cameras);
 
   FixationTruth fixation() const override;
   std::string objectOnAxis(Eye eye) const override;
@@ -23,7 +23,7 @@ class SimulatorGroundTruth final : public GroundTruth {
 
  private:
   const MujocoHead& world_;
-  StereoRenderer& renderer_;
+  SimulatedCameras& cameras_;
   EyeImage scratch_;  // the visibility render's buffers, reused: no allocation after the first
 };
 

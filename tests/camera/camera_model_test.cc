@@ -167,8 +167,6 @@ TEST(CameraModel, ValidateRefusesBadValuesNamingTheField) {
             std::string::npos);
   EXPECT_NE(message([](CameraModelParams& p) { p.focal_error = NAN; }).find("camera.focal_error"),
             std::string::npos);
-  EXPECT_NE(message([](CameraModelParams& p) { p.preset = "bogus"; }).find("camera.preset"),
-            std::string::npos);
 }
 
 TEST(CameraModel, DrawRefusesAFoldingLensNamingTheEye) {
@@ -220,36 +218,6 @@ TEST(CameraModel, TruthJsonHasEveryParameter) {
     EXPECT_NEAR(e["zero_offset_deg"].get<double>(), t.eye[i].zero_offset_rad / kDeg, 1e-12);
     EXPECT_NEAR(e["pitch_offset_deg"].get<double>(), t.eye[i].pitch_offset_rad / kDeg, 1e-12);
   }
-}
-
-TEST(CameraModel, ParamsFromJsonStartFromThePresetAndRefuseUnknownKeys) {
-  const CameraModelParams p = cameraModelParamsFromJson(
-      nlohmann::json::parse(R"({"preset": "typical", "k1": -0.3, "latency_frames": 3,
-                                "seed": 9})"),
-      "cam.json");
-  EXPECT_EQ(p.preset, "typical");
-  EXPECT_EQ(p.k1, -0.3);
-  EXPECT_EQ(p.k2, 0.06);
-  EXPECT_EQ(p.latency_frames, 3);
-  EXPECT_EQ(p.seed, 9u);
-  // Written and read back, the same parameters.
-  const CameraModelParams back = cameraModelParamsFromJson(toJson(p), "again");
-  EXPECT_EQ(toJson(back), toJson(p));
-  const std::string unknown =
-      errorOf([] { cameraModelParamsFromJson(nlohmann::json::parse(R"({"k7": 1})"), "cam.json"); });
-  EXPECT_EQ(unknown.rfind("cam.json: camera.k7 is not a camera model key", 0), 0u) << unknown;
-  const std::string type = errorOf([] {
-    cameraModelParamsFromJson(nlohmann::json::parse(R"({"latency_frames": 1.5})"), "cam.json");
-  });
-  EXPECT_NE(type.find("camera.latency_frames must be an integer"), std::string::npos) << type;
-  const std::string range = errorOf([] {
-    cameraModelParamsFromJson(nlohmann::json::parse(R"({"vignetting": 1.2})"), "cam.json");
-  });
-  EXPECT_NE(range.find("cam.json: camera.vignetting"), std::string::npos) << range;
-  const std::string preset = errorOf([] {
-    cameraModelParamsFromJson(nlohmann::json::parse(R"({"preset": "bogus"})"), "cam.json");
-  });
-  EXPECT_NE(preset.find("ideal, typical, harsh"), std::string::npos) << preset;
 }
 
 }  // namespace

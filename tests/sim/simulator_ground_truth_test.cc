@@ -34,8 +34,8 @@ class SimulatorGroundTruthTest : public ::testing::Test {
 TEST_F(SimulatorGroundTruthTest, TellsWhatTheAxesAndPixelsHit) {
   sharedEglContext();
   MujocoHead world(scene_);
-  StereoRenderer renderer(world, 160, 120);
-  SimulatorGroundTruth truth(world, renderer);
+  SimulatedCameras cameras(world, 160, 120, CameraModelParams{});
+  SimulatorGroundTruth truth(world, cameras);
   EXPECT_EQ(truth.objectOnAxis(Eye::Left), "card_big");
   EXPECT_EQ(truth.objectOnAxis(Eye::Right), "card_big");
   EXPECT_EQ(truth.objectAt(Eye::Right, 80, 60), "card_big");
@@ -59,8 +59,8 @@ TEST_F(SimulatorGroundTruthTest, TellsWhatTheAxesAndPixelsHit) {
 TEST_F(SimulatorGroundTruthTest, SeesOnlyWhatIsInTheImage) {
   sharedEglContext();
   MujocoHead world(scene_);
-  StereoRenderer renderer(world, 160, 120);
-  SimulatorGroundTruth truth(world, renderer);
+  SimulatedCameras cameras(world, 160, 120, CameraModelParams{});
+  SimulatorGroundTruth truth(world, cameras);
   EXPECT_TRUE(truth.objectInView(Eye::Right, "card_big"));
   EXPECT_TRUE(truth.objectInView(Eye::Left, "card_big"));
   EXPECT_FALSE(truth.objectInView(Eye::Right, "ball_behind"));

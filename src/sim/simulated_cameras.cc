@@ -1,0 +1,155 @@
+#include "sim/simulated_cameras.h"
+
+#include <mujoco/mujoco.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "core/error.h"
+
+namespace smart {
+namespace {
+
+// One wide pinhole both eyes render through (one renderer, one size): the larger of the two
+// eyes' needs, at the larger focal length, so neither eye's centre is upsampled.
+WideRender commonWideRender(const DistortionRemap& left, const DistortionRemap& right) {
+  const WideRender& a = left.wide();
+  const WideRender& b = right.wide();
+  WideRender w;
+  const double f = std::max(a.camera.fy, b.camera.fy);
+  // Each eye's half-extent in normalised coordinates, at the common focal length.
+  const double half_x = std::max(a.camera.cx / a.camera.fx, b.camera.cx / b.camera.fx);
+  const double half_y = std::max(a.camera.cy / a.camera.fy, b.camera.cy / b.camera.fy);
+  w.camera.width = 2 * static_cast<int>(std::ceil(f * half_x));
+  w.camera.height = 2 * static_cast<int>(std::ceil(f * half_y));
+  w.camera.fx = w.camera.fy = f;
+  w.camera.cx = 0.5 * w.camera.width;
+  w.camera.cy = 0.5 * w.camera.height;
+  w.fovy_rad = 2 * std::atan(w.camera.cy / f);
+  return w;
+}
+
+// Offscreen multisampling of the wide render through a camera model.
+constexpr int kCameraSamples = 4;
+
+// Whether params change nothing: the model's pinhole renders the images itself, as before.
+bool isIdeal(const CameraModelParams& p) {
+  return p.focal_error == 0 && p.principal_offset_px == 0 && p.k1 == 0 && p.k2 == 0 && p.k3 == 0 &&
+         p.p1 == 0 && p.p2 == 0 && p.read_noise_sigma == 0 && p.shot_noise_gain == 0 &&
+         p.vignetting == 0 && p.exposure_difference == 0 && p.white_balance_difference == 0 &&
+         p.exposure_time_s == 0 && p.latency_frames == 0 && p.zero_offset_max_deg == 0 &&
+         p.vertical_misalignment_max_deg == 0;
+}
+
+}  // namespace
+
+SimulatedCameras::SimulatedCameras(MujocoHead& head, int width, int height,
+                                   const CameraModelParams& params)
+    : head_(head), width_(width), height_(height) {
+  require(width > 0 && height > 0, "image size must be positive, got " + std::to_string(width) +
+                                       "x" + std::to_string(height));
+  nominal_ = head.cameraIntrinsics(Eye::Left, width, height);
+  if (isIdeal(params)) {
+    renderer_ = std::make_unique<StereoRenderer>(head, width, height);
+    return;
+  }
+  truth_ = drawCameraPair(params, nominal_);
+  const int max_w = head.model()->vis.global.offwidth, max_h = head.model()->vis.global.offheight;
+  for (int e = 0; e < 2; ++e)
+    remap_[e] = std::make_unique<DistortionRemap>(truth_->eye[e].lens, max_w, max_h);
+  const WideRender wide = commonWideRender(*remap_[0], *remap_[1]);
+  for (int e = 0; e < 2; ++e) {
+    remap_[e] = std::make_unique<DistortionRemap>(truth_->eye[e].lens, wide);
+    sensor_[e] = std::make_unique<SensorModel>(truth_->eye[e].sensor, cv::Size(width, height),
+                                               eyeNoiseSeed(truth_->seed, e));
+    head.setCameraFovy(static_cast<Eye>(e), wide.fovy_rad);
+    head.setCameraMounting(static_cast<Eye>(e), truth_->eye[e].zero_offset_rad,
+                           truth_->eye[e].pitch_offset_rad);
+  }
+  // A lens and a sensor integrate over each pixel: edges as a camera takes them, not aliased.
+  head.setOffscreenSamples(kCameraSamples);
+  renderer_ = std::make_unique<StereoRenderer>(head, wide.camera.width, wide.camera.height);
+  ring_.resize(truth_->latency_frames + 1);
+}
+
+SimulatedCameras::~SimulatedCameras() = default;
+
+void SimulatedCameras::renderEyeThroughLens(Eye eye, EyeImage& out, unsigned channels) {
+  const int e = static_cast<int>(eye);
+  renderer_->renderEye(eye, wide_, channels);
+  if (channels & kRenderColor) {
+    remap_[e]->remapColor(wide_.color, out.color);
+    if (truth_->exposure_time_s > 0) {
+      // The eye's rotation during the exposure sweeps the scene across the image: pan (neck and
+      // eye) horizontally, tilt vertically, at the focal length in pixels per radian.
+      const JointVector v = head_.jointVelocities();
+      const double pan =
+          v[static_cast<int>(HeadJoint::NeckPan)] +
+          v[static_cast<int>(eye == Eye::Left ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan)];
+      const double tilt = v[static_cast<int>(HeadJoint::NeckTilt)];
+      const PinholeCamera& lens = truth_->eye[e].lens.pinhole;
+      blur_[e].apply(out.color, lens.fx * pan * truth_->exposure_time_s,
+                     lens.fy * tilt * truth_->exposure_time_s);
+    }
+    sensor_[e]->apply(out.color);
+  }
+  if (channels & kRenderDepth) remap_[e]->remapNearest(wide_.depth, out.depth);
+  if (channels & kRenderSegmentation) remap_[e]->remapNearest(wide_.segmentation, out.segmentation);
+  out.camera = nominal_;
+  out.world_T_camera = wide_.world_T_camera;
+}
+
+void SimulatedCameras::renderNow(StereoFrame& frame, unsigned channels) {
+  renderEyeThroughLens(Eye::Left, frame.left, channels);
+  renderEyeThroughLens(Eye::Right, frame.right, channels);
+  frame.time = head_.time();
+}
+
+void SimulatedCameras::grab(StereoFrame& frame, unsigned channels) {
+  frame.frames_late = 0;
+  if (!truth_) {
+    renderer_->render(frame, channels);
+    return;
+  }
+  if (truth_->latency_frames == 0) {
+    renderNow(frame, channels);
+    return;
+  }
+  // The ring holds latency + 1 frames: render into a free slot, deliver the oldest once
+  // latency frames are in flight (until then, the first frame: a camera just switched on).
+  const int slots = static_cast<int>(ring_.size());
+  int slot = 0;
+  while (std::find(pending_.begin(), pending_.end(), slot) != pending_.end()) ++slot;
+  renderNow(ring_[slot], channels);
+  pending_.push_back(slot);
+  const int deliver = pending_.front();
+  frame.frames_late = static_cast<int>(pending_.size()) - 1;
+  if (static_cast<int>(pending_.size()) == slots) pending_.erase(pending_.begin());
+  const StereoFrame& src = ring_[deliver];
+  for (int e = 0; e < 2; ++e) {
+    const EyeImage& s = src.eye(static_cast<Eye>(e));
+    EyeImage& d = frame.eye(static_cast<Eye>(e));
+    s.color.copyTo(d.color);
+    if (channels & kRenderDepth) s.depth.copyTo(d.depth);
+    if (channels & kRenderSegmentation) s.segmentation.copyTo(d.segmentation);
+    d.camera = s.camera;
+    d.world_T_camera = s.world_T_camera;
+  }
+  frame.time = src.time;
+}
+
+void SimulatedCameras::renderSegmentation(Eye eye, EyeImage& out) {
+  if (!truth_) {
+    renderer_->renderEye(eye, out, kRenderSegmentation);
+    return;
+  }
+  renderer_->renderEye(eye, wide_, kRenderSegmentation);
+  remap_[static_cast<int>(eye)]->remapNearest(wide_.segmentation, out.segmentation);
+}
+
+Eigen::Vector3d SimulatedCameras::ray(Eye eye, double u, double v) const {
+  if (!truth_) return nominal_.ray(u, v);
+  return truth_->eye[static_cast<int>(eye)].lens.ray(u, v);
+}
+
+}  // namespace smart

@@ -206,10 +206,45 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
 
 }  // namespace
 
+void visitCameraModel(ParamVisitor& v, CameraModelParams& p) {
+  v.text("preset", p.preset, "the preset these values started from (a name for records)");
+  v.number("focal_error", p.focal_error, "fx/f0 - 1 and fy/f0 - 1 drawn per eye in [-a, a]", 0,
+           0.5);
+  v.number("principal_offset_px", p.principal_offset_px,
+           "cx, cy offsets from the image centre drawn per eye in [-a, a], pixels", 0, 100);
+  v.number("k1", p.k1, "radial distortion r^2 (Brown-Conrady, OpenCV's k1)", -2, 2);
+  v.number("k2", p.k2, "radial distortion r^4", -2, 2);
+  v.number("k3", p.k3, "radial distortion r^6", -2, 2);
+  v.number("p1", p.p1, "tangential distortion p1", -0.1, 0.1);
+  v.number("p2", p.p2, "tangential distortion p2", -0.1, 0.1);
+  v.number("distortion_spread", p.distortion_spread,
+           "per-eye relative spread of k1..k3 (uniform +-), of p1, p2 absolute +-|p|", 0, 1);
+  v.number("read_noise_sigma", p.read_noise_sigma, "sensor read noise, grey levels", 0, 64);
+  v.number("shot_noise_gain", p.shot_noise_gain, "photon noise: variance per grey level of signal",
+           0, 10);
+  v.number("vignetting", p.vignetting, "brightness lost at the image corner, share", 0, 0.95);
+  v.number("exposure_difference", p.exposure_difference,
+           "the eyes' exposure gains 1 +- a/2 (one brighter, one darker)", 0, 1);
+  v.number("white_balance_difference", p.white_balance_difference,
+           "per eye and channel gain 1 +- a/2", 0, 1);
+  v.number("exposure_time_s", p.exposure_time_s, "exposure: motion blur from the eye's rotation", 0,
+           0.2);
+  v.integer("latency_frames", p.latency_frames,
+            "control frames between an exposure and its delivery", 0, 10);
+  v.number("zero_offset_max_deg", p.zero_offset_max_deg,
+           "each eye's encoder zero offset drawn in [-a, a], degrees", 0, 10);
+  v.number("vertical_misalignment_max_deg", p.vertical_misalignment_max_deg,
+           "each eye's pitch offset drawn in [-a/2, a/2], degrees", 0, 10);
+  v.count("seed", p.seed, "the draw of both eyes' values from the above");
+}
+
 void visitParams(ParamVisitor& v, SmartConfig& c) {
   v.enter("camera", "the images the cameras deliver");
   v.integer("width", c.camera.width, "image width, pixels", 16, 4096);
   v.integer("height", c.camera.height, "image height, pixels", 16, 4096);
+  v.enter("model", "simulated eyes: lens, sensor, mounting and latency (docs/CAMERAS.md)");
+  visitCameraModel(v, c.camera.model);
+  v.leave();
   v.leave();
   v.enter("head", "the head's geometry where the model does not give it");
   v.number("baseline_m", c.head.baseline_m, "distance between the eyes, metres", 0.01, 2);

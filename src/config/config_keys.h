@@ -8,5 +8,7 @@
 namespace smart {
 
 void visitParams(ParamVisitor& visitor, SmartConfig& config);
+// The camera model's keys (config section camera.model, and a `--camera FILE`).
+void visitCameraModel(ParamVisitor& visitor, CameraModelParams& params);
 
 }  // namespace smart

@@ -229,7 +229,11 @@ class Describer final : public ParamVisitor {
 }  // namespace
 
 SmartConfig configFromJson(const json& j, const std::string& source) {
-  SmartConfig c;
+  return configFromJson(j, source, SmartConfig{});
+}
+
+SmartConfig configFromJson(const json& j, const std::string& source, const SmartConfig& start) {
+  SmartConfig c = start;
   JsonReader reader(j, source);
   visitParams(reader, c);
   reader.finishSection();
@@ -238,24 +242,55 @@ SmartConfig configFromJson(const json& j, const std::string& source) {
     c.memory.art.validate();
     c.memory.gain.validate();
     validate(c.vergence);
+    validate(c.camera.model, "camera.model");
   } catch (const SmartError& e) {
     throw SmartError(source + ": " + e.what());
   }
   return c;
 }
 
-SmartConfig loadConfig(const std::filesystem::path& path) {
+namespace {
+
+json readJsonFile(const std::filesystem::path& path, const char* what) {
   std::ifstream in(path);
   if (!in || std::filesystem::is_directory(path))
-    throw SmartError(path.string() + ": cannot read the configuration file");
-  json j;
+    throw SmartError(path.string() + ": cannot read the " + what + " file");
   try {
-    j = json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
-    throw SmartError(path.string() + ": not a JSON configuration (byte " + std::to_string(e.byte) +
+    throw SmartError(path.string() + ": not a JSON " + what + " (byte " + std::to_string(e.byte) +
                      ": " + e.what() + ")");
   }
-  return configFromJson(j, path.string());
+}
+
+}  // namespace
+
+SmartConfig loadConfig(const std::filesystem::path& path) {
+  return configFromJson(readJsonFile(path, "configuration"), path.string());
+}
+
+CameraModelParams loadCameraModel(const std::string& spec) {
+  for (const char* name : {"ideal", "typical", "harsh"})
+    if (spec == name) return cameraPreset(spec);
+  if (!std::filesystem::is_regular_file(spec))
+    throw SmartError("--camera: '" + spec +
+                     "' is neither a preset (ideal, typical, harsh) nor a camera model file");
+  const json model = readJsonFile(spec, "camera model");
+  if (!model.is_object())
+    throw SmartError(spec + ": a camera model file is a JSON object of camera.model's keys");
+  // "preset" gives the starting values, the file's other keys override them; read where the
+  // configuration has them, so that a file and camera.model have one list of keys.
+  SmartConfig start;
+  if (model.contains("preset")) {
+    if (!model["preset"].is_string())
+      throw SmartError(spec + ": camera.model.preset must be a string (ideal, typical, harsh)");
+    try {
+      start.camera.model = cameraPreset(model["preset"].get<std::string>());
+    } catch (const SmartError& e) {
+      throw SmartError(spec + ": " + e.what());
+    }
+  }
+  return configFromJson(json{{"camera", {{"model", model}}}}, spec, start).camera.model;
 }
 
 json configJson(const SmartConfig& config) {

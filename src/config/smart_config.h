@@ -9,6 +9,7 @@
 
 #include "attention/fuzzy_art.h"
 #include "attention/preference_memory.h"
+#include "camera/camera_model.h"
 #include "controllers/vergence_params.h"
 #include "head/head_defaults.h"
 #include "saliency/ica_training.h"
@@ -20,6 +21,7 @@ namespace smart {
 struct CameraParams {
   int width = kDefaultImageWidth;
   int height = kDefaultImageHeight;
+  CameraModelParams model;  // the simulated eyes' imperfections; ideal by default
 };
 
 // The head's geometry where it is not read from the model.
@@ -48,6 +50,13 @@ struct SmartConfig {
 SmartConfig loadConfig(const std::filesystem::path& path);
 // The same from a JSON value; `source` names it in errors.
 SmartConfig configFromJson(const nlohmann::json& j, const std::string& source);
+// The same over the values of start instead of the defaults.
+SmartConfig configFromJson(const nlohmann::json& j, const std::string& source,
+                           const SmartConfig& start);
+// A camera model: a preset's name (ideal, typical, harsh) or a JSON file of camera.model's keys
+// (missing keys keep ideal's values). Throws SmartError naming the file and key, or listing
+// the presets.
+CameraModelParams loadCameraModel(const std::string& preset_or_file);
 
 // Every key with its value: what eval outputs record, and what loadConfig reads back.
 nlohmann::json configJson(const SmartConfig& config);

@@ -2,8 +2,8 @@
 # -> commands. The smart binary (cli/) is a thin layer over them.
 add_subdirectory(core)
 add_subdirectory(head)
-add_subdirectory(sim)
 add_subdirectory(camera)
+add_subdirectory(sim)
 foreach(stage saliency attention stereo calibration)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${stage}/CMakeLists.txt)
     add_subdirectory(${stage})

@@ -1,5 +1,6 @@
 # Stereo calibration with OpenCV's calib3d: chessboards, the calibration, its file, image pairs on
-# disk and the choice of live views. No simulator and no hardware in it.
+# disk, the choice of live views, the head's encoder zero and pitch offsets. No simulator and no
+# hardware in it.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 add_library(smart_calibration
   chessboard.cc
@@ -7,6 +8,7 @@ add_library(smart_calibration
   calibration_file.cc
   image_pairs.cc
   view_collector.cc
+  head_calibration.cc
 )
-target_link_libraries(smart_calibration PUBLIC smart_core opencv_core
+target_link_libraries(smart_calibration PUBLIC smart_core smart_head opencv_core
                       PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -1,5 +1,7 @@
-// `smart calibrate`: stereo calibration from chessboard pairs, from image files (--images, --list)
-// or grabbed live from two cameras (--cameras); prints what it found and writes the calibration.
+// `smart calibrate`: stereo calibration from chessboard pairs, from image files (--images, --list),
+// grabbed live from two cameras (--cameras) or rendered in the simulator through a camera model
+// (--scene S --camera typical); with --head (simulator) also each eye's encoder zero offset and
+// pitch offset. Prints what it found and writes the calibration.
 #include <algorithm>
 #include <chrono>
 #include <filesystem>
@@ -8,12 +10,15 @@
 
 #include "calibration/calibration_file.h"
 #include "calibration/chessboard.h"
+#include "calibration/head_calibration.h"
 #include "calibration/image_pairs.h"
 #include "calibration/stereo_calibration.h"
 #include "calibration/view_collector.h"
 #include "cli/commands.h"
+#include "config/smart_config.h"
 #include "core/error.h"
 #include "head/head_defaults.h"
+#include "sim/simulated_calibration.h"
 #include "video_stereo_source.h"
 
 namespace smart::cli {
@@ -23,18 +28,28 @@ struct CalibrateArgs {
   std::string images, list, cameras, out, board = "9x6";
   double square_m = 0.025;
   int min_views = 6;
-  int views = 20;
+  int views = 0;  // 0: 20 from cameras, 40 in the simulator (what its cx, cy bars need)
   double timeout_s = 120;
   int width = kDefaultImageWidth, height = kDefaultImageHeight;
   bool free_k3 = false, zero_tangent = false;
+  // The simulator: a scene, a camera model, the board's random poses, the head calibration.
+  std::string scene, camera = "ideal", image_dir;
+  uint64_t camera_seed = 0, seed = 1;
+  double baseline_m = kDefaultBaselineM;
+  bool head = false;
 };
 
 std::string fixedText(double value, int decimals) { return cv::format("%.*f", decimals, value); }
 
 // The command line's own mistakes, before any image is read or camera opened.
 void requireCalibrateArgs(const CalibrateArgs& a) {
-  const int modes = !a.images.empty() + !a.list.empty() + !a.cameras.empty();
-  require(modes == 1, "calibrate: give exactly one of --images DIR, --list FILE, --cameras L,R");
+  const int modes = !a.images.empty() + !a.list.empty() + !a.cameras.empty() + !a.scene.empty();
+  require(modes == 1,
+          "calibrate: give exactly one of --images DIR, --list FILE, --cameras L,R, "
+          "--scene FILE");
+  require(!a.head || !a.scene.empty(),
+          "calibrate: --head needs the simulator (--scene); on the real head see "
+          "docs/CALIBRATION.md");
   require(a.min_views >= 2, "--min-views " + std::to_string(a.min_views) + ": expected at least 2");
   namespace fs = std::filesystem;
   const fs::path out(a.out);
@@ -43,6 +58,11 @@ void requireCalibrateArgs(const CalibrateArgs& a) {
   require(fs::is_directory(folder, ec),
           "--out " + a.out + ": the folder " + folder.string() + " does not exist");
   require(!fs::is_directory(out, ec), "--out " + a.out + ": is a folder, expected a file name");
+  if (!a.scene.empty()) {
+    require(fs::is_regular_file(a.scene, ec), "--scene " + a.scene + ": no such file");
+    require(a.views >= a.min_views, "--views " + std::to_string(a.views) +
+                                        " is below --min-views " + std::to_string(a.min_views));
+  }
   if (!a.cameras.empty()) {
     require(a.cameras.find(',') != std::string::npos,
             "--cameras '" + a.cameras + "': expected LEFT,RIGHT video device indices or paths");
@@ -170,7 +190,63 @@ StereoCalibration calibrateAndReport(const BoardViews& views, const std::string&
 }
 // ---------------------------------------------------------------------------------------------
 
-void runCalibrate(const CalibrateArgs& a) {
+// The head calibration's figures, and, in the simulator, the truth they should have found.
+void printHeadReport(const HeadCalibrationResult& h, const CameraPairTruth* truth) {
+  std::cout << "head: " << h.views << " views of the board on the midline\n";
+  std::cout << "eye    zero offset deg (spread)   pitch offset deg (spread)";
+  if (truth) std::cout << "   true zero   true pitch";
+  std::cout << "\n";
+  for (int e = 0; e < 2; ++e) {
+    std::cout << (e == 0 ? "left " : "right")
+              << cv::format("  %9.4f (%6.4f)          %9.4f (%6.4f)", h.zero_offset_deg[e],
+                            h.zero_offset_spread_deg[e], h.pitch_offset_deg[e],
+                            h.pitch_offset_spread_deg[e]);
+    if (truth)
+      std::cout << cv::format("   %9.4f   %10.4f", truth->eye[e].zero_offset_rad * 180 / CV_PI,
+                              truth->eye[e].pitch_offset_rad * 180 / CV_PI);
+    std::cout << "\n";
+  }
+}
+
+// --scene: boards rendered at random poses through the camera model (and, with --head, at known
+// places on the midline); the calibration is made from their corners only, as from real images.
+void runSimulatedCalibration(const CalibrateArgs& a, const ChessboardSpec& board) {
+  SimulatedCalibrationOptions o;
+  o.scene = a.scene;
+  o.width = a.width;
+  o.height = a.height;
+  o.baseline_m = a.baseline_m;
+  o.camera = loadCameraModel(a.camera);
+  if (a.camera_seed != 0) o.camera.seed = a.camera_seed;
+  o.board = board;
+  o.views = a.views;
+  o.seed = a.seed;
+  o.head = a.head;
+  o.image_dir = a.image_dir;
+  if (!o.image_dir.empty()) std::filesystem::create_directories(o.image_dir);
+  const SimulatedCalibrationViews views = renderCalibrationViews(o, [](int found, int wanted) {
+    std::cerr << "calibrate: view " << found << "/" << wanted << "\n";
+  });
+  const std::string source = "simulator scene " + a.scene + " camera " + o.camera.preset +
+                             " seed " + std::to_string(o.camera.seed);
+  StereoCalibration c = calibrateAndReport(views.stereo, source, a, board);
+  // The truth the views were rendered with (none for the ideal camera), for the report only.
+  const CameraPairTruth* truth = views.truth.eye[0].lens.pinhole.fx > 0 ? &views.truth : nullptr;
+  if (a.head) {
+    const HeadCalibrationResult h = calibrateHead(c, views.kinematics, board, views.head);
+    printHeadReport(h, truth);
+    c.has_head = true;
+    for (int e = 0; e < 2; ++e) {
+      c.zero_offset_deg[e] = h.zero_offset_deg[e];
+      c.pitch_offset_deg[e] = h.pitch_offset_deg[e];
+    }
+  }
+  writeCalibration(a.out, c);
+  std::cout << "wrote " << a.out << "\n";
+}
+
+void runCalibrate(CalibrateArgs a) {
+  if (a.views == 0) a.views = a.scene.empty() ? 20 : 40;
   requireCalibrateArgs(a);
   const ChessboardSpec board = ChessboardSpec::parse(a.board, a.square_m);
   namespace fs = std::filesystem;
@@ -182,9 +258,11 @@ void runCalibrate(const CalibrateArgs& a) {
   } else if (!a.list.empty()) {
     source = "image list " + fs::absolute(a.list).lexically_normal().string();
     views = findBoardViews(readImageList(a.list), board, "--list " + a.list);
-  } else {
+  } else if (!a.cameras.empty()) {
     source = "cameras " + a.cameras;
     views = collectCameraViews(a, board);
+  } else {
+    return runSimulatedCalibration(a, board);
   }
   const StereoCalibration c = calibrateAndReport(views, source, a, board);
   writeCalibration(a.out, c);
@@ -211,16 +289,31 @@ void registerCalibrateCommand(CLI::App& app) {
   cmd->add_option("--out", args->out, "Calibration file to write (YAML)")->required();
   cmd->add_option("--min-views", args->min_views, "Fewest usable pairs to calibrate from")
       ->default_val(6);
-  cmd->add_option("--views", args->views, "--cameras: pairs to grab with the board in both")
-      ->default_val(20);
+  cmd->add_option("--views", args->views,
+                  "--cameras, --scene: pairs to collect with the board in both (default 20 from "
+                  "cameras, 40 in the simulator)");
   cmd->add_option("--timeout", args->timeout_s, "--cameras: give up after this many seconds")
       ->default_val(120);
-  cmd->add_option("--width", args->width, "--cameras: image width in pixels")
+  cmd->add_option("--width", args->width, "--cameras, --scene: image width in pixels")
       ->default_val(kDefaultImageWidth);
-  cmd->add_option("--height", args->height, "--cameras: image height in pixels")
+  cmd->add_option("--height", args->height, "--cameras, --scene: image height in pixels")
       ->default_val(kDefaultImageHeight);
   cmd->add_flag("--free-k3", args->free_k3, "Estimate k3 too (default: k3 = 0)");
   cmd->add_flag("--zero-tangent", args->zero_tangent, "Fix the tangential distortion p1 p2 at 0");
+  cmd->add_option("--scene", args->scene,
+                  "Simulator: boards rendered in this scene at random poses in front of the head");
+  cmd->add_option("--camera", args->camera,
+                  "--scene: camera model of the eyes (ideal, typical, harsh or a JSON file)")
+      ->default_val("ideal");
+  cmd->add_option("--camera-seed", args->camera_seed,
+                  "--scene: seed of the camera pair's draw (0: the model's own seed)");
+  cmd->add_option("--seed", args->seed, "--scene: seed of the board's poses")->default_val(1);
+  cmd->add_option("--baseline", args->baseline_m, "--scene: distance between the eyes, m")
+      ->default_val(kDefaultBaselineM);
+  cmd->add_flag("--head", args->head,
+                "--scene: also the head calibration: each eye's encoder zero offset and pitch "
+                "offset from the board at known distances on the midline");
+  cmd->add_option("--save-images", args->image_dir, "--scene: write every view's pair here");
   cmd->callback([args] { runCalibrate(*args); });
 }
 

@@ -9,6 +9,9 @@ add_library(smart_sim
   simulator_ground_truth.cc
   sim_stereo_source.cc
   scene_generator.cc
+  simulated_cameras.cc
+  calibration_board.cc
+  simulated_calibration.cc
 )
-target_link_libraries(smart_sim PUBLIC smart_core smart_head mujoco::mujoco opencv_core
-                      PRIVATE OpenGL::EGL OpenGL::OpenGL)
+target_link_libraries(smart_sim PUBLIC smart_core smart_head smart_camera mujoco::mujoco opencv_core
+                      PRIVATE smart_calibration OpenGL::EGL OpenGL::OpenGL)

@@ -3,6 +3,7 @@
 #include <spdlog/spdlog.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <vector>
@@ -67,6 +68,10 @@ struct VergenceController::Impl {
   double first_frame_time = 0;
   RunSummary summary;
   std::vector<double> t_grab, t_saliency, t_select, t_track, t_command, t_total;
+  // The joint angles read at the last frames, by frame number: late images (StereoFrame::
+  // frames_late) are paired with the angles they were exposed at.
+  static constexpr int kAngleHistory = 16;
+  std::array<JointVector, kAngleHistory> recent_angles;
 
   Impl(HeadBackend& h, const HeadKinematics& k, const VergenceParams& p, const SaliencyParams& s,
        RegionModulator* topdown)
@@ -281,7 +286,7 @@ struct VergenceController::Impl {
     // State first, then the images: a backend whose cameras follow the encoders (the serial
     // head with --cameras sim) renders at the angles just read, so the geometry of this frame
     // uses the angles its images were taken at.
-    const HeadState state = head.read();
+    HeadState state = head.read();
     if (summary.frames == 0) first_frame_time = state.time;
     if (!started) {
       neck.start(state);
@@ -289,6 +294,12 @@ struct VergenceController::Impl {
     }
     summary.head_s = state.time - first_frame_time;
     head.grab(frame);
+    recent_angles[summary.frames % kAngleHistory] = state.angles;
+    // The geometry of late images is that of the angles they were exposed at: a command made of
+    // an old image's offsets and today's angles would overshoot by the motion since.
+    if (frame.frames_late > 0 && frame.frames_late < kAngleHistory &&
+        frame.frames_late <= summary.frames)
+      state.angles = recent_angles[(summary.frames - frame.frames_late) % kAngleHistory];
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_verging = phase == Phase::Verge;

@@ -1,5 +1,7 @@
 #include "backends/backend_factory.h"
 
+#include "backends/calibrated_head.h"
+#include "calibration/calibration_file.h"
 #include "core/error.h"
 #include "serial_head.h"  // hw/serial
 #include "sim/sim_head.h"
@@ -17,10 +19,11 @@ Backend makeSimBackend(const BackendOptions& o) {
   so.height = o.height;
   so.baseline_m = o.baseline;
   so.realtime = o.realtime;
+  so.camera = o.camera;
   auto sim = std::make_unique<SimHead>(so);
   Backend b;
   b.kinematics = HeadKinematics(sim->mujoco().geometry());
-  b.truth = std::make_unique<SimulatorGroundTruth>(sim->mujoco(), sim->renderer());
+  b.truth = std::make_unique<SimulatorGroundTruth>(sim->mujoco(), sim->cameras());
   b.world = &sim->mujoco();
   b.head = std::move(sim);
   return b;
@@ -39,9 +42,10 @@ Backend makeSerialBackend(const BackendOptions& o) {
     // The scene rendered at the angles the firmware reports: its exact geometry, and the
     // simulator's ground truth at those angles.
     require(!o.scene.empty(), "cameras: --cameras sim needs --scene FILE");
-    auto cameras = std::make_unique<SimStereoSource>(o.scene, o.width, o.height, o.baseline);
+    auto cameras =
+        std::make_unique<SimStereoSource>(o.scene, o.width, o.height, o.baseline, o.camera);
     b.kinematics = HeadKinematics(cameras->world().geometry());
-    b.truth = std::make_unique<SimulatorGroundTruth>(cameras->world(), cameras->renderer());
+    b.truth = std::make_unique<SimulatorGroundTruth>(cameras->world(), cameras->cameras());
     b.world = &cameras->world();
     b.head = std::make_unique<SerialHead>(so, std::move(cameras));
     return b;
@@ -55,12 +59,31 @@ Backend makeSerialBackend(const BackendOptions& o) {
   return b;
 }
 
+// The head seen through its calibration: undistorted images, calibrated intrinsics, the
+// calibrated baseline in the kinematics, encoder zero offsets.
+Backend withCalibration(Backend b, const BackendOptions& o) {
+  const StereoCalibration c = readCalibration(o.calibration);
+  requireImageSize(c, o.width, o.height, o.calibration);
+  auto head = std::make_unique<CalibratedHead>(std::move(b.head), c, o.width, o.height);
+  HeadGeometry g = b.kinematics.geometry();
+  g.left_eye_offset.y() = 0.5 * c.baseline();
+  g.right_eye_offset.y() = -0.5 * c.baseline();
+  b.kinematics = HeadKinematics(g);
+  if (b.truth) b.truth = std::make_unique<CalibratedGroundTruth>(std::move(b.truth), *head);
+  b.head = std::move(head);
+  return b;
+}
+
 }  // namespace
 
 Backend makeBackend(const BackendOptions& o) {
-  if (o.backend == "sim") return makeSimBackend(o);
-  if (o.backend == "serial") return makeSerialBackend(o);
-  throw SmartError("unknown backend '" + o.backend + "' (sim or serial)");
+  if (o.backend != "sim" && o.backend != "serial")
+    throw SmartError("unknown backend '" + o.backend + "' (sim or serial)");
+  // A bad calibration file is refused before a scene is loaded or a port opened.
+  if (!o.calibration.empty())
+    requireImageSize(readCalibration(o.calibration), o.width, o.height, o.calibration);
+  Backend b = o.backend == "sim" ? makeSimBackend(o) : makeSerialBackend(o);
+  return o.calibration.empty() ? std::move(b) : withCalibration(std::move(b), o);
 }
 
 }  // namespace smart

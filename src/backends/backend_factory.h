@@ -7,6 +7,7 @@
 #include <memory>
 #include <string>
 
+#include "camera/camera_model.h"
 #include "head/ground_truth.h"
 #include "head/head_backend.h"
 #include "head/head_defaults.h"
@@ -25,6 +26,10 @@ struct BackendOptions {
   std::string port;                     // serial
   int baud = kDefaultBaud;
   std::string cameras = "sim";  // serial: "sim" (render scene at the encoder angles), "LEFT,RIGHT"
+  CameraModelParams camera;     // the simulated eyes' camera model (sim, --cameras sim)
+  // A calibration file (smart calibrate): images undistorted, intrinsics, baseline and encoder
+  // zero offsets from it. Empty: the cameras are taken as the model's ideal pinholes.
+  std::string calibration;
 };
 
 struct Backend {
@@ -38,7 +43,8 @@ struct Backend {
 };
 
 // Throws SmartError for an unknown backend, a missing or head-less scene, a port that does not
-// open, a firmware that does not answer, or cameras that do not open.
+// open, a firmware that does not answer, cameras that do not open, or a calibration file that is
+// malformed or for another image size.
 Backend makeBackend(const BackendOptions& options);
 
 }  // namespace smart

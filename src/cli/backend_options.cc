@@ -19,6 +19,10 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& o) {
                  "Cameras of the serial backend: sim (render --scene at the encoder angles) or "
                  "LEFT,RIGHT video devices")
       ->default_val("sim");
+  cmd.add_option("--calibration", o.calibration,
+                 "Calibration file (smart calibrate): undistorted images, calibrated intrinsics, "
+                 "baseline and encoder zero offsets")
+      ->check(CLI::ExistingFile);
 }
 
 }  // namespace smart

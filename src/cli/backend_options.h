@@ -8,7 +8,8 @@
 
 namespace smart {
 
-// Adds --backend, --scene, --width, --height, --baseline, --realtime, --port, --baud, --cameras.
+// Adds --backend, --scene, --width, --height, --baseline, --realtime, --port, --baud, --cameras,
+// --calibration.
 void addBackendOptions(CLI::App& cmd, BackendOptions& options);
 
 }  // namespace smart

@@ -1,5 +1,5 @@
-// `smart config [--config FILE] [--json]`: the effective configuration, every key with its
-// default (or the file's value), as commented JSON that `--config` reads back.
+// `smart config [--config FILE] [--camera PRESET|FILE] [--json]`: the effective configuration,
+// every key with its default (or the file's value), as commented JSON that `--config` reads back.
 #include <iostream>
 
 #include "cli/commands.h"
@@ -13,9 +13,13 @@ void registerConfigCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json_only = std::make_shared<bool>(false);
   addConfigOption(*cmd, *path);
+  auto camera = std::make_shared<std::string>();
+  auto camera_seed = std::make_shared<uint64_t>(0);
+  addCameraModelOption(*cmd, *camera, *camera_seed);
   cmd->add_flag("--json", *json_only, "Plain JSON without the comments");
-  cmd->callback([path, json_only] {
-    const SmartConfig c = loadConfigOption(*path);
+  cmd->callback([cmd, path, json_only, camera, camera_seed] {
+    SmartConfig c = loadConfigOption(*path);
+    resolveCameraModelFlag(*cmd, c, *camera, *camera_seed);
     if (*json_only)
       std::cout << configJson(c).dump(2) << "\n";
     else

@@ -22,6 +22,12 @@ inline bool given(const CLI::App& cmd, const std::string& flag) {
 // go into config too), else the configuration's.
 void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, int& height,
                         double* baseline = nullptr);
+// --camera PRESET|FILE and --camera-seed N: the simulated eyes' camera model (config section
+// camera.model; ideal, typical, harsh, or a JSON file of its keys).
+void addCameraModelOption(CLI::App& cmd, std::string& spec, uint64_t& seed);
+// Where given, into config.camera.model (SmartError for an unknown preset or a bad file).
+void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config, const std::string& spec,
+                            uint64_t seed);
 // --model and --filters where given, into config's saliency section.
 void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,
                           const std::string& filters);

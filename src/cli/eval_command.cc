@@ -45,10 +45,15 @@ void registerTable1(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  cmd->callback([cmd, o, out, ior, config_path] {
+  auto camera = std::make_shared<std::string>();
+  auto camera_seed = std::make_shared<uint64_t>(0);
+  addCameraModelOption(*cmd, *camera, *camera_seed);
+  cmd->callback([cmd, o, out, ior, config_path, camera, camera_seed] {
     o->out_dir = *out;
     // The configuration's saliency section where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    o->camera = config.camera.model;
     if (given(*cmd, "--filters")) config.saliency.ica_filter_file = o->ica_filters;
     if (given(*cmd, "--figure-gate")) config.saliency.symmetry_figure_gate = o->figure_gate;
     if (given(*cmd, "--ior")) config.saliency.scan_path.ior_shape = parseIorShape(*ior);
@@ -95,10 +100,15 @@ void registerTable2(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  cmd->callback([cmd, o, out, config_path] {
+  auto camera = std::make_shared<std::string>();
+  auto camera_seed = std::make_shared<uint64_t>(0);
+  addCameraModelOption(*cmd, *camera, *camera_seed);
+  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
     o->out_dir = *out;
     // With --config, its top-down keys where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    o->camera = config.camera.model;
     ScanPathParams& sp = config.saliency.scan_path;
     if (!config_path->empty()) {
       if (!given(*cmd, "--retries")) o->modulation_retries = sp.max_modulation_retries;
@@ -143,10 +153,15 @@ void registerPopout(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  cmd->callback([cmd, o, out, config_path] {
+  auto camera = std::make_shared<std::string>();
+  auto camera_seed = std::make_shared<uint64_t>(0);
+  addCameraModelOption(*cmd, *camera, *camera_seed);
+  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
+    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    o->camera = config.camera.model;
     resolveSaliencyFlags(*cmd, config, o->model, "");
     LandmarkParams& lp = config.vergence.landmark;
     if (given(*cmd, "--tau")) lp.tau_m = o->tau_m;
@@ -190,13 +205,21 @@ void registerEvalCommand(CLI::App& app) {
                   "Run through the firmware on this serial port (hw bench pty or the real head), "
                   "the scenes rendered at the angles it reports");
   cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
+  cmd->add_option("--calibration", o->calibration,
+                  "Calibration file (smart calibrate) the controller sees the head through")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--out", *out, "Output folder")->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  cmd->callback([cmd, o, out, config_path] {
+  auto camera = std::make_shared<std::string>();
+  auto camera_seed = std::make_shared<uint64_t>(0);
+  addCameraModelOption(*cmd, *camera, *camera_seed);
+  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
+    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    o->camera = config.camera.model;
     resolveSaliencyFlags(*cmd, config, o->model, "");
     o->model = std::string(saliencyModelName(config.saliency.model));
     o->params = config.vergence;

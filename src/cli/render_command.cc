@@ -1,18 +1,20 @@
 // `smart render`: renders the head's stereo pair of a scene at given joint angles and writes
-// colour, depth (16-bit mm), segmentation (16-bit object ids) and camera.json.
+// colour, depth (16-bit mm), segmentation (16-bit object ids) and camera.json; with a camera
+// model (--camera typical), the images as those cameras deliver them and their true parameters.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "config/smart_config.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "head/head_defaults.h"
 #include "sim/egl_context.h"
 #include "sim/mujoco_head.h"
-#include "sim/stereo_renderer.h"
+#include "sim/simulated_cameras.h"
 
 namespace smart::cli {
 namespace {
@@ -21,6 +23,8 @@ struct RenderArgs {
   std::string scene, out, joints;
   int width = kDefaultImageWidth, height = kDefaultImageHeight;
   double baseline = kDefaultBaselineM;
+  std::string camera = "ideal";
+  uint64_t camera_seed = 0;
 };
 
 nlohmann::json poseJson(const Eigen::Isometry3d& pose) {
@@ -54,13 +58,15 @@ void runRender(const RenderArgs& a) {
   MujocoHead head(a.scene);
   head.setBaseline(a.baseline);
   if (!a.joints.empty()) head.setPose(parseJointVector(a.joints));
-  EglContext& gl = sharedEglContext();
-  StereoRenderer renderer(head, a.width, a.height);
-  StereoFrame frame;
-  renderer.render(frame, kRenderAll);
-
+  CameraModelParams model = loadCameraModel(a.camera);
+  if (a.camera_seed != 0) model.seed = a.camera_seed;
   namespace fs = std::filesystem;
   const fs::path out(a.out);
+  EglContext& gl = sharedEglContext();
+  SimulatedCameras cameras(head, a.width, a.height, model);
+  StereoFrame frame;
+  cameras.grab(frame, kRenderAll);
+
   for (Eye e : {Eye::Left, Eye::Right}) {
     const std::string n(kEyeNames[static_cast<int>(e)]);
     writePngAtomically(out / (n + ".png"), frame.eye(e).color);
@@ -73,7 +79,7 @@ void runRender(const RenderArgs& a) {
   nlohmann::json objects = nlohmann::json::array();
   for (const SceneObject& o : head.objects())
     objects.push_back({{"id", o.id}, {"name", o.name}, {"class", o.object_class}});
-  const nlohmann::json info = {
+  nlohmann::json info = {
       {"scene", a.scene},
       {"time_s", frame.time},
       {"baseline_m", head.baseline()},
@@ -83,6 +89,9 @@ void runRender(const RenderArgs& a) {
       {"seg_png", "uint16 object id (see objects); 0 = floor, walls, sky, head"},
       {"cameras", {{"left", cameraJson(frame.left)}, {"right", cameraJson(frame.right)}}},
       {"objects", objects}};
+  // The cameras' true parameters (ground truth stays geometric: depth and segmentation are the
+  // scene's, remapped through the lens to the pixels of the delivered images).
+  if (const CameraPairTruth* t = cameras.truth()) info["camera_model"] = toJson(*t);
   writeTextAtomically(out / "camera.json", info.dump(2) + "\n");
   std::cout << "rendered " << a.width << "x" << a.height << " stereo pair of " << a.scene
             << " (EGL " << gl.platform() << ") into " << out.string()
@@ -106,6 +115,11 @@ void registerRenderCommand(CLI::App& app) {
                   "left_eye_pan, right_eye_pan)");
   cmd->add_option("--baseline", args->baseline, "Distance between the eyes, m")
       ->default_val(kDefaultBaselineM);
+  cmd->add_option("--camera", args->camera,
+                  "Camera model: ideal, typical, harsh or a JSON file of camera.model's keys")
+      ->default_val("ideal");
+  cmd->add_option("--camera-seed", args->camera_seed,
+                  "Seed of the camera pair's draw (0: the model's own seed)");
   cmd->callback([args] { runRender(*args); });
 }
 

@@ -14,6 +14,8 @@ namespace {
 
 struct ViewArgs {
   BackendOptions backend;
+  std::string camera;
+  uint64_t camera_seed = 0;
   std::string memory, model = "icos-ica", filters, script, screenshot_dir = ".", config;
   bool speak = false;
   double fps = 20;
@@ -24,6 +26,8 @@ void runView(const CLI::App& cmd, ViewArgs a) {
   requireDisplay();
   SmartConfig config = loadConfigOption(a.config);
   resolveCameraFlags(cmd, config, a.backend.width, a.backend.height, &a.backend.baseline);
+  resolveCameraModelFlag(cmd, config, a.camera, a.camera_seed);
+  a.backend.camera = config.camera.model;
   resolveSaliencyFlags(cmd, config, a.model, a.filters);
   ViewerOptions o;
   o.saliency = config.saliency;
@@ -69,6 +73,7 @@ void registerViewCommand(CLI::App& app) {
   cmd->add_option("--filters", args->filters,
                   "ICA filter file (default: models/ica_filters_default)");
   addConfigOption(*cmd, args->config);
+  addCameraModelOption(*cmd, args->camera, args->camera_seed);
   cmd->callback([cmd, args] { runView(*cmd, *args); });
 }
 

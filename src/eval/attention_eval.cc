@@ -48,7 +48,8 @@ void countTable1Misses(const RenderedView& view, const std::vector<AttendedRegio
     if (on[k]) continue;
     const double x = std::clamp<double>(std::lround(regions[k].x), 0, seg.cols - 1);
     const double y = std::clamp<double>(std::lround(regions[k].y), 0, seg.rows - 1);
-    const AxisHit hit = castPixelRay(*view.head, Eye::Left, seg.cols, seg.rows, x, y);
+    const AxisHit hit =
+        castCameraRay(*view.head, Eye::Left, view.cameras->ray(Eye::Left, x + 0.5, y + 0.5));
     const std::string surface = worldSurfaceOf(*view.head, hit);
     ++misses.surface[surface];
     misses.beside_object += beside[k];
@@ -134,7 +135,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
     g.objects = o.objects;
     g.busy_background = o.busy_background;
     const auto scene = writeGeneratedScene(scenes.path(), "scene.xml", g);
-    const RenderedView view = renderRestView(scene, o.width, o.height);
+    const RenderedView view = renderRestView(scene, o.width, o.height, o.camera);
     for (size_t m = 0; m < builders.size(); ++m) {
       builders[m].compute(view.frame.left.color, maps);
       const auto regions = computeScanPath(maps, kTable1Ranks, params[m].scan_path);

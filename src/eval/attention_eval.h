@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/camera_model.h"
 #include "head/head_defaults.h"
 #include "saliency/scan_path.h"
 
@@ -57,6 +58,7 @@ struct Table1Options {
   nlohmann::json config;          // the full configuration, recorded in the settings
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
+  CameraModelParams camera;       // the simulated eyes' camera model (ideal: the pinhole)
 };
 
 struct ModelObjectCounts {

@@ -9,7 +9,6 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "sim/ground_truth.h"
-#include "sim/stereo_renderer.h"
 
 namespace smart {
 
@@ -36,12 +35,13 @@ fs::path writeGeneratedScene(const fs::path& dir, const std::string& name,
   return file;
 }
 
-RenderedView renderRestView(const fs::path& scene, int width, int height) {
+RenderedView renderRestView(const fs::path& scene, int width, int height,
+                            const CameraModelParams& camera) {
   RenderedView view;
   view.head = std::make_unique<MujocoHead>(scene);
   view.head->setPose(JointVector::Zero());
-  StereoRenderer renderer(*view.head, width, height);
-  renderer.render(view.frame, kRenderAll);
+  view.cameras = std::make_unique<SimulatedCameras>(*view.head, width, height, camera);
+  view.cameras->grab(view.frame, kRenderAll);
   return view;
 }
 

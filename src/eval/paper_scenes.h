@@ -9,6 +9,7 @@
 #include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
 #include "sim/scene_generator.h"
+#include "sim/simulated_cameras.h"
 
 namespace smart {
 
@@ -31,11 +32,15 @@ std::filesystem::path writeGeneratedScene(const std::filesystem::path& dir, cons
 
 // One scene rendered from the rest pose (all joints 0): both eyes, colour + depth + segmentation.
 // The images are owned here (saliency maps may keep headers of frame.left.color).
+// Through a camera model (camera/camera_model.h) the images are those cameras' and the depth and
+// segmentation follow their pixels; cameras->ray gives a pixel's ray through the true lens.
 struct RenderedView {
   std::unique_ptr<MujocoHead> head;
+  std::unique_ptr<SimulatedCameras> cameras;  // renders head: declared after it
   StereoFrame frame;
 };
-RenderedView renderRestView(const std::filesystem::path& scene, int width, int height);
+RenderedView renderRestView(const std::filesystem::path& scene, int width, int height,
+                            const CameraModelParams& camera = {});
 
 // The class of the object under the left image's pixel (x, y) ("" for background or outside).
 std::string leftClassAt(const RenderedView& view, double x, double y);

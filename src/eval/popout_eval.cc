@@ -138,7 +138,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     g.objects = o.objects;
     scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
     result.per_scene[i].by_depth =
-        visibleObjectsByDepth(renderRestView(scenes.back(), o.width, o.height));
+        visibleObjectsByDepth(renderRestView(scenes.back(), o.width, o.height, o.camera));
     const auto& by_depth = result.per_scene[i].by_depth;
     nearest.push_back(by_depth.empty() ? "" : by_depth.front());
     result.per_scene[i].nearest = nearest.back();
@@ -202,7 +202,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     // Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
     // applied with the rendered depth everywhere, as a picture of what the term does), and the
     // fixations of the closed loop with and without the depth term.
-    const RenderedView view = renderRestView(scenes[0], o.width, o.height);
+    const RenderedView view = renderRestView(scenes[0], o.width, o.height, o.camera);
     SaliencyParams sp = o.saliency;
     sp.model = parseSaliencyModel(o.model);
     SaliencyMapBuilder builder(sp);

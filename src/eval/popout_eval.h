@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/camera_model.h"
 #include "controllers/vergence_params.h"
 #include "eval/paper_scenes.h"
 #include "head/head_defaults.h"
@@ -36,6 +37,7 @@ struct PopoutOptions {
   nlohmann::json config;          // the full configuration, recorded in popout.json
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;
+  CameraModelParams camera;  // the simulated eyes' camera model (ideal: the pinhole)
 };
 
 struct PopoutCondition {

@@ -157,7 +157,8 @@ Table2Result evaluatePreference(const Table2Options& o,
     g.seed = seed;
     g.objects = o.objects;
     g.one_target = true;
-    return renderRestView(writeGeneratedScene(scenes.path(), "scene.xml", g), o.width, o.height);
+    return renderRestView(writeGeneratedScene(scenes.path(), "scene.xml", g), o.width, o.height,
+                          o.camera);
   };
   Table2Result result;
   result.config = o.config;

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "attention/preference_memory.h"
+#include "camera/camera_model.h"
 #include "eval/paper_scenes.h"
 #include "head/head_defaults.h"
 #include "saliency/scan_path.h"
@@ -43,6 +44,7 @@ struct Table2Options {
   nlohmann::json config;          // the full configuration, recorded in table2.json
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
+  CameraModelParams camera;       // the simulated eyes' camera model (ideal: the pinhole)
 };
 
 struct HitCount {

@@ -65,6 +65,8 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
   bo.width = o.width;
   bo.height = o.height;
   bo.baseline = o.baseline_m;
+  bo.camera = o.camera;
+  bo.calibration = o.calibration;
   if (!o.serial_port.empty()) {
     bo.backend = "serial";
     bo.port = o.serial_port;

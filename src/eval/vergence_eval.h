@@ -10,6 +10,7 @@
 #include <string>
 #include <vector>
 
+#include "camera/camera_model.h"
 #include "controllers/vergence_controller.h"
 #include "eval/run_log.h"
 #include "head/head_defaults.h"
@@ -35,6 +36,8 @@ struct VergenceEvalOptions {
   // head) and render each scene at the angles it reports, instead of simulating the head.
   std::string serial_port;
   int baud = kDefaultBaud;
+  CameraModelParams camera;  // the simulated eyes' camera model (the same pair in every scene)
+  std::string calibration;   // non-empty: the controller sees the head through this file
 };
 
 struct ScoredFixation {

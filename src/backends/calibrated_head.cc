@@ -48,13 +48,26 @@ CalibratedHead::CalibratedHead(std::unique_ptr<HeadBackend> inner, const StereoC
     cv::Matx33d r;
     for (int i = 0; i < 3; ++i)
       for (int j = 0; j < 3; ++j) r(i, j) = level_R_raw(i, j);
+    cv::Mat map_xy;
     cv::initUndistortRectifyMap(lens_[e].opencvK(), lens_[e].opencvD(), r, new_k,
-                                cv::Size(width, height), CV_16SC2, map1_[e], map2_[e]);
+                                cv::Size(width, height), CV_32FC2, map_xy, cv::noArray());
+    // Fixed point for bilinear colour; rounded for nearest (the fixed map's integer part alone
+    // would truncate, moving labels half a pixel up and left).
+    cv::convertMaps(map_xy, cv::noArray(), map1_[e], map2_[e], CV_16SC2, false);
+    cv::convertMaps(map_xy, cv::noArray(), map_nearest_[e], cv::noArray(), CV_16SC2, true);
     // True pan = encoder + offset: the range the controller may ask for moves with it.
     limits_.lower[kEyePan[e]] += zero_offset_rad_[e];
     limits_.upper[kEyePan[e]] += zero_offset_rad_[e];
   }
   baseline_ = c.baseline();
+  // The right camera's colours as the left's: a table per channel, applied once per frame.
+  if (c.right_gain != cv::Vec3d(1, 1, 1) || c.right_offset != cv::Vec3d(0, 0, 0)) {
+    right_lut_.create(1, 256, CV_8UC3);
+    auto* t = right_lut_.ptr<cv::Vec3b>(0);
+    for (int i = 0; i < 256; ++i)
+      for (int ch = 0; ch < 3; ++ch)
+        t[i][ch] = cv::saturate_cast<uchar>(c.right_gain[ch] * i + c.right_offset[ch]);
+  }
 }
 
 JointVector CalibratedHead::toEncoder(JointVector q) const {
@@ -82,14 +95,16 @@ void CalibratedHead::grab(StereoFrame& frame) {
     cv::remap(eye.color, undistorted_[e], map1_[e], map2_[e], cv::INTER_LINEAR,
               cv::BORDER_CONSTANT);
     cv::swap(eye.color, undistorted_[e]);
+    if (e == 1 && !right_lut_.empty()) cv::LUT(eye.color, right_lut_, eye.color);
     eye.camera = camera_;
     // Depth and segmentation (the simulator's, for evaluations) follow the same pixels.
     if (!eye.depth.empty()) {
-      cv::remap(eye.depth, spare_depth_[e], map1_[e], map2_[e], cv::INTER_NEAREST);
+      cv::remap(eye.depth, spare_depth_[e], map_nearest_[e], cv::noArray(), cv::INTER_NEAREST);
       cv::swap(eye.depth, spare_depth_[e]);
     }
     if (!eye.segmentation.empty()) {
-      cv::remap(eye.segmentation, spare_segmentation_[e], map1_[e], map2_[e], cv::INTER_NEAREST);
+      cv::remap(eye.segmentation, spare_segmentation_[e], map_nearest_[e], cv::noArray(),
+                cv::INTER_NEAREST);
       cv::swap(eye.segmentation, spare_segmentation_[e]);
     }
   }

@@ -1,6 +1,7 @@
 // CalibratedHead: a head seen through its calibration file (smart calibrate): each eye's images
 // undistorted once per frame (maps computed once) into one ideal pinhole camera with the rows
-// levelled, encoder zero offsets applied to angles read and written. In: a HeadBackend and a
+// levelled, the right camera's colours mapped to the left's, encoder zero offsets applied to
+// angles read and written. In: a HeadBackend and a
 // StereoCalibration. Out: a HeadBackend whose images and angles the controller takes as exact.
 #pragma once
 
@@ -47,8 +48,9 @@ class CalibratedHead final : public HeadBackend {
   std::array<LensModel, 2> lens_;
   std::array<Eigen::Matrix3d, 2> raw_R_level_;  // undistorted (level) camera -> raw camera
   std::array<double, 2> zero_offset_rad_{};
-  std::array<cv::Mat, 2> map1_, map2_;
+  std::array<cv::Mat, 2> map1_, map2_, map_nearest_;
   std::array<cv::Mat, 2> undistorted_, spare_depth_, spare_segmentation_;  // swapped in per frame
+  cv::Mat right_lut_;  // the right camera's colours to the left's; empty: identical cameras
   JointLimits limits_;
   double baseline_ = 0;
 };

@@ -81,6 +81,14 @@ void validateCalibrationFields(const StereoCalibration& c, const std::string& fi
   if (!std::isfinite(c.rms_px) || c.rms_px < 0)
     fail("rms_px", "expected a finite number >= 0, found " + cv::format("%g", c.rms_px));
   if (c.views < 0) fail("views", "expected >= 0, found " + std::to_string(c.views));
+  for (int ch = 0; ch < 3; ++ch) {
+    if (!std::isfinite(c.right_gain[ch]) || c.right_gain[ch] < 0.2 || c.right_gain[ch] > 5)
+      fail("right_gain_bgr",
+           "expected gains in [0.2, 5], found " + cv::format("%g", c.right_gain[ch]));
+    if (!std::isfinite(c.right_offset[ch]) || std::abs(c.right_offset[ch]) > 128)
+      fail("right_offset_bgr", "expected offsets in [-128, 128] grey levels, found " +
+                                   cv::format("%g", c.right_offset[ch]));
+  }
   if (c.has_head)
     for (int e = 0; e < 2; ++e)
       if (!std::isfinite(c.zero_offset_deg[e]) || !std::isfinite(c.pitch_offset_deg[e]))
@@ -140,6 +148,19 @@ void readPairField(const cv::FileStorage& fs, const std::string& key, const std:
   }
 }
 
+// An optional [b, g, r] field; absent keeps out as it is.
+void readTripleField(const cv::FileStorage& fs, const std::string& key, const std::string& file,
+                     cv::Vec3d& out) {
+  const cv::FileNode node = fs[key];
+  if (node.empty()) return;
+  const std::string expected = file + ": " + key + ": expected [b, g, r] numbers";
+  if (!node.isSeq() || node.size() != 3) throw SmartError(expected);
+  for (int ch = 0; ch < 3; ++ch) {
+    if (!node[ch].isReal() && !node[ch].isInt()) throw SmartError(expected);
+    out[ch] = node[ch].real();
+  }
+}
+
 // OpenCV's message without its location and line breaks: one line for the user.
 std::string oneLine(std::string text) {
   for (char& ch : text)
@@ -164,6 +185,12 @@ void writeCalibration(const std::filesystem::path& path, const StereoCalibration
   fs << "R" << cv::Mat(c.R) << "T" << cv::Mat(c.T);
   fs << "rms_px" << c.rms_px << "views" << c.views;
   fs << "created" << c.created << "source" << c.source;
+  fs.writeComment(
+      " Photometric: the right camera's BGR mapped to the left's, left = gain right + offset.");
+  fs << "right_gain_bgr"
+     << "[" << c.right_gain[0] << c.right_gain[1] << c.right_gain[2] << "]";
+  fs << "right_offset_bgr"
+     << "[" << c.right_offset[0] << c.right_offset[1] << c.right_offset[2] << "]";
   if (c.has_head) {
     fs.writeComment(
         " Head: true pan = encoder + zero offset; pitch offset: vertical misalignment.");
@@ -207,6 +234,9 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
   c.views = readIntField(fs, "views", file);
   c.created = readTextField(fs, "created", file);
   c.source = readTextField(fs, "source", file);
+  // Optional (files from before the photometric calibration): identity.
+  readTripleField(fs, "right_gain_bgr", file, c.right_gain);
+  readTripleField(fs, "right_offset_bgr", file, c.right_offset);
   const bool zero = !fs["head_zero_offset_deg"].empty();
   const bool pitch = !fs["head_pitch_offset_deg"].empty();
   require(zero == pitch, file + ": " + (zero ? "head_pitch_offset_deg" : "head_zero_offset_deg") +

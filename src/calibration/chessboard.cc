@@ -96,4 +96,40 @@ std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image,
   return corners;
 }
 
+BoardColours boardColours(const cv::Mat& bgr, const std::vector<cv::Point2f>& corners,
+                          const ChessboardSpec& board) {
+  const int cols = board.inner_corners.width, rows = board.inner_corners.height;
+  require(bgr.type() == CV_8UC3, "boardColours: a BGR image is needed");
+  require(static_cast<int>(corners.size()) == cols * rows,
+          "boardColours: " + std::to_string(corners.size()) + " corners for a " + board.text() +
+              " board");
+  // The squares between inner corners, by the parity of their index: one parity is white, the
+  // other black, whichever end OpenCV started from.
+  cv::Vec3d sum[2] = {{0, 0, 0}, {0, 0, 0}};
+  int count[2] = {0, 0};
+  for (int j = 0; j + 1 < rows; ++j)
+    for (int i = 0; i + 1 < cols; ++i) {
+      const cv::Point2f a = corners[j * cols + i], b = corners[j * cols + i + 1],
+                        c = corners[(j + 1) * cols + i], d = corners[(j + 1) * cols + i + 1];
+      const cv::Point2f centre = 0.25f * (a + b + c + d);
+      // The middle half of the square: away from its edges' blur.
+      const float half = 0.125f * static_cast<float>(cv::norm(d - a) + cv::norm(c - b));
+      const cv::Rect box(cv::Point(cvRound(centre.x - half), cvRound(centre.y - half)),
+                         cv::Point(cvRound(centre.x + half) + 1, cvRound(centre.y + half) + 1));
+      const cv::Rect inside = box & cv::Rect(0, 0, bgr.cols, bgr.rows);
+      if (inside.area() == 0) continue;
+      const cv::Scalar m = cv::mean(bgr(inside));
+      const int parity = (i + j) % 2;
+      sum[parity] += cv::Vec3d(m[0], m[1], m[2]);
+      ++count[parity];
+    }
+  BoardColours out;
+  if (count[0] == 0 || count[1] == 0) return out;
+  const cv::Vec3d m0 = sum[0] / count[0], m1 = sum[1] / count[1];
+  const bool first_white = m0[0] + m0[1] + m0[2] > m1[0] + m1[1] + m1[2];
+  out.white = first_white ? m0 : m1;
+  out.black = first_white ? m1 : m0;
+  return out;
+}
+
 }  // namespace smart

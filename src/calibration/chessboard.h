@@ -27,4 +27,12 @@ struct ChessboardSpec {
 std::optional<std::vector<cv::Point2f>> findChessboard(const cv::Mat& image,
                                                        const ChessboardSpec& board);
 
+// The mean BGR colour of the board's white and of its black squares (the squares between the
+// found corners, sampled in their middle half): what a camera makes of one known reflectance.
+struct BoardColours {
+  cv::Vec3d white{0, 0, 0}, black{0, 0, 0};
+};
+BoardColours boardColours(const cv::Mat& bgr, const std::vector<cv::Point2f>& corners,
+                          const ChessboardSpec& board);
+
 }  // namespace smart

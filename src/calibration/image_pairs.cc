@@ -96,8 +96,10 @@ BoardViews findBoardViews(const std::vector<ImagePair>& pairs, const ChessboardS
     }
     std::optional<std::vector<cv::Point2f>> corners[2];
     const std::filesystem::path* paths[2] = {&pair.left, &pair.right};
+    cv::Mat images_of_pair[2];
     for (int e = 0; e < 2; ++e) {
       const cv::Mat image = readPairImage(*paths[e]);
+      images_of_pair[e] = image;
       ++images;
       if (first.empty()) {
         first = *paths[e];
@@ -113,6 +115,7 @@ BoardViews findBoardViews(const std::vector<ImagePair>& pairs, const ChessboardS
     }
     const std::string name = pair.left.filename().string() + " " + pair.right.filename().string();
     if (corners[0] && corners[1]) {
+      views.addColours(images_of_pair[0], images_of_pair[1], *corners[0], *corners[1], board);
       views.left.push_back(std::move(*corners[0]));
       views.right.push_back(std::move(*corners[1]));
       views.names.push_back(name);

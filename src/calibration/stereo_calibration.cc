@@ -82,6 +82,16 @@ StereoCalibration calibrateStereo(const BoardViews& views, const ChessboardSpec&
   c.T = cv::Vec3d(T.reshape(1, 3));
   c.rms_px = rms;
   c.views = usable;
+  if (views.colour_views > 0) {
+    for (int ch = 0; ch < 3; ++ch) {
+      const double n = views.colour_views;
+      const double wl = views.white_sum[0][ch] / n, bl = views.black_sum[0][ch] / n;
+      const double wr = views.white_sum[1][ch] / n, br = views.black_sum[1][ch] / n;
+      if (wr - br < 1) continue;  // no contrast in that channel: nothing to say
+      c.right_gain[ch] = (wl - bl) / (wr - br);
+      c.right_offset[ch] = wl - c.right_gain[ch] * wr;
+    }
+  }
   require(std::isfinite(rms) && cv::checkRange(K[0]) && cv::checkRange(K[1]) &&
               cv::checkRange(D[0]) && cv::checkRange(D[1]) && cv::checkRange(R) &&
               cv::checkRange(T) && c.baseline() > 0,
@@ -103,6 +113,19 @@ std::string utcTimestamp() {
   char text[32];
   std::strftime(text, sizeof text, "%Y-%m-%dT%H:%M:%SZ", &utc);
   return text;
+}
+
+void BoardViews::addColours(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                            const std::vector<cv::Point2f>& left,
+                            const std::vector<cv::Point2f>& right, const ChessboardSpec& board) {
+  if (left_bgr.type() != CV_8UC3 || right_bgr.type() != CV_8UC3) return;  // grey images: no colour
+  const BoardColours l = boardColours(left_bgr, left, board),
+                     r = boardColours(right_bgr, right, board);
+  white_sum[0] += l.white;
+  black_sum[0] += l.black;
+  white_sum[1] += r.white;
+  black_sum[1] += r.black;
+  ++colour_views;
 }
 
 }  // namespace smart

@@ -25,6 +25,9 @@ struct StereoCalibration {
   std::string source;   // what it was made from, e.g. "images /path (13 of 14 pairs)"
   // Head calibration (optional, smart calibrate --head): each eye's encoder zero offset (true
   // pan = encoder + offset) and each eye's pitch offset (vertical misalignment), degrees.
+  // The right camera's colours mapped to the left's, per channel (BGR): left = gain * right +
+  // offset, from the board's white and black squares (exposure, white balance, black level).
+  cv::Vec3d right_gain{1, 1, 1}, right_offset{0, 0, 0};
   bool has_head = false;
   double zero_offset_deg[2] = {0, 0};
   double pitch_offset_deg[2] = {0, 0};
@@ -46,6 +49,14 @@ struct BoardViews {
   int offered = 0;
   std::vector<std::string> skipped;
   std::vector<std::string> names;  // optional: one name per usable pair, for the report
+  // The board's white and black squares as each eye saw them, summed over the views that
+  // added them (addColours): the two cameras' photometric difference, free of the scene's
+  // content since both see the same squares.
+  cv::Vec3d white_sum[2] = {{0, 0, 0}, {0, 0, 0}}, black_sum[2] = {{0, 0, 0}, {0, 0, 0}};
+  int colour_views = 0;
+  void addColours(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                  const std::vector<cv::Point2f>& left, const std::vector<cv::Point2f>& right,
+                  const ChessboardSpec& board);
 };
 
 // What the calibration saw besides its result: each camera's own RMS before the stereo step and

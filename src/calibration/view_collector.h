@@ -27,6 +27,12 @@ class BoardViewCollector {
   // Whether a pair grabbed at time_s is worth looking at for the board at all (not too soon).
   bool wantsPairAt(double time_s) const;
   // Offers one pair's corners (nullopt where the board was not found); keeps it or says why not.
+  // The board's colours of the pair just kept (BoardViews::addColours).
+  void addColours(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
+                  const std::vector<cv::Point2f>& left, const std::vector<cv::Point2f>& right,
+                  const ChessboardSpec& board) {
+    views_.addColours(left_bgr, right_bgr, left, right, board);
+  }
   Verdict offer(double time_s, const std::optional<std::vector<cv::Point2f>>& left,
                 const std::optional<std::vector<cv::Point2f>>& right);
   bool done() const { return kept() >= options_.views; }

@@ -108,6 +108,7 @@ BoardViews collectCameraViews(const CalibrateArgs& a, const ChessboardSpec& boar
     const auto right = findChessboard(frame.right.color, board);
     const BoardViewCollector::Verdict verdict = collector.offer(t, left, right);
     if (verdict == BoardViewCollector::Verdict::kKept) {
+      collector.addColours(frame.left.color, frame.right.color, *left, *right, board);
       std::cerr << "calibrate: view " << collector.kept() << "/" << a.views << " kept at "
                 << fixedText(t, 1) << " s\n";
     } else if (t - last_status_s >= 2) {
@@ -155,6 +156,11 @@ void printReport(const StereoCalibration& c, const StereoCalibrationReport& r,
   std::cout << "baseline " << fixedText(c.baseline(), 4) << " m, T ["
             << cv::format("%.4f, %.4f, %.4f", c.T[0], c.T[1], c.T[2]) << "] m, rotation "
             << fixedText(cv::norm(axis_angle) * 180 / CV_PI, 2) << " deg\n";
+  std::cout << "right camera's colours to the left's (BGR): gain "
+            << cv::format("%.3f %.3f %.3f", c.right_gain[0], c.right_gain[1], c.right_gain[2])
+            << ", offset "
+            << cv::format("%.1f %.1f %.1f", c.right_offset[0], c.right_offset[1], c.right_offset[2])
+            << " from " << views.colour_views << " views of the board's squares\n";
   std::cout << "stereo rms " << fixedText(c.rms_px, 4) << " px over " << c.views << " views\n";
   std::vector<double> worst;
   for (const cv::Vec2d& v : r.per_view_rms_px) worst.push_back(std::max(v[0], v[1]));

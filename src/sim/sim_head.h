@@ -22,7 +22,7 @@ struct SimHeadOptions {
   double baseline_m = kDefaultBaselineM;
   bool realtime = false;  // wait() also waits on the wall clock
   // Channels grab() renders; segmentation costs one more pass and is only for ground truth.
-  unsigned channels = kRenderColor | kRenderDepth;
+  unsigned channels = kRenderColor;
   CameraModelParams camera;  // the eyes' camera model (camera/camera_model.h); ideal by default
 };
 

@@ -35,6 +35,10 @@ class TemporaryFolder {
   std::filesystem::path path_;
 };
 
+// The board's views are still and untimed: rendered with 4x multisampling, their edges as a
+// camera integrates them (a single sample leaves staircases that cost 0.25 px of corner RMS).
+constexpr int kCalibrationMultisamples = 4;
+
 // OpenCV may find a board's corners starting from either end; both eyes must list them in the
 // same order for a stereo view.
 void matchCornerOrder(const std::vector<cv::Point2f>& left, std::vector<cv::Point2f>& right) {
@@ -56,7 +60,7 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
   head.setBaseline(o.baseline_m);
   head.setPose(JointVector::Zero());
   sharedEglContext().makeCurrent();
-  SimulatedCameras cameras(head, o.width, o.height, o.camera);
+  SimulatedCameras cameras(head, o.width, o.height, o.camera, kCalibrationMultisamples);
 
   SimulatedCalibrationViews out;
   out.kinematics = HeadKinematics(head.geometry());
@@ -121,6 +125,7 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
     ++out.stereo.offered;
     std::vector<cv::Point2f> l, r;
     if (shoot(l, r)) {
+      out.stereo.addColours(frame.left.color, frame.right.color, l, r, o.board);
       out.stereo.left.push_back(std::move(l));
       out.stereo.right.push_back(std::move(r));
       if (progress) progress(static_cast<int>(out.stereo.left.size()), o.views);

@@ -29,9 +29,6 @@ WideRender commonWideRender(const DistortionRemap& left, const DistortionRemap& 
   return w;
 }
 
-// Offscreen multisampling of the wide render through a camera model.
-constexpr int kCameraSamples = 4;
-
 // Whether params change nothing: the model's pinhole renders the images itself, as before.
 bool isIdeal(const CameraModelParams& p) {
   return p.focal_error == 0 && p.principal_offset_px == 0 && p.k1 == 0 && p.k2 == 0 && p.k3 == 0 &&
@@ -44,7 +41,7 @@ bool isIdeal(const CameraModelParams& p) {
 }  // namespace
 
 SimulatedCameras::SimulatedCameras(MujocoHead& head, int width, int height,
-                                   const CameraModelParams& params)
+                                   const CameraModelParams& params, int multisamples)
     : head_(head), width_(width), height_(height) {
   require(width > 0 && height > 0, "image size must be positive, got " + std::to_string(width) +
                                        "x" + std::to_string(height));
@@ -66,8 +63,7 @@ SimulatedCameras::SimulatedCameras(MujocoHead& head, int width, int height,
     head.setCameraMounting(static_cast<Eye>(e), truth_->eye[e].zero_offset_rad,
                            truth_->eye[e].pitch_offset_rad);
   }
-  // A lens and a sensor integrate over each pixel: edges as a camera takes them, not aliased.
-  head.setOffscreenSamples(kCameraSamples);
+  head.setOffscreenSamples(multisamples);
   renderer_ = std::make_unique<StereoRenderer>(head, wide.camera.width, wide.camera.height);
   ring_.resize(truth_->latency_frames + 1);
 }

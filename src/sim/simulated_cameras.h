@@ -26,7 +26,11 @@ class SimulatedCameras {
   // errors and the wide render's field of view on head's model, and makes the renderer (needs
   // a current GL context). Throws SmartError for a lens that folds or a wide render above the
   // scene's offscreen buffer.
-  SimulatedCameras(MujocoHead& head, int width, int height, const CameraModelParams& params);
+  // multisamples: offscreen multisampling of the wide render (a lens and a sensor integrate over
+  // each pixel, a single sample aliases edges); llvmpipe's resolve costs about 12 ms a frame, so
+  // the loop renders with none and calibration views, still and untimed, with 4.
+  SimulatedCameras(MujocoHead& head, int width, int height, const CameraModelParams& params,
+                   int multisamples = 0);
   ~SimulatedCameras();
 
   int width() const { return width_; }

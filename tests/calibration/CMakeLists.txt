@@ -26,3 +26,8 @@ target_compile_definitions(calibration_unit_test PRIVATE
 if(TARGET opencv_stereo_calib_sample)
   add_dependencies(calibration_unit_test opencv_stereo_calib_sample)
 endif()
+
+# Calibration on boards rendered through the typical camera model (EGL + MuJoCo: label render).
+smart_add_test(calibration_render_test render simulated_calibration_test.cc
+               LIBS smart_sim smart_calibration smart_test_support)
+target_compile_definitions(calibration_render_test PRIVATE SMART_SOURCE_DIR="${SMART_SOURCE_DIR}")

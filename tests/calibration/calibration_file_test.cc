@@ -31,6 +31,8 @@ StereoCalibration exampleCalibration() {
   c.T = cv::Vec3d(-0.0832, 0.00093, -0.0001);
   c.rms_px = 0.19703;
   c.views = 13;
+  c.right_gain = cv::Vec3d(0.912, 0.9361, 1.0125);
+  c.right_offset = cv::Vec3d(-0.1, 0.25, 1.5);
   c.created = "2026-12-20T18:43:50Z";
   c.source = "images /tmp/a b: \"quoted\" (13 of 14 pairs)";
   return c;
@@ -105,6 +107,8 @@ TEST_F(CalibrationFileTest, RoundTripKeepsEveryField) {
     EXPECT_EQ(r.created, c.created);
     EXPECT_EQ(r.source, c.source);
     EXPECT_EQ(r.has_head, head);
+    EXPECT_EQ(r.right_gain, c.right_gain);
+    EXPECT_EQ(r.right_offset, c.right_offset);
     for (int e = 0; e < 2; ++e) {
       EXPECT_EQ(r.zero_offset_deg[e], c.zero_offset_deg[e]);
       EXPECT_EQ(r.pitch_offset_deg[e], c.pitch_offset_deg[e]);

@@ -10,6 +10,7 @@
 #include "controllers/vergence_controller.h"
 #include "core/image_io.h"
 #include "sim/sim_head.h"
+#include "sim/simulator_ground_truth.h"
 #include "support/run_smart.h"
 #include "support/scene_files.h"
 
@@ -183,6 +184,38 @@ TEST(VergenceStep, AStallAtHomeLooksAsideFirst) {
   EXPECT_GT(pan_deg * params.neck.stall_pans_deg[1], 0) << "neck pan " << pan_deg << " deg";
   EXPECT_GT(std::abs(pan_deg), 2.0) << "the neck turns towards " << params.neck.stall_pans_deg[1];
   std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace smart
+
+namespace smart {
+namespace {
+
+// Through cameras two frames late (and nothing else of a camera model), the loop still fixates,
+// and each fixation's depth is the ground truth's: its late images are paired with the angles
+// they were exposed at.
+TEST(VergenceStep, ImagesTwoFramesLateStillGiveTrueDepths) {
+  CameraModelParams late;
+  late.preset = "late";
+  late.latency_frames = 2;
+  SimHead head(
+      SimHeadOptions{.scene = projectDataDir() / "scenes" / "table_top.xml", .camera = late});
+  SimulatorGroundTruth truth(head.mujoco(), head.cameras());
+  VergenceController controller(head, HeadKinematics(head.mujoco().geometry()), VergenceParams{},
+                                SaliencyParams{});
+  struct Check : VergenceObserver {
+    explicit Check(const GroundTruth& t) : truth(t) {}
+    void onFixation(const FixationEvent& f) override {
+      depths.push_back({f.depth_m, truth.fixation().depth_m});
+    }
+    const GroundTruth& truth;
+    std::vector<std::pair<double, double>> depths;
+  } check(truth);
+  controller.run(3, 240, &check);
+  ASSERT_GE(check.depths.size(), 3u);
+  for (const auto& [estimated, true_depth] : check.depths)
+    EXPECT_NEAR(estimated / true_depth, 1.0, 0.1) << estimated << " m vs " << true_depth << " m";
 }
 
 }  // namespace

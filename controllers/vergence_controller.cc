@@ -60,7 +60,8 @@ struct VergenceController::Impl {
   Eigen::Vector3d estimate = Eigen::Vector3d::Zero();      // the tracked point, head-base frame
   Eigen::Vector3d chosen_point = Eigen::Vector3d::Zero();  // the landmark when it was chosen
   double start_time = 0;
-  int frames = 0;  // control frames since it was chosen
+  int frames = 0;   // control frames since it was chosen
+  int coasted = 0;  // frames in a row the landmark was lost in a fast turn's smeared images
   double saliency = 0, stereo_saliency = 0;
   double depth_estimate = NAN;
 
@@ -71,7 +72,7 @@ struct VergenceController::Impl {
   // The joint angles read at the last frames, by frame number: late images (StereoFrame::
   // frames_late) are paired with the angles they were exposed at.
   static constexpr int kAngleHistory = 16;
-  std::array<JointVector, kAngleHistory> recent_angles;
+  std::array<JointVector, kAngleHistory> recent_angles, recent_velocities;
 
   Impl(HeadBackend& h, const HeadKinematics& k, const VergenceParams& p, const SaliencyParams& s,
        RegionModulator* topdown)
@@ -170,6 +171,7 @@ struct VergenceController::Impl {
     stereo_saliency = l.stereo_saliency;
     start_time = state.time;
     frames = 0;
+    coasted = 0;
     verge(state);
   }
 
@@ -186,9 +188,19 @@ struct VergenceController::Impl {
     const bool found = tracker.update(color, predicted);
     const double ncc[2] = {tracker.score(0), tracker.score(1)};
     const double worst_ncc = std::min(ncc[0], ncc[1]);
-    aim.follow(tracker);
     times.track_ms = msSince(t0);
-    if (!found) return abandon(state, obs, "landmark lost while verging", worst_ncc);
+    if (!found) {
+      const JointVector& v = state.velocities;
+      const double gaze = std::max({std::abs(v[0] + v[2]), std::abs(v[0] + v[3]), std::abs(v[0])});
+      if (gaze > params.tracker.coast_min_gaze_speed_rad_s &&
+          coasted < params.tracker.coast_max_frames) {
+        ++coasted;  // the last command stands: the eyes finish the turn
+        return;
+      }
+      return abandon(state, obs, "landmark lost while verging", worst_ncc);
+    }
+    coasted = 0;
+    aim.follow(tracker);
     // The tracked landmark's point predicts where to look for it next frame; the aimed point's
     // is the fixation's depth.
     const StereoPoint tracked =
@@ -295,11 +307,16 @@ struct VergenceController::Impl {
     summary.head_s = state.time - first_frame_time;
     head.grab(frame);
     recent_angles[summary.frames % kAngleHistory] = state.angles;
+    recent_velocities[summary.frames % kAngleHistory] = state.velocities;
     // The geometry of late images is that of the angles they were exposed at: a command made of
-    // an old image's offsets and today's angles would overshoot by the motion since.
+    // an old image's offsets and today's angles would overshoot by the motion since. Their blur
+    // is that of the velocities then.
     if (frame.frames_late > 0 && frame.frames_late < kAngleHistory &&
-        frame.frames_late <= summary.frames)
-      state.angles = recent_angles[(summary.frames - frame.frames_late) % kAngleHistory];
+        frame.frames_late <= summary.frames) {
+      const int then = (summary.frames - frame.frames_late) % kAngleHistory;
+      state.angles = recent_angles[then];
+      state.velocities = recent_velocities[then];
+    }
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_verging = phase == Phase::Verge;

@@ -1,11 +1,14 @@
 // `smart stereo`: landmark selection and verification on a fixed pair of photographs (parallel
-// cameras): the verified landmarks with disparity and depth as JSON; --out adds an overlay PNG.
+// cameras, or any pair rectified by its calibration file): the verified landmarks with disparity
+// and depth as JSON; --out adds an overlay PNG.
 #include <cmath>
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
+#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
+#include "calibration/calibration_file.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
 #include "core/atomic_file.h"
@@ -20,7 +23,7 @@ namespace smart::cli {
 namespace {
 
 struct StereoArgs {
-  std::string left, right, out, model = "icos-ica", config;
+  std::string left, right, out, model = "icos-ica", config, calibration;
   FixedPairOptions pair;
 };
 
@@ -57,12 +60,28 @@ void runStereo(const CLI::App& cmd, StereoArgs a) {
   a.pair.landmark = config.vergence.landmark;
   a.pair.search_regions = config.vergence.search.regions;
   a.pair.object_window_ior_radii = config.vergence.aim.object_window_ior_radii;
-  const cv::Mat left = readColorImage(a.left, kMinSaliencyImageSide);
-  const cv::Mat right = readColorImage(a.right, kMinSaliencyImageSide);
+  cv::Mat left = readColorImage(a.left, kMinSaliencyImageSide);
+  cv::Mat right = readColorImage(a.right, kMinSaliencyImageSide);
   require(left.size() == right.size(),
           a.left + " is " + std::to_string(left.cols) + "x" + std::to_string(left.rows) + " but " +
               a.right + " is " + std::to_string(right.cols) + "x" + std::to_string(right.rows) +
               ": a stereo pair has one size");
+  if (!a.calibration.empty()) {
+    // Rectified by the calibration (cv::stereoRectify): undistorted, rows made epipolar lines,
+    // one focal length; the baseline is the calibration's |T|.
+    const StereoCalibration c = readCalibration(a.calibration);
+    requireImageSize(c, left.cols, left.rows, a.calibration);
+    cv::Mat r1, r2, p1, p2, q;
+    cv::stereoRectify(c.K_left, c.D_left, c.K_right, c.D_right, left.size(), c.R, c.T, r1, r2, p1,
+                      p2, q, cv::CALIB_ZERO_DISPARITY, 0);
+    cv::Mat m1, m2;
+    cv::initUndistortRectifyMap(c.K_left, c.D_left, r1, p1, left.size(), CV_16SC2, m1, m2);
+    cv::remap(cv::Mat(left), left, m1, m2, cv::INTER_LINEAR);
+    cv::initUndistortRectifyMap(c.K_right, c.D_right, r2, p2, left.size(), CV_16SC2, m1, m2);
+    cv::remap(cv::Mat(right), right, m1, m2, cv::INTER_LINEAR);
+    a.pair.baseline_m = c.baseline();
+    a.pair.hfov_deg = 2 * std::atan(0.5 * left.cols / p1.at<double>(0, 0)) * 180 / M_PI;
+  }
   const FixedPairResult r = findFixedPairLandmarks(left, right, a.pair, config.saliency);
 
   nlohmann::ordered_json landmarks = nlohmann::ordered_json::array();
@@ -83,6 +102,7 @@ void runStereo(const CLI::App& cmd, StereoArgs a) {
                                          {"right", a.right},
                                          {"width", left.cols},
                                          {"height", left.rows},
+                                         {"calibration", a.calibration},
                                          {"baseline_m", a.pair.baseline_m},
                                          {"hfov_deg", a.pair.hfov_deg},
                                          {"focal_px", rounded(r.camera.fx, 1000)},
@@ -112,6 +132,10 @@ void registerStereoCommand(CLI::App& app) {
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
   cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);
+  cmd->add_option("--calibration", args->calibration,
+                  "Calibration file (smart calibrate): the pair is rectified by it, and its "
+                  "focal length and baseline replace --hfov and --baseline")
+      ->check(CLI::ExistingFile);
   cmd->add_option("--epipolar-tolerance", args->pair.landmark.epipolar_tolerance_px,
                   "How far (px) a match may lie from its epipolar line: raise it for a pair that "
                   "is not rectified")

@@ -229,6 +229,7 @@ VergenceEvalResult evaluateVergence(
       progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
   }
   result.config = o.config;
+  result.bars = vergenceBars(o.camera, !o.calibration.empty());
   result.scenes = sceneOutcomes(names, result.fixations);
   const VergenceMetrics totals = result.metrics;
   result.metrics = scoreFixations(result.fixations, static_cast<int>(scenes.size()));
@@ -310,6 +311,7 @@ nlohmann::json VergenceEvalResult::json() const {
   }
   j["fixation_list"] = list;
   if (!config.is_null()) j["config"] = config;
+  j["cameras"] = {{"preset", bars.camera}, {"calibrated", bars.calibrated}};
   nlohmann::json per_scene = nlohmann::json::array();
   for (const SceneOutcome& o : scenes)
     per_scene.push_back({{"scene", o.scene},
@@ -320,8 +322,35 @@ nlohmann::json VergenceEvalResult::json() const {
   return j;
 }
 
+VergenceBars vergenceBars(const CameraModelParams& camera, bool calibrated) {
+  VergenceBars b;
+  b.camera = camera.preset;
+  b.calibrated = calibrated;
+  const bool modelled = camera.latency_frames > 0 || camera.k1 != 0 ||
+                        camera.read_noise_sigma > 0 || camera.zero_offset_max_deg > 0 ||
+                        camera.focal_error > 0;
+  if (!modelled) return b;
+  b.frames_per_s = 45;
+  if (camera.latency_frames > 0) b.convergence_ms = 250;
+  if (camera.preset == "harsh") {
+    b.same_object = 1 - 2 * (1 - b.same_object);
+    b.card_median_deg *= 2;
+    b.card_p95_deg *= 2;
+    b.depth_error *= 2;
+    b.pointing_deg *= 2;
+    b.convergence_ms *= 2;
+  }
+  return b;
+}
+
 std::string VergenceEvalResult::markdown() const {
   const VergenceMetrics& m = metrics;
+  const VergenceBars& b = bars;
+  auto number = [](double v, const char* fmt) {
+    char buf[64];
+    std::snprintf(buf, sizeof buf, fmt, v);
+    return std::string(buf);
+  };
   std::ostringstream md;
   auto cell = [](double v, const char* fmt) {
     if (!std::isfinite(v)) return std::string("n/a");
@@ -333,34 +362,41 @@ std::string VergenceEvalResult::markdown() const {
   md << "# Vergence evaluation\n\n"
      << m.scenes << " scenes, " << m.fixations << " fixations, " << m.rejections
      << " rejected candidates, " << m.frames << " control frames in " << cell(m.wall_s, "%.1f")
-     << " s wall.\n\n"
+     << " s wall. Cameras: " << b.camera
+     << (b.calibrated ? ", seen through a calibration file" : ", no calibration") << ".\n\n"
      << "| measure | measured | bar | verdict |\n|---|---|---|---|\n"
      << "| fixations verified on the same object in both eyes | "
-     << cell(100 * m.verified_same_object, "%.1f %%") << " | >= 95 % | "
-     << verdict(m.verified_same_object >= 0.95) << " |\n"
+     << cell(100 * m.verified_same_object, "%.1f %%")
+     << " | >= " << number(100 * b.same_object, "%.0f") << " % | "
+     << verdict(m.verified_same_object >= b.same_object) << " |\n"
      << "| fixations on an object only one eye sees | " << m.monocular_fixations << " | 0 | "
      << verdict(m.monocular_fixations == 0) << " |\n"
      << "| cards: vergence error median (" << m.card_fixations << " fixations) | "
-     << cell(m.card_vergence_median_deg, "%.3f deg") << " | <= 0.1 deg | "
-     << verdict(m.card_vergence_median_deg <= 0.1) << " |\n"
+     << cell(m.card_vergence_median_deg, "%.3f deg")
+     << " | <= " << number(b.card_median_deg, "%.2g") << " deg | "
+     << verdict(m.card_vergence_median_deg <= b.card_median_deg) << " |\n"
      << "| cards: vergence error 95th percentile | " << cell(m.card_vergence_p95_deg, "%.3f deg")
-     << " | <= 0.25 deg | " << verdict(m.card_vergence_p95_deg <= 0.25) << " |\n"
+     << " | <= " << number(b.card_p95_deg, "%.2g") << " deg | "
+     << verdict(m.card_vergence_p95_deg <= b.card_p95_deg) << " |\n"
      << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
-     << cell(100 * m.card_depth_error_median, "%.2f %%") << " | <= 2 % | "
-     << verdict(m.card_depth_error_median <= 0.02) << " |\n"
+     << cell(100 * m.card_depth_error_median, "%.2f %%")
+     << " | <= " << number(100 * b.depth_error, "%.0f") << " % | "
+     << verdict(m.card_depth_error_median <= b.depth_error) << " |\n"
      << "| round objects: pointing error median (" << m.round_fixations << " fixations; quartiles "
      << cell(m.round_pointing_p25_deg, "%.2f") << " and " << cell(m.round_pointing_p75_deg, "%.2f")
-     << ") | " << cell(m.round_pointing_median_deg, "%.3f deg") << " | <= 0.3 deg | "
-     << verdict(m.round_pointing_median_deg <= 0.3) << " |\n"
+     << ") | " << cell(m.round_pointing_median_deg, "%.3f deg")
+     << " | <= " << number(b.pointing_deg, "%.2g") << " deg | "
+     << verdict(m.round_pointing_median_deg <= b.pointing_deg) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
-     << " | <= 200 ms | " << verdict(m.convergence_median_ms <= 200) << " |\n"
+     << " | <= " << number(b.convergence_ms, "%.0f") << " ms | "
+     << verdict(m.convergence_median_ms <= b.convergence_ms) << " |\n"
      << "| scenes whose first 5 fixations are on 5 different objects (" << m.scenes_short_of_5
      << (m.scenes_short_of_5 == 1 ? " scene" : " scenes") << " made fewer than 5) | "
      << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
      << verdict(m.first5_distinct_share >= 1.0) << " |\n"
      << "| control frames per wall second (one thread, rendering included) | "
-     << cell(m.frames_per_wall_s, "%.1f") << " | >= 30 | " << verdict(m.frames_per_wall_s >= 30)
-     << " |\n\n"
+     << cell(m.frames_per_wall_s, "%.1f") << " | >= " << number(b.frames_per_s, "%.0f") << " | "
+     << verdict(m.frames_per_wall_s >= b.frames_per_s) << " |\n\n"
      << "Median ms per control frame and stage (median over scenes): grab "
      << cell(m.stage_median.grab_ms, "%.2f") << ", saliency "
      << cell(m.stage_median.saliency_ms, "%.2f") << " (search frames), select "

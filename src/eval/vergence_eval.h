@@ -82,8 +82,20 @@ std::string firstFiveShortfall(const std::vector<std::string>& objects);
 std::vector<SceneOutcome> sceneOutcomes(const std::vector<std::string>& scene_names,
                                         const std::vector<ScoredFixation>& fixations);
 
+// The bars a run is held to: issue 5's through the ideal camera; through a camera model the
+// convergence bar allows the latency (250 ms with frames late) and at least 45 control frames a
+// second, and the harsh preset is held within twice each bar (docs/STEREO.md).
+struct VergenceBars {
+  double same_object = 0.95, card_median_deg = 0.1, card_p95_deg = 0.25, depth_error = 0.02;
+  double pointing_deg = 0.3, convergence_ms = 200, frames_per_s = 30;
+  std::string camera = "ideal";  // the camera model's preset name
+  bool calibrated = false;
+};
+VergenceBars vergenceBars(const CameraModelParams& camera, bool calibrated);
+
 struct VergenceEvalResult {
   VergenceMetrics metrics;
+  VergenceBars bars;
   std::vector<ScoredFixation> fixations;
   std::vector<SceneOutcome> scenes;
   nlohmann::json config;  // what it ran with (VergenceEvalOptions::config)

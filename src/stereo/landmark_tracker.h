@@ -18,6 +18,11 @@ struct TrackerParams {
   double template_min_contrast = 6.0;
   int search_x = 24, search_y = 8;  // px at 320 wide around the predicted position
   double min_ncc = 0.6;             // below: lost
+  // While either eye's gaze (neck + eye pan) turns faster than this (rad/s) its exposure is
+  // smeared by the turn: a landmark lost then is coasted on (the eyes finish the commanded
+  // turn, as vision is suppressed during a saccade) for at most coast_max_frames in a row.
+  double coast_min_gaze_speed_rad_s = 0.5;
+  int coast_max_frames = 3;
   BlobParams blob;
 };
 

@@ -3,7 +3,7 @@
 file(GLOB SMART_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*_bench.cc)
 add_executable(smart_bench ${SMART_BENCH_SOURCES})
 target_link_libraries(smart_bench PRIVATE smart_sim benchmark::benchmark_main)
-foreach(lib smart_camera smart_saliency smart_attention smart_stereo smart_controllers smart_eval smart_hw_protocol)
+foreach(lib smart_camera smart_calibration smart_backends smart_saliency smart_attention smart_stereo smart_controllers smart_eval smart_hw_protocol)
   if(TARGET ${lib})
     target_link_libraries(smart_bench PRIVATE ${lib})
   endif()

@@ -10,5 +10,5 @@ add_library(smart_calibration
   view_collector.cc
   head_calibration.cc
 )
-target_link_libraries(smart_calibration PUBLIC smart_core smart_head opencv_core
+target_link_libraries(smart_calibration PUBLIC smart_core smart_head smart_camera opencv_core
                       PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d)

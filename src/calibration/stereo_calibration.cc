@@ -128,4 +128,30 @@ void BoardViews::addColours(const cv::Mat& left_bgr, const cv::Mat& right_bgr,
   ++colour_views;
 }
 
+StereoCalibration calibrationOfTruth(const CameraPairTruth& t, double baseline_m) {
+  StereoCalibration c;
+  c.image_width = t.eye[0].lens.pinhole.width;
+  c.image_height = t.eye[0].lens.pinhole.height;
+  c.K_left = t.eye[0].lens.opencvK();
+  c.K_right = t.eye[1].lens.opencvK();
+  c.D_left = t.eye[0].lens.opencvD();
+  c.D_right = t.eye[1].lens.opencvD();
+  c.R = cv::Matx33d::eye();
+  c.T = cv::Vec3d(-baseline_m, 0, 0);
+  c.source = "the true parameters of a simulated pair (" + t.preset + ", seed " +
+             std::to_string(t.seed) + ")";
+  for (int ch = 0; ch < 3; ++ch) {
+    const SensorParams& l = t.eye[0].sensor;
+    const SensorParams& r = t.eye[1].sensor;
+    c.right_gain[ch] =
+        (l.exposure_gain * l.white_balance_bgr[ch]) / (r.exposure_gain * r.white_balance_bgr[ch]);
+  }
+  c.has_head = true;
+  for (int e = 0; e < 2; ++e) {
+    c.zero_offset_deg[e] = t.eye[e].zero_offset_rad * 180 / M_PI;
+    c.pitch_offset_deg[e] = t.eye[e].pitch_offset_rad * 180 / M_PI;
+  }
+  return c;
+}
+
 }  // namespace smart

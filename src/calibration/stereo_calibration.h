@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "calibration/chessboard.h"
+#include "camera/camera_model.h"
 
 namespace smart {
 
@@ -75,5 +76,10 @@ StereoCalibration calibrateStereo(const BoardViews& views, const ChessboardSpec&
 
 // The current time as ISO 8601 UTC, e.g. "2026-01-31T12:00:00Z".
 std::string utcTimestamp();
+
+// What a perfect calibration of a simulated pair would find (its true K, D, colours and head
+// offsets; the eyes parallel, R = I, T = (-baseline, 0, 0)): for tests and benchmarks that need
+// a calibration without making one.
+StereoCalibration calibrationOfTruth(const CameraPairTruth& truth, double baseline_m);
 
 }  // namespace smart

@@ -13,6 +13,20 @@ constexpr double kWideMarginPx = 2.0;
 
 std::string remapSize(int w, int h) { return std::to_string(w) + "x" + std::to_string(h); }
 
+// Calls at(u, v) on the image border every quarter pixel: where the extreme rays lie (the
+// unfolded map takes the border to the boundary of the ray region).
+template <class F>
+void forEachBorderPoint(const PinholeCamera& c, F&& at) {
+  for (double u = 0; u <= c.width; u += 0.25) {
+    at(u, 0.0);
+    at(u, static_cast<double>(c.height));
+  }
+  for (double v = 0; v <= c.height; v += 0.25) {
+    at(0.0, v);
+    at(static_cast<double>(c.width), v);
+  }
+}
+
 }  // namespace
 
 DistortionRemap::DistortionRemap(const LensModel& lens, int max_width, int max_height)
@@ -23,22 +37,12 @@ DistortionRemap::DistortionRemap(const LensModel& lens, int max_width, int max_h
               remapSize(c.width, c.height));
   requireUnfolded(lens_, "DistortionRemap lens");
 
-  // The extreme ideal rays lie on the image border (the unfolded map takes the border to the
-  // boundary of the ray region), sampled every quarter pixel.
   double max_x = 0, max_y = 0;
-  auto extend = [&](double u, double v) {
+  forEachBorderPoint(c, [&](double u, double v) {
     const Eigen::Vector3d r = lens_.ray(u, v);
     max_x = std::max(max_x, std::abs(r.x()));
     max_y = std::max(max_y, std::abs(r.y()));
-  };
-  for (double u = 0; u <= c.width; u += 0.25) {
-    extend(u, 0);
-    extend(u, c.height);
-  }
-  for (double v = 0; v <= c.height; v += 0.25) {
-    extend(0, v);
-    extend(c.width, v);
-  }
+  });
   const double f = std::max(c.fx, c.fy);
   const int half_w = static_cast<int>(std::ceil(f * max_x + kWideMarginPx));
   const int half_h = static_cast<int>(std::ceil(f * max_y + kWideMarginPx));
@@ -63,21 +67,13 @@ DistortionRemap::DistortionRemap(const LensModel& lens, const WideRender& wide)
   requireUnfolded(lens_, "DistortionRemap lens");
   const PinholeCamera& c = lens_.pinhole;
   // Every border ray of the lens must land inside the given render.
-  auto inside = [&](double u, double v) {
+  forEachBorderPoint(c, [&](double u, double v) {
     const Eigen::Vector2d w = widePixelOf(u, v);
     require(w.x() >= 0 && w.y() >= 0 && w.x() <= wide_.camera.width && w.y() <= wide_.camera.height,
             "DistortionRemap: the wide render " +
                 remapSize(wide_.camera.width, wide_.camera.height) +
                 " does not cover this lens's image border");
-  };
-  for (double u = 0; u <= c.width; u += 0.25) {
-    inside(u, 0);
-    inside(u, c.height);
-  }
-  for (double v = 0; v <= c.height; v += 0.25) {
-    inside(0, v);
-    inside(c.width, v);
-  }
+  });
   computeMaps();
 }
 

@@ -15,7 +15,6 @@
 namespace smart {
 namespace {
 
-constexpr double kDeg = 180.0 / M_PI;
 const Eigen::Vector3d kBall(1.0, 0.05, 1.25);
 
 // The typical camera's geometry only (no noise, no latency): the images are deterministic.
@@ -27,27 +26,6 @@ CameraModelParams typicalGeometry() {
   p.zero_offset_max_deg = 0.6;  // offsets large enough to matter at the pixel level
   p.vertical_misalignment_max_deg = 0.6;
   return p;
-}
-
-// The calibration that says the truth of the simulated pair.
-StereoCalibration trueCalibration(const CameraPairTruth& t, double baseline) {
-  StereoCalibration c;
-  c.image_width = 320;
-  c.image_height = 240;
-  c.K_left = t.eye[0].lens.opencvK();
-  c.K_right = t.eye[1].lens.opencvK();
-  c.D_left = t.eye[0].lens.opencvD();
-  c.D_right = t.eye[1].lens.opencvD();
-  c.R = cv::Matx33d::eye();
-  c.T = cv::Vec3d(-baseline, 0, 0);
-  c.rms_px = 0.1;
-  c.views = 20;
-  c.has_head = true;
-  for (int e = 0; e < 2; ++e) {
-    c.zero_offset_deg[e] = kDeg * t.eye[e].zero_offset_rad;
-    c.pitch_offset_deg[e] = kDeg * t.eye[e].pitch_offset_rad;
-  }
-  return c;
 }
 
 // The centroid (continuous coordinates) of the image's red, weighted by its excess over green.
@@ -84,7 +62,7 @@ TEST_F(CalibratedHeadTest, UndistortedImagesAreThePinholeOfTheLevelCamera) {
   const CameraPairTruth truth = *sim->cameras().truth();
   const HeadKinematics kinematics(sim->mujoco().geometry());
   const Eigen::Isometry3d world_T_base = sim->mujoco().worldTbase();
-  CalibratedHead head(std::move(sim), trueCalibration(truth, 0.12), 320, 240);
+  CalibratedHead head(std::move(sim), calibrationOfTruth(truth, 0.12), 320, 240);
 
   const JointVector q(0.0, 0.0, 0.03, -0.02);
   head.placeAt(q);
@@ -114,7 +92,7 @@ TEST_F(CalibratedHeadTest, ZeroOffsetsGoIntoTheAnglesAndOutOfTheTargets) {
   SimHead& inner = *sim;
   const CameraPairTruth truth = *sim->cameras().truth();
   const JointLimits inner_limits = inner.limits();
-  CalibratedHead head(std::move(sim), trueCalibration(truth, 0.12), 320, 240);
+  CalibratedHead head(std::move(sim), calibrationOfTruth(truth, 0.12), 320, 240);
   for (int e = 0; e < 2; ++e) {
     const int j = 2 + e;
     EXPECT_NEAR(head.limits().upper[j], inner_limits.upper[j] + truth.eye[e].zero_offset_rad,
@@ -130,14 +108,10 @@ TEST_F(CalibratedHeadTest, ZeroOffsetsGoIntoTheAnglesAndOutOfTheTargets) {
 
 TEST_F(CalibratedHeadTest, ACalibrationForAnotherSizeIsRefusedNamingTheFile) {
   const std::filesystem::path file = dir_ / "other_size.yml";
-  StereoCalibration c = trueCalibration(drawCameraPair(typicalGeometry(),
-                                                       [] {
-                                                         PinholeCamera p =
-                                                             PinholeCamera::fromVerticalFov(
-                                                                 38.55 * M_PI / 180, 320, 240);
-                                                         return p;
-                                                       }()),
-                                        0.12);
+  const StereoCalibration c = calibrationOfTruth(
+      drawCameraPair(typicalGeometry(),
+                     PinholeCamera::fromVerticalFov(38.55 * M_PI / 180, 320, 240)),
+      0.12);
   writeCalibration(file, c);
   BackendOptions o;
   o.scene = scene_.string();

@@ -6,7 +6,7 @@
 #include <benchmark/benchmark.h>
 
 #include "backends/calibrated_head.h"
-#include "calibration/calibration_file.h"
+#include "calibration/stereo_calibration.h"
 #include "controllers/vergence_controller.h"
 #include "core/image_io.h"
 #include "sim/sim_head.h"
@@ -37,33 +37,13 @@ void BM_ClosedLoopTableTop(benchmark::State& state) {
 }
 BENCHMARK(BM_ClosedLoopTableTop)->Unit(benchmark::kMillisecond)->MinTime(3.0)->UseRealTime();
 
-// The calibration the controller would be given: the simulated pair's true K, D, colours and
-// offsets (smart calibrate recovers them within its bars; docs/CALIBRATION.md). The cost is the
-// same whatever the values.
-StereoCalibration calibrationOf(const CameraPairTruth& t) {
-  StereoCalibration c;
-  c.image_width = t.eye[0].lens.pinhole.width;
-  c.image_height = t.eye[0].lens.pinhole.height;
-  c.K_left = t.eye[0].lens.opencvK();
-  c.K_right = t.eye[1].lens.opencvK();
-  c.D_left = t.eye[0].lens.opencvD();
-  c.D_right = t.eye[1].lens.opencvD();
-  c.R = cv::Matx33d::eye();
-  c.T = cv::Vec3d(-0.12, 0, 0);
-  c.right_gain = cv::Vec3d(0.95, 0.95, 0.95);
-  c.has_head = true;
-  for (int e = 0; e < 2; ++e) {
-    c.zero_offset_deg[e] = t.eye[e].zero_offset_rad * 180 / M_PI;
-    c.pitch_offset_deg[e] = t.eye[e].pitch_offset_rad * 180 / M_PI;
-  }
-  return c;
-}
-
 void BM_ClosedLoopTableTopTypicalCalibrated(benchmark::State& state) {
   auto sim = std::make_unique<SimHead>(SimHeadOptions{
       .scene = projectDataDir() / "scenes" / "table_top.xml", .camera = cameraPreset("typical")});
   const HeadKinematics kinematics(sim->mujoco().geometry());
-  const StereoCalibration c = calibrationOf(*sim->cameras().truth());
+  // The calibration smart calibrate finds within its bars (docs/CALIBRATION.md); the cost per
+  // frame is the same whatever its values.
+  const StereoCalibration c = calibrationOfTruth(*sim->cameras().truth(), 0.12);
   CalibratedHead head(std::move(sim), c, c.image_width, c.image_height);
   runTableTop(state, head, kinematics);
 }

@@ -13,13 +13,12 @@ void registerConfigCommand(CLI::App& app) {
   auto path = std::make_shared<std::string>();
   auto json_only = std::make_shared<bool>(false);
   addConfigOption(*cmd, *path);
-  auto camera = std::make_shared<std::string>();
-  auto camera_seed = std::make_shared<uint64_t>(0);
-  addCameraModelOption(*cmd, *camera, *camera_seed);
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
   cmd->add_flag("--json", *json_only, "Plain JSON without the comments");
-  cmd->callback([cmd, path, json_only, camera, camera_seed] {
+  cmd->callback([cmd, path, json_only, camera] {
     SmartConfig c = loadConfigOption(*path);
-    resolveCameraModelFlag(*cmd, c, *camera, *camera_seed);
+    resolveCameraModelFlag(*cmd, c, *camera);
     if (*json_only)
       std::cout << configJson(c).dump(2) << "\n";
     else

@@ -23,17 +23,17 @@ void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, in
   *baseline = config.head.baseline_m;
 }
 
-void addCameraModelOption(CLI::App& cmd, std::string& spec, uint64_t& seed) {
-  cmd.add_option("--camera", spec,
+void addCameraModelOption(CLI::App& cmd, CameraModelFlags& flags) {
+  cmd.add_option("--camera", flags.spec,
                  "Camera model of the simulated eyes: ideal, typical, harsh, or a JSON file of "
                  "camera.model's keys (docs/CAMERAS.md)");
-  cmd.add_option("--camera-seed", seed, "Seed of the camera pair's draw (camera.model.seed)");
+  cmd.add_option("--camera-seed", flags.seed, "Seed of the camera pair's draw (camera.model.seed)");
 }
 
-void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config, const std::string& spec,
-                            uint64_t seed) {
-  if (given(cmd, "--camera")) config.camera.model = loadCameraModel(spec);
-  if (given(cmd, "--camera-seed")) config.camera.model.seed = seed;
+void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config,
+                            const CameraModelFlags& flags) {
+  if (given(cmd, "--camera")) config.camera.model = loadCameraModel(flags.spec);
+  if (given(cmd, "--camera-seed")) config.camera.model.seed = flags.seed;
 }
 
 void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,

@@ -24,10 +24,14 @@ void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, in
                         double* baseline = nullptr);
 // --camera PRESET|FILE and --camera-seed N: the simulated eyes' camera model (config section
 // camera.model; ideal, typical, harsh, or a JSON file of its keys).
-void addCameraModelOption(CLI::App& cmd, std::string& spec, uint64_t& seed);
+struct CameraModelFlags {
+  std::string spec;
+  uint64_t seed = 0;
+};
+void addCameraModelOption(CLI::App& cmd, CameraModelFlags& flags);
 // Where given, into config.camera.model (SmartError for an unknown preset or a bad file).
-void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config, const std::string& spec,
-                            uint64_t seed);
+void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config,
+                            const CameraModelFlags& flags);
 // --model and --filters where given, into config's saliency section.
 void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,
                           const std::string& filters);

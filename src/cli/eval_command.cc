@@ -45,14 +45,13 @@ void registerTable1(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  auto camera = std::make_shared<std::string>();
-  auto camera_seed = std::make_shared<uint64_t>(0);
-  addCameraModelOption(*cmd, *camera, *camera_seed);
-  cmd->callback([cmd, o, out, ior, config_path, camera, camera_seed] {
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
+  cmd->callback([cmd, o, out, ior, config_path, camera] {
     o->out_dir = *out;
     // The configuration's saliency section where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    resolveCameraModelFlag(*cmd, config, *camera);
     o->camera = config.camera.model;
     if (given(*cmd, "--filters")) config.saliency.ica_filter_file = o->ica_filters;
     if (given(*cmd, "--figure-gate")) config.saliency.symmetry_figure_gate = o->figure_gate;
@@ -100,14 +99,13 @@ void registerTable2(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  auto camera = std::make_shared<std::string>();
-  auto camera_seed = std::make_shared<uint64_t>(0);
-  addCameraModelOption(*cmd, *camera, *camera_seed);
-  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
+  cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     // With --config, its top-down keys where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    resolveCameraModelFlag(*cmd, config, *camera);
     o->camera = config.camera.model;
     ScanPathParams& sp = config.saliency.scan_path;
     if (!config_path->empty()) {
@@ -153,14 +151,13 @@ void registerPopout(CLI::App* eval) {
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  auto camera = std::make_shared<std::string>();
-  auto camera_seed = std::make_shared<uint64_t>(0);
-  addCameraModelOption(*cmd, *camera, *camera_seed);
-  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
+  cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
-    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    resolveCameraModelFlag(*cmd, config, *camera);
     o->camera = config.camera.model;
     resolveSaliencyFlags(*cmd, config, o->model, "");
     LandmarkParams& lp = config.vergence.landmark;
@@ -211,14 +208,13 @@ void registerEvalCommand(CLI::App& app) {
   cmd->add_option("--out", *out, "Output folder")->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
-  auto camera = std::make_shared<std::string>();
-  auto camera_seed = std::make_shared<uint64_t>(0);
-  addCameraModelOption(*cmd, *camera, *camera_seed);
-  cmd->callback([cmd, o, out, config_path, camera, camera_seed] {
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
+  cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
-    resolveCameraModelFlag(*cmd, config, *camera, *camera_seed);
+    resolveCameraModelFlag(*cmd, config, *camera);
     o->camera = config.camera.model;
     resolveSaliencyFlags(*cmd, config, o->model, "");
     o->model = std::string(saliencyModelName(config.saliency.model));

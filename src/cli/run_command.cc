@@ -22,8 +22,7 @@ namespace {
 
 struct RunArgs {
   BackendOptions backend;
-  std::string camera;
-  uint64_t camera_seed = 0;
+  CameraModelFlags camera;
   int fixations = 5;
   int max_frames = 0;  // 0: 40 frames per fixation
   std::string memory, log, record, model = "icos-ica", filters, config;
@@ -51,7 +50,7 @@ class ProgressPrinter : public VergenceObserver {
 void runClosedLoop(const CLI::App& cmd, RunArgs a) {
   SmartConfig config = loadConfigOption(a.config);
   resolveCameraFlags(cmd, config, a.backend.width, a.backend.height, &a.backend.baseline);
-  resolveCameraModelFlag(cmd, config, a.camera, a.camera_seed);
+  resolveCameraModelFlag(cmd, config, a.camera);
   a.backend.camera = config.camera.model;
   resolveSaliencyFlags(cmd, config, a.model, a.filters);
   Backend backend = makeBackend(a.backend);
@@ -135,7 +134,7 @@ void registerRunCommand(CLI::App& app) {
   cmd->add_option("--record", args->record,
                   "Folder for per-frame PNGs and vergence.avi: what smart view shows");
   addConfigOption(*cmd, args->config);
-  addCameraModelOption(*cmd, args->camera, args->camera_seed);
+  addCameraModelOption(*cmd, args->camera);
   cmd->callback([cmd, args] { runClosedLoop(*cmd, *args); });
 }
 

@@ -14,8 +14,7 @@ namespace {
 
 struct ViewArgs {
   BackendOptions backend;
-  std::string camera;
-  uint64_t camera_seed = 0;
+  CameraModelFlags camera;
   std::string memory, model = "icos-ica", filters, script, screenshot_dir = ".", config;
   bool speak = false;
   double fps = 20;
@@ -26,7 +25,7 @@ void runView(const CLI::App& cmd, ViewArgs a) {
   requireDisplay();
   SmartConfig config = loadConfigOption(a.config);
   resolveCameraFlags(cmd, config, a.backend.width, a.backend.height, &a.backend.baseline);
-  resolveCameraModelFlag(cmd, config, a.camera, a.camera_seed);
+  resolveCameraModelFlag(cmd, config, a.camera);
   a.backend.camera = config.camera.model;
   resolveSaliencyFlags(cmd, config, a.model, a.filters);
   ViewerOptions o;
@@ -73,7 +72,7 @@ void registerViewCommand(CLI::App& app) {
   cmd->add_option("--filters", args->filters,
                   "ICA filter file (default: models/ica_filters_default)");
   addConfigOption(*cmd, args->config);
-  addCameraModelOption(*cmd, args->camera, args->camera_seed);
+  addCameraModelOption(*cmd, args->camera);
   cmd->callback([cmd, args] { runView(*cmd, *args); });
 }
 

@@ -10,6 +10,7 @@
 
 #include "calibration/calibration_file.h"
 #include "calibration/synthetic_views.h"
+#include "core/image_io.h"
 #include "support/run_smart.h"
 
 namespace smart {
@@ -133,6 +134,16 @@ TEST_F(CalibrateCommandTest, FewerPairsThanMinViewsSaysBothNumbers) {
   const test::CommandResult r = runSmart({"calibrate", "--images", (root_ / "three").string(),
                                           "--min-views", "3", "--out", outFile()});
   EXPECT_EQ(r.exit_code, 0) << r.err;
+}
+
+TEST_F(CalibrateCommandTest, SimulatorModesAreCheckedBeforeAnyRender) {
+  const std::string scene = (projectDataDir() / "scenes" / "table_top.xml").string();
+  expectFailure({"calibrate", "--scene", scene, "--views", "3", "--out", outFile()},
+                "--views 3 is below --min-views 6");
+  expectFailure({"calibrate", "--images", (root_ / "pairs").string(), "--head", "--out", outFile()},
+                "--head needs the simulator");
+  expectFailure({"calibrate", "--scene", scene, "--camera", "bogus", "--out", outFile()},
+                "neither a preset (ideal, typical, harsh) nor a camera model file");
 }
 
 TEST_F(CalibrateCommandTest, OutInAMissingFolderIsRefusedBeforeAnyWork) {

@@ -105,3 +105,53 @@ TEST(SceneCommand, SameSeedSameFile) {
 
 }  // namespace
 }  // namespace smart
+
+namespace smart {
+namespace {
+
+// Through the typical camera: the images are those cameras', and camera.json records the true
+// parameters of that render; a bad camera model is one line, and nothing is written.
+TEST(RenderCommand, ThroughACameraModelRecordsItsTrueParameters) {
+  const std::string out = test::makeTempDir("render-camera");
+  const auto r = test::runSmart(
+      {"render", "--scene", kTableTop, "--out", out, "--camera", "typical", "--camera-seed", "5"});
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  std::ifstream in(out + "/camera.json");
+  const nlohmann::json info = nlohmann::json::parse(in);
+  const nlohmann::json& m = info.at("camera_model");
+  EXPECT_EQ(m.at("preset"), "typical");
+  EXPECT_EQ(m.at("seed"), 5);
+  EXPECT_EQ(m.at("latency_frames"), 1);
+  for (const char* eye : {"left", "right"}) {
+    const nlohmann::json& e = m.at(eye);
+    EXPECT_LT(e.at("distortion").at("k1").get<double>(), -0.2) << eye;
+    EXPECT_LE(std::abs(e.at("zero_offset_deg").get<double>()), 0.3) << eye;
+    EXPECT_TRUE(e.at("intrinsics_opencv").contains("K")) << eye;
+  }
+  std::filesystem::remove_all(out);
+}
+
+TEST(RenderCommand, RefusesABadCameraModelWritingNothing) {
+  const std::string dir = test::makeTempDir("render-bad-camera");
+  std::ofstream(dir + "/negative.json") << R"({"preset": "typical", "read_noise_sigma": -1})";
+  std::ofstream(dir + "/folds.json") << R"({"k1": -0.7})";
+  std::ofstream(dir + "/unknown.json") << R"({"preset": "typical", "k9": 1})";
+  const std::string out = dir + "/out";
+  expectOneLineError(test::runSmart({"render", "--scene", kTableTop, "--out", out, "--camera",
+                                     dir + "/negative.json"}),
+                     "camera.model.read_noise_sigma");
+  expectOneLineError(test::runSmart({"render", "--scene", kTableTop, "--out", out, "--camera",
+                                     dir + "/folds.json"}),
+                     "folds the image");
+  expectOneLineError(test::runSmart({"render", "--scene", kTableTop, "--out", out, "--camera",
+                                     dir + "/unknown.json"}),
+                     "camera.model.k9: unknown key");
+  expectOneLineError(
+      test::runSmart({"render", "--scene", kTableTop, "--out", out, "--camera", "bogus"}),
+      "neither a preset (ideal, typical, harsh) nor a camera model file");
+  EXPECT_FALSE(std::filesystem::exists(out));
+  std::filesystem::remove_all(dir);
+}
+
+}  // namespace
+}  // namespace smart

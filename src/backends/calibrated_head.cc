@@ -8,8 +8,7 @@
 namespace smart {
 namespace {
 
-constexpr int kEyePan[2] = {static_cast<int>(HeadJoint::LeftEyePan),
-                            static_cast<int>(HeadJoint::RightEyePan)};
+constexpr int kEyePan[2] = {eyePanJoint(Eye::Left), eyePanJoint(Eye::Right)};
 
 // Rotation about the camera's x axis (right) by a: OpenCV's frame, y down, z forward.
 Eigen::Matrix3d rotationAboutX(double a) {

@@ -120,6 +120,14 @@ CameraModelParams cameraPreset(const std::string& name) {
                    "' is unknown; expected one of ideal, typical, harsh");
 }
 
+bool isIdeal(const CameraModelParams& p) {
+  return p.focal_error == 0 && p.principal_offset_px == 0 && p.k1 == 0 && p.k2 == 0 && p.k3 == 0 &&
+         p.p1 == 0 && p.p2 == 0 && p.read_noise_sigma == 0 && p.shot_noise_gain == 0 &&
+         p.vignetting == 0 && p.exposure_difference == 0 && p.white_balance_difference == 0 &&
+         p.exposure_time_s == 0 && p.latency_frames == 0 && p.zero_offset_max_deg == 0 &&
+         p.vertical_misalignment_max_deg == 0;
+}
+
 void validate(const CameraModelParams& p, const std::string& source) {
   auto check = [&](bool ok, const char* field, const char* expected, double value) {
     if (!ok || !std::isfinite(value)) {

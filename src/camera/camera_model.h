@@ -35,6 +35,8 @@ struct CameraModelParams {  // what a preset or a `--camera FILE` (JSON) sets
 // ideal (all zero), typical, harsh (docs/CAMERAS.md); unknown names -> SmartError listing the
 // three.
 CameraModelParams cameraPreset(const std::string& name);
+// Whether p changes nothing of the model's pinhole (every effect zero, whatever its name).
+bool isIdeal(const CameraModelParams& p);
 // Negative noise, vignetting >= 1, latency < 0 ... -> SmartError naming
 // source and the field.
 void validate(const CameraModelParams& p, const std::string& source);

@@ -326,10 +326,7 @@ VergenceBars vergenceBars(const CameraModelParams& camera, bool calibrated) {
   VergenceBars b;
   b.camera = camera.preset;
   b.calibrated = calibrated;
-  const bool modelled = camera.latency_frames > 0 || camera.k1 != 0 ||
-                        camera.read_noise_sigma > 0 || camera.zero_offset_max_deg > 0 ||
-                        camera.focal_error > 0;
-  if (!modelled) return b;
+  if (isIdeal(camera)) return b;
   b.frames_per_s = 45;
   if (camera.latency_frames > 0) b.convergence_ms = 250;
   if (camera.preset == "harsh") {

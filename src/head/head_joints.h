@@ -20,6 +20,10 @@ using JointVector = Eigen::Vector4d;
 
 enum class Eye : int { Left = 0, Right = 1 };
 inline constexpr std::array<std::string_view, 2> kEyeNames = {"left", "right"};
+// The index in a JointVector of an eye's pan joint.
+inline constexpr int eyePanJoint(Eye e) {
+  return static_cast<int>(e == Eye::Left ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan);
+}
 // Camera names in the MJCF model.
 inline constexpr std::array<std::string_view, 2> kEyeCameraNames = {"left_eye", "right_eye"};
 

@@ -46,6 +46,24 @@ void matchCornerOrder(const std::vector<cv::Point2f>& left, std::vector<cv::Poin
   if (dl.dot(dr) < 0) std::reverse(right.begin(), right.end());
 }
 
+// Both eyes verged on a point (head-base frame) by the kinematics, the neck at rest.
+JointVector vergedOn(const HeadKinematics& k, const Eigen::Vector3d& point) {
+  const JointVector zero = JointVector::Zero();
+  JointVector q = zero;
+  for (Eye e : {Eye::Left, Eye::Right}) {
+    const Eigen::Vector3d eye = k.baseTcamera(e, zero).translation();
+    q[eyePanJoint(e)] = std::atan2(point.y() - eye.y(), point.x() - eye.x());
+  }
+  return q;
+}
+
+// The point between the eyes at rest, head-base frame.
+Eigen::Vector3d cyclopeanEye(const HeadKinematics& k) {
+  const JointVector zero = JointVector::Zero();
+  return 0.5 * (k.baseTcamera(Eye::Left, zero).translation() +
+                k.baseTcamera(Eye::Right, zero).translation());
+}
+
 }  // namespace
 
 SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptions& o,
@@ -91,17 +109,8 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
   // head: R and T are those of these encoder angles), the board in front of the scene at random
   // distances around it, places and angles, so that its corners cover the image and its tilt
   // the focal length.
-  {
-    const HeadKinematics k(head.geometry());
-    const JointVector zero = JointVector::Zero();
-    JointVector q = zero;
-    for (int e = 0; e < 2; ++e) {
-      const Eigen::Vector3d eye = k.baseTcamera(static_cast<Eye>(e), zero).translation();
-      q[static_cast<int>(e == 0 ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan)] =
-          std::atan2(-eye.y(), o.stereo_vergence_m);
-    }
-    head.setPose(q);
-  }
+  head.setPose(vergedOn(out.kinematics,
+                        cyclopeanEye(out.kinematics) + Eigen::Vector3d(o.stereo_vergence_m, 0, 0)));
   std::mt19937_64 rng(o.seed);
   auto uniform = [&](double lo, double hi) {
     return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
@@ -139,20 +148,12 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
     // Head views: the board square to the head on its midline at each distance, at the eyes'
     // height, both eyes verging on its centre by the kinematics taken at the encoders' word.
     const Eigen::Isometry3d world_T_base = head.worldTbase();
-    const HeadKinematics& k = out.kinematics;
-    const JointVector zero = JointVector::Zero();
-    const Eigen::Vector3d mid_base = 0.5 * (k.baseTcamera(Eye::Left, zero).translation() +
-                                            k.baseTcamera(Eye::Right, zero).translation());
+    const Eigen::Vector3d mid_base = cyclopeanEye(out.kinematics);
     for (double d : o.head_distances_m) {
       const Eigen::Vector3d centre_base = mid_base + Eigen::Vector3d(d, 0, 0);
       const Eigen::Isometry3d world_T_board =
           boardFacing(geometry, world_T_base * centre_base, world_T_base * mid_base, 0, 0, 0);
-      JointVector q = zero;
-      for (int e = 0; e < 2; ++e) {
-        const Eigen::Vector3d eye = k.baseTcamera(static_cast<Eye>(e), zero).translation();
-        q[static_cast<int>(e == 0 ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan)] =
-            std::atan2(centre_base.y() - eye.y(), centre_base.x() - eye.x());
-      }
+      const JointVector q = vergedOn(out.kinematics, centre_base);
       head.setPose(q);
       placeBoard(head, world_T_board);
       HeadCalibrationView view;

@@ -29,15 +29,6 @@ WideRender commonWideRender(const DistortionRemap& left, const DistortionRemap& 
   return w;
 }
 
-// Whether params change nothing: the model's pinhole renders the images itself, as before.
-bool isIdeal(const CameraModelParams& p) {
-  return p.focal_error == 0 && p.principal_offset_px == 0 && p.k1 == 0 && p.k2 == 0 && p.k3 == 0 &&
-         p.p1 == 0 && p.p2 == 0 && p.read_noise_sigma == 0 && p.shot_noise_gain == 0 &&
-         p.vignetting == 0 && p.exposure_difference == 0 && p.white_balance_difference == 0 &&
-         p.exposure_time_s == 0 && p.latency_frames == 0 && p.zero_offset_max_deg == 0 &&
-         p.vertical_misalignment_max_deg == 0;
-}
-
 }  // namespace
 
 SimulatedCameras::SimulatedCameras(MujocoHead& head, int width, int height,
@@ -76,16 +67,15 @@ void SimulatedCameras::renderEyeThroughLens(Eye eye, EyeImage& out, unsigned cha
   if (channels & kRenderColor) {
     remap_[e]->remapColor(wide_.color, out.color);
     if (truth_->exposure_time_s > 0) {
-      // The eye's rotation during the exposure sweeps the scene across the image: pan (neck and
-      // eye) horizontally, tilt vertically, at the focal length in pixels per radian.
+      // The eye's rotation during the exposure sweeps the scene across the image. In the camera
+      // frame (x right, y down): the gaze's pan (neck and eye, about the head's up) turns about
+      // -y, the neck's tilt (about the head's left, positive down) about -x.
       const JointVector v = head_.jointVelocities();
-      const double pan =
-          v[static_cast<int>(HeadJoint::NeckPan)] +
-          v[static_cast<int>(eye == Eye::Left ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan)];
-      const double tilt = v[static_cast<int>(HeadJoint::NeckTilt)];
-      const PinholeCamera& lens = truth_->eye[e].lens.pinhole;
-      blur_[e].apply(out.color, lens.fx * pan * truth_->exposure_time_s,
-                     lens.fy * tilt * truth_->exposure_time_s);
+      const double pan = v[static_cast<int>(HeadJoint::NeckPan)] + v[eyePanJoint(eye)];
+      const Eigen::Vector3d omega(-v[static_cast<int>(HeadJoint::NeckTilt)], -pan, 0);
+      const Eigen::Vector2d sweep =
+          motionBlurSweepPx(truth_->eye[e].lens.pinhole, omega, truth_->exposure_time_s);
+      blur_[e].apply(out.color, sweep.x(), sweep.y());
     }
     sensor_[e]->apply(out.color);
   }

@@ -46,11 +46,13 @@ cv::Point2d ObjectAim::offsetAtChoice(const std::array<cv::Mat, 2>& color, const
 }
 
 bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
-                                     const double (&error_deg)[2], double ior_radius_px,
-                                     LandmarkTracker& tracker, AimedLandmark& aim) {
+                                     const ConvergenceReading& error, double smear_px,
+                                     double ior_radius_px, LandmarkTracker& tracker,
+                                     AimedLandmark& aim) {
+  const double within = params_.reaim_within_deg;
   if (!params_.reaim_near_convergence || reaimed_ ||
-      !(std::abs(error_deg[0]) < params_.reaim_within_deg &&
-        std::abs(error_deg[1]) < params_.reaim_within_deg))
+      !(std::abs(error.horizontal_deg[0]) < within && std::abs(error.horizontal_deg[1]) < within) ||
+      !(smear_px <= params_.reaim_max_smear_px))
     return false;
   reaimed_ = true;
   const int mi = aim.masterIndex();

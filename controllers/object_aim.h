@@ -8,6 +8,7 @@
 #include <array>
 #include <opencv2/core.hpp>
 
+#include "controllers/convergence.h"
 #include "controllers/vergence_params.h"
 #include "stereo/landmark_selector.h"
 #include "stereo/landmark_tracker.h"
@@ -44,11 +45,14 @@ class ObjectAim {
   cv::Point2d offsetAtChoice(const std::array<cv::Mat, 2>& color, const StereoLandmark& l,
                              const LandmarkTracker& tracker, double ior_radius_px);
 
-  // Once per landmark, when both eyes are within reaim_within_deg: the object's middle is found
-  // again (close to it the object is near both eyes' centres, seen alike) and the aim moves
-  // there, the template track moving inside it where it has texture. True when the aim moved.
-  bool reaimNearConvergence(const std::array<cv::Mat, 2>& color, const double (&error_deg)[2],
-                            double ior_radius_px, LandmarkTracker& tracker, AimedLandmark& aim);
+  // Once per landmark, when both eyes are within reaim_within_deg horizontally and the images
+  // are smeared by at most reaim_max_smear_px (smear_px: the gaze's turn over the frame's
+  // exposure): the object's middle is found again (close to it the object is near both eyes'
+  // centres, seen alike and sharp) and the aim moves there, the template track moving inside it
+  // where it has texture. True when the aim moved.
+  bool reaimNearConvergence(const std::array<cv::Mat, 2>& color, const ConvergenceReading& error,
+                            double smear_px, double ior_radius_px, LandmarkTracker& tracker,
+                            AimedLandmark& aim);
 
   // The fixation's IOR extent (px): what the tracker followed, the surface around the aimed point
   // with zero disparity, or the object's reach from it (the silhouette `here`, or the

@@ -218,7 +218,10 @@ struct VergenceController::Impl {
         "{:.3f}, depth {:.3f}",
         state.time, frames, r.horizontal_deg[0], r.horizontal_deg[1], r.vertical_deg, ncc[0],
         ncc[1], state.velocities.cwiseAbs().maxCoeff(), depth_estimate);
-    if (aim_finder.reaimNearConvergence(color, r.horizontal_deg, iorRadiusPx(), tracker, aim)) {
+    // The images' smear by the gaze's turn during their exposure (the frame's velocities are
+    // those at its exposure).
+    const double smear_px = gazeSpeedRadS(state.velocities) * frame.exposure_s * camera().fx;
+    if (aim_finder.reaimNearConvergence(color, r, smear_px, iorRadiusPx(), tracker, aim)) {
       convergence.restart();
       t0 = Clock::now();
       verge(state);

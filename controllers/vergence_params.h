@@ -47,10 +47,13 @@ struct AcceptanceParams {
 struct AimParams {
   bool at_object_centre = true;          // verge on the object's middle found at the choice
   double object_window_ior_radii = 0.6;  // half side of the window searched, in IOR radii
-  // Once both eyes are within reaim_within_deg, the middle is found again (window
-  // reaim_window_ior_radii, also the acceptance tests' window) and the aim moves there.
+  // Once both eyes are within reaim_within_deg (horizontally), the middle is found again (window
+  // reaim_window_ior_radii, also the acceptance tests' window) and the aim moves there; not while
+  // the gaze's turn smears the images by more than reaim_max_smear_px over the exposure the cameras
+  // report (2 rad/s for 10 ms: 7 px here).
   bool reaim_near_convergence = true;
   double reaim_within_deg = 1.0;
+  double reaim_max_smear_px = 1.0;
   double reaim_window_ior_radii = 0.8;
   // ...and a template track moves inside the object, its template within this share of the
   // silhouette's radius (LandmarkTracker::reanchorInside).

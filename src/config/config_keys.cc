@@ -170,6 +170,8 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
            "window half side searched at the choice, IOR radii", 0.05, 10);
   v.flag("reaim_near_convergence", m.reaim_near_convergence, "find the middle again near it");
   v.number("reaim_within_deg", m.reaim_within_deg, "...once both eyes are this close", 0, 180);
+  v.number("reaim_max_smear_px", m.reaim_max_smear_px,
+           "...and the turn smears the images less over their exposure (inf: any)", 0, kUnbounded);
   v.number("reaim_window_ior_radii", m.reaim_window_ior_radii,
            "window half side there and for the acceptance tests, IOR radii", 0.05, 10);
   v.flag("reanchor_inside", m.reanchor_inside, "move a template track inside the object");

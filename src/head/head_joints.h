@@ -3,7 +3,9 @@
 #pragma once
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
+#include <cmath>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -23,6 +25,14 @@ inline constexpr std::array<std::string_view, 2> kEyeNames = {"left", "right"};
 // The index in a JointVector of an eye's pan joint.
 inline constexpr int eyePanJoint(Eye e) {
   return static_cast<int>(e == Eye::Left ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan);
+}
+// How fast the faster eye's line of sight turns (rad/s) at joint velocities v: each eye's pan
+// with the neck's, or the neck's tilt, which turns both.
+inline double gazeSpeedRadS(const JointVector& v) {
+  const double pan = v[static_cast<int>(HeadJoint::NeckPan)];
+  return std::max({std::abs(pan + v[eyePanJoint(Eye::Left)]),
+                   std::abs(pan + v[eyePanJoint(Eye::Right)]),
+                   std::abs(v[static_cast<int>(HeadJoint::NeckTilt)])});
 }
 // Camera names in the MJCF model.
 inline constexpr std::array<std::string_view, 2> kEyeCameraNames = {"left_eye", "right_eye"};

@@ -26,6 +26,9 @@ struct StereoFrame {
   // The images were exposed this many grabs before this one (the cameras' latency in frames):
   // the controller pairs them with the joint angles read then.
   int frames_late = 0;
+  // How long each image was exposed (s), as the cameras report it; 0: unknown or instantaneous.
+  // An eye turning at w rad/s smears its image over about w * exposure_s * fx pixels.
+  double exposure_s = 0;
   EyeImage& eye(Eye e) { return e == Eye::Left ? left : right; }
   const EyeImage& eye(Eye e) const { return e == Eye::Left ? left : right; }
 };

@@ -93,6 +93,7 @@ void SimulatedCameras::renderNow(StereoFrame& frame, unsigned channels) {
 
 void SimulatedCameras::grab(StereoFrame& frame, unsigned channels) {
   frame.frames_late = 0;
+  frame.exposure_s = truth_ ? truth_->exposure_time_s : 0;
   if (!truth_) {
     renderer_->render(frame, channels);
     return;

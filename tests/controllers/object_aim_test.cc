@@ -62,7 +62,15 @@ TEST_F(ObjectAimTest, ABlobTrackAimsAtItsOwnCentroid) {
   EXPECT_EQ(aim.offsetAtChoice(card.color, landmark, tracker, kIorPx), cv::Point2d(0, 0));
 }
 
-TEST_F(ObjectAimTest, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
+ConvergenceReading reading(double left_deg, double right_deg, double vertical_deg) {
+  ConvergenceReading r;
+  r.horizontal_deg[0] = left_deg;
+  r.horizontal_deg[1] = right_deg;
+  r.vertical_deg = vertical_deg;
+  return r;
+}
+
+TEST_F(ObjectAimTest, TheReaimHappensOnceAndOnlyCloseToTheLandmarkWithSharpImages) {
   AimParams p;
   p.reanchor_inside = false;
   ObjectAim aim(p, ObjectCentreParams{});
@@ -70,13 +78,18 @@ TEST_F(ObjectAimTest, TheReaimHappensOnceAndOnlyCloseToTheLandmark) {
   AimedLandmark aimed;
   aim.offsetAtChoice(card.color, landmark, tracker, kIorPx);  // arms the re-aim
   aimed.follow(tracker);  // the aim stays on the landmark (no offset)
-  const double far[2] = {2.0, 0.2}, close[2] = {0.5, -0.4};
-  EXPECT_FALSE(aim.reaimNearConvergence(card.color, far, kIorPx, tracker, aimed));
-  ASSERT_TRUE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed));
+  const ConvergenceReading far = reading(2.0, 0.2, 0.1), close = reading(0.5, -0.4, 0.2);
+  const double sharp = 0.5 * p.reaim_max_smear_px, smeared = 3 * p.reaim_max_smear_px;
+  EXPECT_FALSE(aim.reaimNearConvergence(card.color, far, sharp, kIorPx, tracker, aimed));
+  EXPECT_FALSE(aim.reaimNearConvergence(card.color, close, smeared, kIorPx, tracker, aimed))
+      << "the images smeared by the gaze's turn";
+  EXPECT_EQ(aimed.offset, cv::Point2d(0, 0));
+  ASSERT_TRUE(aim.reaimNearConvergence(card.color, close, sharp, kIorPx, tracker, aimed));
   EXPECT_NEAR(aimed.position[0].x, 159.5, 4) << "onto the card's middle";
   EXPECT_NEAR(aimed.position[0].y, 119.5, 4);
   EXPECT_EQ(aimed.position[0], aimed.feature[0] + aimed.offset);
-  EXPECT_FALSE(aim.reaimNearConvergence(card.color, close, kIorPx, tracker, aimed)) << "once";
+  EXPECT_FALSE(aim.reaimNearConvergence(card.color, close, sharp, kIorPx, tracker, aimed))
+      << "once";
 }
 
 TEST_F(ObjectAimTest, TheConvergedExtentCoversTheCard) {

@@ -156,6 +156,24 @@ TEST_F(SimulatedCamerasTest, ALateFrameShowsThePoseItWasExposedAt) {
   EXPECT_TRUE(frame.left.world_T_camera.isApprox(head.cameraPose(Eye::Left), 1e-12));
 }
 
+// The frame says how long its images were exposed, as a real camera's metadata does: the
+// controller judges from it how much a turn smears them.
+TEST_F(SimulatedCamerasTest, AFrameReportsItsExposureTime) {
+  sharedEglContext().makeCurrent();
+  MujocoHead head(scene_);
+  StereoFrame frame;
+  frame.exposure_s = 1;  // a stale value from another camera
+  SimulatedCameras ideal(head, 320, 240, CameraModelParams{});
+  ideal.grab(frame, kRenderColor);
+  EXPECT_EQ(frame.exposure_s, 0) << "an ideal camera exposes in an instant";
+  CameraModelParams p;
+  p.preset = "blurred";
+  p.exposure_time_s = 0.012;
+  SimulatedCameras blurred(head, 320, 240, p);
+  blurred.grab(frame, kRenderColor);
+  EXPECT_DOUBLE_EQ(frame.exposure_s, 0.012);
+}
+
 TEST_F(SimulatedCamerasTest, MountingErrorsTurnTheCamerasOnTheirShafts) {
   sharedEglContext().makeCurrent();
   MujocoHead ideal_head(scene_), head(scene_);

@@ -222,6 +222,13 @@ struct VergenceController::Impl {
     // those at its exposure).
     const double smear_px = gazeSpeedRadS(state.velocities) * frame.exposure_s * camera().fx;
     if (aim_finder.reaimNearConvergence(color, r, smear_px, iorRadiusPx(), tracker, aim)) {
+      // A track re-anchored inside the object follows another point: the next frame looks for
+      // it where that point projects, not where the old one did (which may lie beyond the
+      // tracker's search window: the landmark would be lost at once).
+      const StereoPoint anchored =
+          triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
+                              toContinuousPixel(aim.feature[1]));
+      if (anchored.valid) estimate = anchored.base_point;
       convergence.restart();
       t0 = Clock::now();
       verge(state);

@@ -102,6 +102,10 @@ void visitTracker(ParamVisitor& v, TrackerParams& p) {
   v.integer("search_x", p.search_x, "horizontal search around the prediction, px", 1, 1000);
   v.integer("search_y", p.search_y, "vertical search around the prediction, px", 1, 1000);
   v.number("min_ncc", p.min_ncc, "below this score the landmark is lost", -1, 1);
+  v.integer("reanchor_structure_shift_px", p.reanchor_structure_shift_px,
+            "a template re-anchored inside an object, shifted this far along x or y...", 1, 100);
+  v.number("reanchor_max_self_ncc", p.reanchor_max_self_ncc,
+           "...matches itself at most this well (else it cannot localise the object)", -1, 1);
   v.number("coast_min_gaze_speed_rad_s", p.coast_min_gaze_speed_rad_s,
            "a landmark lost while a gaze turns faster is coasted on", 0, kUnbounded);
   v.integer("coast_max_frames", p.coast_max_frames, "frames in a row a lost landmark is coasted", 0,

@@ -66,6 +66,10 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
     startBlob(master_blob, slave_blob, mi);
     return true;
   }
+  const int shift =
+      std::max(1, static_cast<int>(std::lround(scaled(params_.reanchor_structure_shift_px))));
+  const cv::Vec2d self = shiftedSelfNcc(images[mi], at[mi], patch.cols / 2, shift, scratch_);
+  if (std::max(self[0], self[1]) > params_.reanchor_max_self_ncc) return false;
   const int sx = static_cast<int>(std::lround(scaled(params_.search_x)));
   const int sy = static_cast<int>(std::lround(scaled(params_.search_y)));
   const TemplateMatch in_master = matchTemplateNear(images[mi], patch, at[mi], 1, 1, scratch_);

@@ -18,6 +18,12 @@ struct TrackerParams {
   double template_min_contrast = 6.0;
   int search_x = 24, search_y = 8;  // px at 320 wide around the predicted position
   double min_ncc = 0.6;             // below: lost
+  // A template re-anchored inside an object must localise it: shifted by
+  // reanchor_structure_shift_px (at 320 wide) along x or along y, it matches itself with NCC at
+  // most reanchor_max_self_ncc (the inside of a plain shaded cylinder matches itself all along
+  // its height, so a track there slides with the image noise; the track is left as it was).
+  int reanchor_structure_shift_px = 3;
+  double reanchor_max_self_ncc = 0.9;
   // While either eye's gaze (neck + eye pan) turns faster than this (rad/s) its exposure is
   // smeared by the turn: a landmark lost then is coasted on (the eyes finish the commanded
   // turn, as vision is suppressed during a saccade) for at most coast_max_frames in a row.
@@ -46,7 +52,8 @@ class LandmarkTracker {
   // half-size at most max_half, cut from the master image at at[master] (the object's middle,
   // where no background of another disparity is in it), found in the slave near at[slave]; when
   // the inside is plain, the face's blob in each eye (blob mode from then on). False, the track
-  // unchanged, in blob mode, or when neither is found. A template on a near object's silhouette is
+  // unchanged, in blob mode, when neither is found, or when the template has no structure along
+  // a direction (TrackerParams::reanchor_max_self_ncc). A template on a near object's silhouette is
   // half background: its match in the slave is a compromise between the two disparities, pixels off
   // the object's.
   bool reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,

@@ -1,5 +1,6 @@
 #include "stereo/template_matching.h"
 
+#include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -29,6 +30,17 @@ cv::Mat fittedPatch(const cv::Mat& image, cv::Point2d center, int half, int min_
   const int fit = std::min({half, cx, cy, image.cols - 1 - cx, image.rows - 1 - cy});
   if (fit < min_half) return {};
   return image(cv::Rect(cx - fit, cy - fit, 2 * fit + 1, 2 * fit + 1));
+}
+
+cv::Vec2d shiftedSelfNcc(const cv::Mat& image, cv::Point2d center, int half, int shift,
+                         cv::Mat& scratch) {
+  const cv::Mat patch = centeredPatch(image, center, half);
+  const cv::Mat window = centeredPatch(image, center, half + shift);
+  if (patch.empty() || window.empty() || shift < 1) return {-1, -1};
+  cv::matchTemplate(window, patch, scratch, cv::TM_CCOEFF_NORMED);
+  const int c = shift, e = 2 * shift;  // the unshifted patch sits at (c, c)
+  const auto at = [&](int x, int y) { return static_cast<double>(scratch.at<float>(y, x)); };
+  return {std::max(at(0, c), at(e, c)), std::max(at(c, 0), at(c, e))};
 }
 
 double patchContrast(const cv::Mat& patch) {

@@ -21,6 +21,13 @@ struct TemplateMatch {
 TemplateMatch matchTemplateNear(const cv::Mat& image, const cv::Mat& templ, cv::Point2d predicted,
                                 int search_x, int search_y, cv::Mat& scratch);
 
+// How well the square patch of half-size `half` at (rounded) `center` matches the image shifted
+// by `shift` px: the larger NCC of the two shifts along x, and of the two along y. Near 1 along a
+// direction the patch has no structure in (the height of a plain, shaded cylinder), where a match
+// cannot localise it. {-1, -1} when the shifted patches do not fit in the image. Reuses scratch.
+cv::Vec2d shiftedSelfNcc(const cv::Mat& image, cv::Point2d center, int half, int shift,
+                         cv::Mat& scratch);
+
 // The square patch of half-size `half` centred at (rounded) `center`, or an empty Mat when it
 // does not fit inside the image. A header over image (no copy).
 cv::Mat centeredPatch(const cv::Mat& image, cv::Point2d center, int half);

@@ -1,15 +1,20 @@
 // LandmarkTracker::reanchorInside on rendered stereo pairs: a track started on a near card's
 // edge, whose template holds the busy wall behind it, moves inside the card and then gives the
-// card's own disparity (segmentation truth) to half a pixel, textured (template) or plain (blob).
+// card's own disparity (segmentation truth) to half a pixel, textured (template) or plain (blob);
+// and on a drawn shaded cylinder, whose inside cannot localise a template along its height.
 #include "stereo/landmark_tracker.h"
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <opencv2/imgproc.hpp>
+#include <random>
 
 #include "sim/egl_context.h"
 #include "sim/mujoco_head.h"
 #include "sim/stereo_renderer.h"
+#include "stereo/template_matching.h"
 #include "support/run_smart.h"
 #include "support/scene_files.h"
 
@@ -111,6 +116,60 @@ TEST_F(LandmarkTrackerTest, ABlobTrackIsNotReanchored) {
   const cv::Point2d before = tracker.position(1);
   EXPECT_FALSE(tracker.reanchorInside(images, Eye::Left, {l.centroid, r.centroid}, 7));
   EXPECT_EQ(tracker.position(1), before);
+}
+
+// A green cylinder standing on a grey wall of dark marks, as an eye sees it: its columns shaded
+// from the rims to a bright middle, alike all down its height (x0: its left rim, 24 px wide,
+// rows 40 to 199).
+cv::Mat shadedCylinder(int x0) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(150, 152, 155));
+  std::mt19937 marks(7);
+  std::uniform_int_distribution<int> x(0, 315), y(0, 235);
+  for (int i = 0; i < 300; ++i)
+    cv::rectangle(image, cv::Rect(x(marks), y(marks), 4, 4), cv::Scalar(60, 62, 65), cv::FILLED);
+  for (int c = 0; c < 24; ++c) {
+    const double shade = std::sin(M_PI * (c + 0.5) / 24);
+    image(cv::Rect(x0 + c, 40, 1, 160)).setTo(cv::Scalar(30, 60 + 150 * shade, 30));
+  }
+  return image;
+}
+
+TEST(LandmarkTrackerInside, AShadedCylinderMatchesItselfAlongItsHeightOnly) {
+  const cv::Mat image = shadedCylinder(140);
+  cv::Mat scratch;
+  const cv::Vec2d inside = shiftedSelfNcc(image, {151.5, 120}, 7, 3, scratch);
+  EXPECT_GT(inside[1], 0.99) << "shifted along the height it is the same patch";
+  EXPECT_LT(inside[0], 0.9) << "shifted across, the shading moves";
+  const cv::Vec2d corner = shiftedSelfNcc(image, {140, 40}, 7, 3, scratch);
+  EXPECT_LT(std::max(corner[0], corner[1]), 0.9) << "at its top left corner the patch has both";
+  EXPECT_EQ(shiftedSelfNcc(image, {2, 120}, 7, 3, scratch), cv::Vec2d(-1, -1)) << "off the image";
+}
+
+// The track started on the cylinder's top left corner (a template localises it both ways) is not
+// moved inside, where it would slide up and down the cylinder with the image noise.
+TEST(LandmarkTrackerInside, AStructurelessInsideIsNotAnchoredOn) {
+  const std::array<cv::Mat, 2> images = {shadedCylinder(140), shadedCylinder(120)};
+  StereoLandmark landmark;
+  landmark.master = Eye::Left;
+  landmark.position[0] = {138, 38};  // just outside the corner, on the wall
+  landmark.position[1] = {118, 38};
+  landmark.ncc = 1;
+  LandmarkTracker tracker;
+  std::string reason;
+  ASSERT_TRUE(tracker.start(images, landmark, &reason)) << reason;
+  ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Template);
+  const cv::Point2d before[2] = {tracker.position(0), tracker.position(1)};
+  EXPECT_FALSE(tracker.reanchorInside(images, Eye::Left,
+                                      {cv::Point2d(151.5, 120), cv::Point2d(131.5, 120)}, 7));
+  EXPECT_EQ(tracker.position(0), before[0]);
+  EXPECT_EQ(tracker.position(1), before[1]);
+  // Allowed any self-match, the same call anchors on the inside.
+  TrackerParams any;
+  any.reanchor_max_self_ncc = 1;
+  LandmarkTracker loose(any);
+  ASSERT_TRUE(loose.start(images, landmark, &reason)) << reason;
+  EXPECT_TRUE(loose.reanchorInside(images, Eye::Left,
+                                   {cv::Point2d(151.5, 120), cv::Point2d(131.5, 120)}, 7));
 }
 
 }  // namespace

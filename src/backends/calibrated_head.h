@@ -1,15 +1,15 @@
 // CalibratedHead: a head seen through its calibration file (smart calibrate): each eye's images
-// undistorted once per frame (maps computed once) into one ideal pinhole camera with the rows
-// levelled, the right camera's colours mapped to the left's, encoder zero offsets applied to
-// angles read and written. In: a HeadBackend and a
-// StereoCalibration. Out: a HeadBackend whose images and angles the controller takes as exact.
+// rectified once per frame (FrameRectifier: undistorted into one ideal pinhole camera, rows
+// levelled, the right camera's colours mapped to the left's), encoder zero offsets applied to
+// angles read and written. In: a HeadBackend and a StereoCalibration. Out: a HeadBackend whose
+// images and angles the controller takes as exact.
 #pragma once
 
 #include <array>
 #include <memory>
 
+#include "calibration/frame_rectifier.h"
 #include "calibration/stereo_calibration.h"
-#include "camera/lens_model.h"
 #include "head/ground_truth.h"
 #include "head/head_backend.h"
 
@@ -30,29 +30,25 @@ class CalibratedHead final : public HeadBackend {
   void placeAt(const JointVector& q) override { inner_->placeAt(toEncoder(q)); }
   JointLimits limits() const override { return limits_; }
   EncoderCalibration encoder() const override { return inner_->encoder(); }
-  double baseline() const override { return baseline_; }
+  double baseline() const override { return rectifier_.baseline(); }
 
   // The camera the undistorted images have: square pixels, the calibrated focal length, the
   // principal point at the image centre.
-  const PinholeCamera& camera() const { return camera_; }
+  const PinholeCamera& camera() const { return rectifier_.camera(); }
   // The pixel of the raw (delivered) image that a pixel of the undistorted image shows
   // (continuous coordinates): for the simulator's ground truth of what the controller saw.
-  Eigen::Vector2d rawPixel(Eye eye, double u, double v) const;
+  Eigen::Vector2d rawPixel(Eye eye, double u, double v) const {
+    return rectifier_.rawPixel(eye, u, v);
+  }
   HeadBackend& inner() { return *inner_; }
 
  private:
   JointVector toEncoder(JointVector q) const;
 
   std::unique_ptr<HeadBackend> inner_;
-  PinholeCamera camera_;
-  std::array<LensModel, 2> lens_;
-  std::array<Eigen::Matrix3d, 2> raw_R_level_;  // undistorted (level) camera -> raw camera
+  FrameRectifier rectifier_;
   std::array<double, 2> zero_offset_rad_{};
-  std::array<cv::Mat, 2> map1_, map2_, map_nearest_;
-  std::array<cv::Mat, 2> undistorted_, spare_depth_, spare_segmentation_;  // swapped in per frame
-  cv::Mat right_lut_;  // the right camera's colours to the left's; empty: identical cameras
   JointLimits limits_;
-  double baseline_ = 0;
 };
 
 // The GroundTruth of the inner head for pixels of the undistorted images.

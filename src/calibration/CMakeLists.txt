@@ -1,6 +1,6 @@
 # Stereo calibration with OpenCV's calib3d: chessboards, the calibration, its file, image pairs on
 # disk, the choice of live views, the head's encoder zero and pitch offsets. No simulator and no
-# hardware in it.
+# hardware in it; the rectification of frames through a calibration.
 find_package(OpenCV REQUIRED COMPONENTS core imgproc imgcodecs calib3d)
 add_library(smart_calibration
   chessboard.cc
@@ -9,6 +9,7 @@ add_library(smart_calibration
   image_pairs.cc
   view_collector.cc
   head_calibration.cc
+  frame_rectifier.cc
 )
 target_link_libraries(smart_calibration PUBLIC smart_core smart_head smart_camera opencv_core
                       PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d)

@@ -47,6 +47,9 @@ void registerTable1(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
+  cmd->add_option("--calibration", o->calibration,
+                  "Calibration file (smart calibrate): the images rectified through it")
+      ->check(CLI::ExistingFile);
   cmd->callback([cmd, o, out, ior, config_path, camera] {
     o->out_dir = *out;
     // The configuration's saliency section where no flag says otherwise.
@@ -61,6 +64,8 @@ void registerTable1(CLI::App* eval) {
     o->ior_shape = config.saliency.scan_path.ior_shape;
     o->saliency = config.saliency;
     o->config = configJson(config);
+    // What the images were rectified through, with the configuration they were made under.
+    if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
     const auto result = evaluateObjectPreference(*o, [](int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table1: image %d/%d\n", i, n);
     });
@@ -101,6 +106,9 @@ void registerTable2(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
+  cmd->add_option("--calibration", o->calibration,
+                  "Calibration file (smart calibrate): the images rectified through it")
+      ->check(CLI::ExistingFile);
   cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     // With --config, its top-down keys where no flag says otherwise.
@@ -123,6 +131,8 @@ void registerTable2(CLI::App* eval) {
     o->art = config.memory.art;
     o->gain = config.memory.gain;
     o->config = configJson(config);
+    // What the images were rectified through, with the configuration they were made under.
+    if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
     const auto result = evaluatePreference(*o, [](const std::string& phase, int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table2: %s image %d/%d\n", phase.c_str(), i, n);
     });
@@ -153,6 +163,9 @@ void registerPopout(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
+  cmd->add_option("--calibration", o->calibration,
+                  "Calibration file (smart calibrate): the images rectified through it")
+      ->check(CLI::ExistingFile);
   cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
@@ -169,6 +182,8 @@ void registerPopout(CLI::App* eval) {
     o->params = config.vergence;
     o->saliency = config.saliency;
     o->config = configJson(config);
+    // What the images were rectified through, with the configuration they were made under.
+    if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
     const auto result = evaluatePopout(*o, [](const std::string& condition, int i, int n) {
       std::fprintf(stderr, "popout: %s scene %d/%d\n", condition.c_str(), i, n);
     });

@@ -48,8 +48,7 @@ void countTable1Misses(const RenderedView& view, const std::vector<AttendedRegio
     if (on[k]) continue;
     const double x = std::clamp<double>(std::lround(regions[k].x), 0, seg.cols - 1);
     const double y = std::clamp<double>(std::lround(regions[k].y), 0, seg.rows - 1);
-    const AxisHit hit =
-        castCameraRay(*view.head, Eye::Left, view.cameras->ray(Eye::Left, x + 0.5, y + 0.5));
+    const AxisHit hit = castCameraRay(*view.head, Eye::Left, view.ray(Eye::Left, x + 0.5, y + 0.5));
     const std::string surface = worldSurfaceOf(*view.head, hit);
     ++misses.surface[surface];
     misses.beside_object += beside[k];
@@ -98,6 +97,7 @@ std::array<bool, kTable1Ranks> regionsOnObjects(const cv::Mat& segmentation,
 Table1Result evaluateObjectPreference(const Table1Options& o,
                                       const std::function<void(int, int)>& progress) {
   o.validate();
+  const auto calibration = readCalibrationFor(o.calibration, o.width, o.height);
   if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "table1");
   const auto start = std::chrono::steady_clock::now();
   sharedEglContext();
@@ -135,7 +135,8 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
     g.objects = o.objects;
     g.busy_background = o.busy_background;
     const auto scene = writeGeneratedScene(scenes.path(), "scene.xml", g);
-    const RenderedView view = renderRestView(scene, o.width, o.height, o.camera);
+    const RenderedView view =
+        renderRestView(scene, o.width, o.height, o.camera, calibration ? &*calibration : nullptr);
     for (size_t m = 0; m < builders.size(); ++m) {
       builders[m].compute(view.frame.left.color, maps);
       const auto regions = computeScanPath(maps, kTable1Ranks, params[m].scan_path);

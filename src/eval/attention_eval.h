@@ -59,6 +59,7 @@ struct Table1Options {
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;          // throws SmartError naming the bad option
   CameraModelParams camera;       // the simulated eyes' camera model (ideal: the pinhole)
+  std::string calibration;  // non-empty: the images rectified through this file (smart calibrate)
 };
 
 struct ModelObjectCounts {

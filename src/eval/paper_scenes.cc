@@ -5,6 +5,7 @@
 #include <atomic>
 
 #include "attention/scan_path_training.h"
+#include "calibration/calibration_file.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -36,13 +37,31 @@ fs::path writeGeneratedScene(const fs::path& dir, const std::string& name,
 }
 
 RenderedView renderRestView(const fs::path& scene, int width, int height,
-                            const CameraModelParams& camera) {
+                            const CameraModelParams& camera, const StereoCalibration* calibration) {
   RenderedView view;
   view.head = std::make_unique<MujocoHead>(scene);
   view.head->setPose(JointVector::Zero());
   view.cameras = std::make_unique<SimulatedCameras>(*view.head, width, height, camera);
   view.cameras->grab(view.frame, kRenderAll);
+  if (calibration) {
+    view.rectifier = std::make_unique<FrameRectifier>(*calibration, width, height);
+    view.rectifier->apply(view.frame);
+  }
   return view;
+}
+
+Eigen::Vector3d RenderedView::ray(Eye eye, double u, double v) const {
+  if (!rectifier) return cameras->ray(eye, u, v);
+  const Eigen::Vector2d raw = rectifier->rawPixel(eye, u, v);
+  return cameras->ray(eye, raw.x(), raw.y());
+}
+
+std::optional<StereoCalibration> readCalibrationFor(const std::string& file, int width,
+                                                    int height) {
+  if (file.empty()) return std::nullopt;
+  StereoCalibration c = readCalibration(file);
+  requireImageSize(c, width, height, file);
+  return c;
 }
 
 std::string leftClassAt(const RenderedView& view, double x, double y) {

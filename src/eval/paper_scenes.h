@@ -4,8 +4,10 @@
 
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
+#include "calibration/frame_rectifier.h"
 #include "head/stereo_frame.h"
 #include "sim/mujoco_head.h"
 #include "sim/scene_generator.h"
@@ -34,13 +36,23 @@ std::filesystem::path writeGeneratedScene(const std::filesystem::path& dir, cons
 // The images are owned here (saliency maps may keep headers of frame.left.color).
 // Through a camera model (camera/camera_model.h) the images are those cameras' and the depth and
 // segmentation follow their pixels; cameras->ray gives a pixel's ray through the true lens.
+// With a calibration the images are rectified through it (FrameRectifier), as the closed loop
+// sees a calibrated head: ray() then maps a pixel back to the raw image first.
 struct RenderedView {
   std::unique_ptr<MujocoHead> head;
   std::unique_ptr<SimulatedCameras> cameras;  // renders head: declared after it
+  std::unique_ptr<FrameRectifier> rectifier;  // null: the cameras' own images
   StereoFrame frame;
+  // The ray (camera frame) through the image's pixel (u, v), continuous coordinates.
+  Eigen::Vector3d ray(Eye eye, double u, double v) const;
 };
 RenderedView renderRestView(const std::filesystem::path& scene, int width, int height,
-                            const CameraModelParams& camera = {});
+                            const CameraModelParams& camera = {},
+                            const StereoCalibration* calibration = nullptr);
+
+// The calibration file an evaluation's rest views are rectified through (none for ""), read and
+// checked for the image size before any work (SmartError naming the file otherwise).
+std::optional<StereoCalibration> readCalibrationFor(const std::string& file, int width, int height);
 
 // The class of the object under the left image's pixel (x, y) ("" for background or outside).
 std::string leftClassAt(const RenderedView& view, double x, double y);

@@ -120,6 +120,7 @@ std::string nearestVisibleObject(const RenderedView& view, int min_pixels) {
 PopoutResult evaluatePopout(const PopoutOptions& o,
                             const std::function<void(const std::string&, int, int)>& progress) {
   o.validate();
+  const auto calibration = readCalibrationFor(o.calibration, o.width, o.height);
   if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "popout");
   sharedEglContext();
   ScratchDir dir("smart-popout");
@@ -137,8 +138,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     g.seed = o.seed + i;
     g.objects = o.objects;
     scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
-    result.per_scene[i].by_depth =
-        visibleObjectsByDepth(renderRestView(scenes.back(), o.width, o.height, o.camera));
+    result.per_scene[i].by_depth = visibleObjectsByDepth(renderRestView(
+        scenes.back(), o.width, o.height, o.camera, calibration ? &*calibration : nullptr));
     const auto& by_depth = result.per_scene[i].by_depth;
     nearest.push_back(by_depth.empty() ? "" : by_depth.front());
     result.per_scene[i].nearest = nearest.back();
@@ -155,6 +156,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     vo.width = o.width;
     vo.height = o.height;
     vo.baseline_m = o.baseline_m;
+    vo.camera = o.camera;
+    vo.calibration = o.calibration;
     vo.params.landmark.tau_m = c->tau_m;
     vo.params.landmark.master_regions = o.master_regions;
     std::vector<double> correlations, first_depths;
@@ -202,7 +205,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     // Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
     // applied with the rendered depth everywhere, as a picture of what the term does), and the
     // fixations of the closed loop with and without the depth term.
-    const RenderedView view = renderRestView(scenes[0], o.width, o.height, o.camera);
+    const RenderedView view = renderRestView(scenes[0], o.width, o.height, o.camera,
+                                             calibration ? &*calibration : nullptr);
     SaliencyParams sp = o.saliency;
     sp.model = parseSaliencyModel(o.model);
     SaliencyMapBuilder builder(sp);

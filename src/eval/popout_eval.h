@@ -38,6 +38,7 @@ struct PopoutOptions {
   std::filesystem::path out_dir;  // empty: nothing written
   void validate() const;
   CameraModelParams camera;  // the simulated eyes' camera model (ideal: the pinhole)
+  std::string calibration;   // non-empty: the images rectified through this file (smart calibrate)
 };
 
 struct PopoutCondition {

@@ -138,6 +138,7 @@ bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedReg
 Table2Result evaluatePreference(const Table2Options& o,
                                 const std::function<void(const std::string&, int, int)>& progress) {
   o.validate();
+  const auto calibration = readCalibrationFor(o.calibration, o.width, o.height);
   if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "table2");
   const auto start = std::chrono::steady_clock::now();
   sharedEglContext();
@@ -158,7 +159,7 @@ Table2Result evaluatePreference(const Table2Options& o,
     g.objects = o.objects;
     g.one_target = true;
     return renderRestView(writeGeneratedScene(scenes.path(), "scene.xml", g), o.width, o.height,
-                          o.camera);
+                          o.camera, calibration ? &*calibration : nullptr);
   };
   Table2Result result;
   result.config = o.config;

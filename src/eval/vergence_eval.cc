@@ -16,6 +16,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "eval/gnuplot.h"
+#include "eval/paper_scenes.h"
 #include "saliency/saliency_params.h"
 #include "sim/scene_generator.h"
 
@@ -187,6 +188,8 @@ VergenceEvalResult evaluateVergence(
     const VergenceEvalOptions& o,
     const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress) {
   namespace fs = std::filesystem;
+  // A calibration file for other images is refused before anything is written.
+  readCalibrationFor(o.calibration, o.width, o.height);
   std::vector<fs::path> scenes;
   if (o.include_hand_made)
     for (const char* name : {"table_top", "occlusion", "near_far", "outdoor"})

@@ -5,6 +5,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
@@ -223,6 +224,23 @@ TEST_F(CalibrationFileTest, ARefusedWriteWritesNothing) {
   c.D_left = cv::Mat::zeros(1, 4, CV_64F);
   EXPECT_THROW(writeCalibration(dir_ / "bad.yml", c), SmartError);
   EXPECT_TRUE(fs::is_empty(dir_));
+}
+
+// Every evaluation that takes --calibration refuses one for another image size before any work:
+// one line naming the file and both sizes, and no output folder.
+TEST_F(CalibrationFileTest, EvaluationsRefuseACalibrationOfAnotherSizeBeforeAnyWork) {
+  const fs::path file = dir_ / "vga.yml";
+  writeCalibration(file, exampleCalibration());  // 640x480; the evaluations render 320x240
+  for (const char* eval : {"table1", "table2", "popout", "vergence"}) {
+    const fs::path out = dir_ / (std::string("out-") + eval);
+    const test::CommandResult r =
+        test::runSmart({"eval", eval, "--calibration", file.string(), "--out", out.string()});
+    EXPECT_NE(r.exit_code, 0) << eval;
+    EXPECT_THAT(r.err, AllOf(HasSubstr(file.string()), HasSubstr("640x480"), HasSubstr("320x240")))
+        << eval;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << eval << ": " << r.err;
+    EXPECT_FALSE(fs::exists(out)) << eval;
+  }
 }
 
 }  // namespace

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 
+#include "calibration/stereo_calibration.h"
 #include "core/error.h"
 #include "eval/paper_scenes.h"
 #include "saliency/saliency_map_builder.h"
@@ -66,6 +67,45 @@ TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
     EXPECT_TRUE(regionsOnObjects(view.frame.left.segmentation, regions)[0]) << model;
     EXPECT_EQ(leftClassAt(view, regions[0].x, regions[0].y), "box") << model;
   }
+  fs::remove_all(dir);
+}
+
+// Through a camera model and a calibration (here the camera's own truth), a rest view's images
+// are rectified as the closed loop sees a calibrated head: the rectified camera, and the rays of
+// its pixels (RenderedView::ray) meet what its segmentation shows there.
+TEST(RenderedViewTest, ThroughACalibrationTheImagesAreRectifiedAndTheirRaysFollow) {
+  sharedEglContext();
+  const fs::path dir = test::makeTempDir("rest-view-calibrated");
+  const fs::path scene = test::writeSceneWithHead(
+      dir, "single.xml",
+      "<light pos=\"0 0 4\" dir=\"0 0 -1\" diffuse=\"0.8 0.8 0.8\" castshadow=\"false\"/>"
+      "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.2\" size=\"0.05 5 3\" rgba=\"0.6 0.6 0.6 1\"/>"
+      "<body name=\"box_1\" pos=\"1.2 0.25 1.3\"><geom type=\"box\" size=\"0.06 0.08 0.08\" "
+      "rgba=\"0.9 0.15 0.1 1\"/></body>");
+  const CameraModelParams typical = cameraPreset("typical");
+  const RenderedView raw = renderRestView(scene, 320, 240, typical);
+  ASSERT_NE(raw.cameras->truth(), nullptr);
+  const StereoCalibration calibration = calibrationOfTruth(*raw.cameras->truth(), 0.12);
+  const RenderedView view = renderRestView(scene, 320, 240, typical, &calibration);
+  ASSERT_NE(view.rectifier, nullptr);
+  EXPECT_EQ(view.frame.left.camera.cx, 160);
+  EXPECT_EQ(view.frame.left.camera.fx, view.rectifier->camera().fx);
+  EXPECT_GT(cv::norm(view.frame.left.color, raw.frame.left.color, cv::NORM_L1), 0)
+      << "the lens's distortion is taken out";
+  // The box as the rectified segmentation shows it and as the pixels' rays meet it: the same
+  // pixels (the raw lens's rays would put it some pixels aside: principal point, focal length).
+  int both = 0, either = 0;
+  for (int v = 0; v < 240; v += 2)
+    for (int u = 0; u < 320; u += 2) {
+      const bool seen = view.frame.left.segmentation.at<uint16_t>(v, u) != 0;
+      const AxisHit hit =
+          castCameraRay(*view.head, Eye::Left, view.ray(Eye::Left, u + 0.5, v + 0.5));
+      const bool met = hit.object != nullptr;
+      both += seen && met;
+      either += seen || met;
+    }
+  ASSERT_GT(either, 100) << "the box is in view";
+  EXPECT_GT(static_cast<double>(both) / either, 0.99);
   fs::remove_all(dir);
 }
 

@@ -46,15 +46,21 @@ TEST(RegionsOnObjects, CentrePixelDecidesAndMissingRanksCountAsBackground) {
   EXPECT_THROW(regionsOnObjects(cv::Mat(4, 4, CV_8UC1), regions), SmartError);
 }
 
-TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
-  sharedEglContext();
-  const fs::path dir = test::makeTempDir("table1-single");
-  const fs::path scene = test::writeSceneWithHead(
+// A red box at `box_pos` (world, metres) before a plain grey wall 3 m ahead, lit from above.
+fs::path singleBoxScene(const fs::path& dir, const std::string& box_pos) {
+  return test::writeSceneWithHead(
       dir, "single.xml",
       "<light pos=\"0 0 4\" dir=\"0 0 -1\" diffuse=\"0.8 0.8 0.8\" castshadow=\"false\"/>"
       "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.2\" size=\"0.05 5 3\" rgba=\"0.6 0.6 0.6 1\"/>"
-      "<body name=\"box_1\" pos=\"1.2 0.1 1.25\"><geom type=\"box\" size=\"0.06 0.08 0.08\" "
-      "rgba=\"0.9 0.15 0.1 1\"/></body>");
+      "<body name=\"box_1\" pos=\"" +
+          box_pos +
+          "\"><geom type=\"box\" size=\"0.06 0.08 0.08\" rgba=\"0.9 0.15 0.1 1\"/></body>");
+}
+
+TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
+  sharedEglContext();
+  const fs::path dir = test::makeTempDir("table1-single");
+  const fs::path scene = singleBoxScene(dir, "1.2 0.1 1.25");
   const RenderedView view = renderRestView(scene, 320, 240);
   for (const char* model : {"ico", "icos", "icos-ica"}) {
     SaliencyParams p;
@@ -76,12 +82,7 @@ TEST(RegionsOnObjects, SingleObjectInFrontOfAPlainWallIsRankOneForEveryModel) {
 TEST(RenderedViewTest, ThroughACalibrationTheImagesAreRectifiedAndTheirRaysFollow) {
   sharedEglContext();
   const fs::path dir = test::makeTempDir("rest-view-calibrated");
-  const fs::path scene = test::writeSceneWithHead(
-      dir, "single.xml",
-      "<light pos=\"0 0 4\" dir=\"0 0 -1\" diffuse=\"0.8 0.8 0.8\" castshadow=\"false\"/>"
-      "<geom name=\"wall\" type=\"box\" pos=\"3 0 1.2\" size=\"0.05 5 3\" rgba=\"0.6 0.6 0.6 1\"/>"
-      "<body name=\"box_1\" pos=\"1.2 0.25 1.3\"><geom type=\"box\" size=\"0.06 0.08 0.08\" "
-      "rgba=\"0.9 0.15 0.1 1\"/></body>");
+  const fs::path scene = singleBoxScene(dir, "1.2 0.25 1.3");
   const CameraModelParams typical = cameraPreset("typical");
   const RenderedView raw = renderRestView(scene, 320, 240, typical);
   ASSERT_NE(raw.cameras->truth(), nullptr);

@@ -1,5 +1,6 @@
 #include "cli/backend_options.h"
 
+#include "cli/config_option.h"
 #include "head/head_defaults.h"
 
 namespace smart {
@@ -19,10 +20,9 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& o) {
                  "Cameras of the serial backend: sim (render --scene at the encoder angles) or "
                  "LEFT,RIGHT video devices")
       ->default_val("sim");
-  cmd.add_option("--calibration", o.calibration,
-                 "Calibration file (smart calibrate): undistorted images, calibrated intrinsics, "
-                 "baseline and encoder zero offsets")
-      ->check(CLI::ExistingFile);
+  cli::addCalibrationOption(cmd, o.calibration,
+                            "undistorted images, calibrated intrinsics, baseline and encoder zero "
+                            "offsets");
 }
 
 }  // namespace smart

@@ -23,6 +23,11 @@ void resolveCameraFlags(const CLI::App& cmd, SmartConfig& config, int& width, in
   *baseline = config.head.baseline_m;
 }
 
+void addCalibrationOption(CLI::App& cmd, std::string& file, const std::string& what) {
+  cmd.add_option("--calibration", file, "Calibration file (smart calibrate): " + what)
+      ->check(CLI::ExistingFile);
+}
+
 void addCameraModelOption(CLI::App& cmd, CameraModelFlags& flags) {
   cmd.add_option("--camera", flags.spec,
                  "Camera model of the simulated eyes: ideal, typical, harsh, or a JSON file of "

@@ -32,6 +32,8 @@ void addCameraModelOption(CLI::App& cmd, CameraModelFlags& flags);
 // Where given, into config.camera.model (SmartError for an unknown preset or a bad file).
 void resolveCameraModelFlag(const CLI::App& cmd, SmartConfig& config,
                             const CameraModelFlags& flags);
+// --calibration FILE (an existing file; smart calibrate's), explained by `what` in --help.
+void addCalibrationOption(CLI::App& cmd, std::string& file, const std::string& what);
 // --model and --filters where given, into config's saliency section.
 void resolveSaliencyFlags(const CLI::App& cmd, SmartConfig& config, const std::string& model,
                           const std::string& filters);

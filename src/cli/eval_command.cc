@@ -47,9 +47,7 @@ void registerTable1(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (smart calibrate): the images rectified through it")
-      ->check(CLI::ExistingFile);
+  addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
   cmd->callback([cmd, o, out, ior, config_path, camera] {
     o->out_dir = *out;
     // The configuration's saliency section where no flag says otherwise.
@@ -106,9 +104,7 @@ void registerTable2(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (smart calibrate): the images rectified through it")
-      ->check(CLI::ExistingFile);
+  addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
   cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     // With --config, its top-down keys where no flag says otherwise.
@@ -163,9 +159,7 @@ void registerPopout(CLI::App* eval) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (smart calibrate): the images rectified through it")
-      ->check(CLI::ExistingFile);
+  addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
   cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
@@ -217,9 +211,7 @@ void registerEvalCommand(CLI::App& app) {
                   "Run through the firmware on this serial port (hw bench pty or the real head), "
                   "the scenes rendered at the angles it reports");
   cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
-  cmd->add_option("--calibration", o->calibration,
-                  "Calibration file (smart calibrate) the controller sees the head through")
-      ->check(CLI::ExistingFile);
+  addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
   cmd->add_option("--out", *out, "Output folder")->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);

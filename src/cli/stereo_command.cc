@@ -132,10 +132,9 @@ void registerStereoCommand(CLI::App& app) {
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
   cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);
-  cmd->add_option("--calibration", args->calibration,
-                  "Calibration file (smart calibrate): the pair is rectified by it, and its "
-                  "focal length and baseline replace --hfov and --baseline")
-      ->check(CLI::ExistingFile);
+  addCalibrationOption(*cmd, args->calibration,
+                       "the pair is rectified by it, and its focal length and baseline replace "
+                       "--hfov and --baseline");
   cmd->add_option("--epipolar-tolerance", args->pair.landmark.epipolar_tolerance_px,
                   "How far (px) a match may lie from its epipolar line: raise it for a pair that "
                   "is not rectified")

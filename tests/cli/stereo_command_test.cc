@@ -30,6 +30,7 @@ class StereoCommandTest : public ::testing::Test {
                   "--out", pair_});
     ASSERT_EQ(r.exit_code, 0) << r.err;
   }
+  static void TearDownTestSuite() { std::filesystem::remove_all(pair_); }
   static std::string file(const std::string& name) { return pair_ + "/" + name; }
   static inline std::string pair_;
 };
@@ -73,6 +74,7 @@ TEST_F(StereoCommandTest, LandmarksAreOnOneRowAtTheRenderedDepth) {
               std::ifstream in(out + "/landmarks.json");
               return std::string(std::istreambuf_iterator<char>(in), {});
             }()));
+  std::filesystem::remove_all(out);
 }
 
 TEST_F(StereoCommandTest, RefusesAMissingImage) {

@@ -175,6 +175,15 @@ struct VergenceController::Impl {
     verge(state);
   }
 
+  // The tracked point in 3-D, from the tracked features at joints q (unchanged where the lines of
+  // sight do not meet): where the landmark is looked for next frame.
+  void estimateFromFeatures(const JointVector& q) {
+    const StereoPoint tracked =
+        triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
+                            toContinuousPixel(aim.feature[1]));
+    if (tracked.valid) estimate = tracked.base_point;
+  }
+
   // Verge: track the landmark, command the eyes onto the aim; once converged, verify.
   void vergeFrame(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
     const JointVector& q = state.angles;
@@ -190,9 +199,7 @@ struct VergenceController::Impl {
     const double worst_ncc = std::min(ncc[0], ncc[1]);
     times.track_ms = msSince(t0);
     if (!found) {
-      const JointVector& v = state.velocities;
-      const double gaze = std::max({std::abs(v[0] + v[2]), std::abs(v[0] + v[3]), std::abs(v[0])});
-      if (gaze > params.tracker.coast_min_gaze_speed_rad_s &&
+      if (gazePanSpeedRadS(state.velocities) > params.tracker.coast_min_gaze_speed_rad_s &&
           coasted < params.tracker.coast_max_frames) {
         ++coasted;  // the last command stands: the eyes finish the turn
         return;
@@ -203,10 +210,7 @@ struct VergenceController::Impl {
     aim.follow(tracker);
     // The tracked landmark's point predicts where to look for it next frame; the aimed point's
     // is the fixation's depth.
-    const StereoPoint tracked =
-        triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
-                            toContinuousPixel(aim.feature[1]));
-    if (tracked.valid) estimate = tracked.base_point;
+    estimateFromFeatures(q);
     const StereoPoint p =
         triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
                             toContinuousPixel(aim.position[1]));
@@ -225,10 +229,7 @@ struct VergenceController::Impl {
       // A track re-anchored inside the object follows another point: the next frame looks for
       // it where that point projects, not where the old one did (which may lie beyond the
       // tracker's search window: the landmark would be lost at once).
-      const StereoPoint anchored =
-          triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
-                              toContinuousPixel(aim.feature[1]));
-      if (anchored.valid) estimate = anchored.base_point;
+      estimateFromFeatures(q);
       convergence.restart();
       t0 = Clock::now();
       verge(state);

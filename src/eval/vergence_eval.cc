@@ -346,11 +346,6 @@ VergenceBars vergenceBars(const CameraModelParams& camera, bool calibrated) {
 std::string VergenceEvalResult::markdown() const {
   const VergenceMetrics& m = metrics;
   const VergenceBars& b = bars;
-  auto number = [](double v, const char* fmt) {
-    char buf[64];
-    std::snprintf(buf, sizeof buf, fmt, v);
-    return std::string(buf);
-  };
   std::ostringstream md;
   auto cell = [](double v, const char* fmt) {
     if (!std::isfinite(v)) return std::string("n/a");
@@ -367,35 +362,34 @@ std::string VergenceEvalResult::markdown() const {
      << "| measure | measured | bar | verdict |\n|---|---|---|---|\n"
      << "| fixations verified on the same object in both eyes | "
      << cell(100 * m.verified_same_object, "%.1f %%")
-     << " | >= " << number(100 * b.same_object, "%.0f") << " % | "
+     << " | >= " << cell(100 * b.same_object, "%.0f") << " % | "
      << verdict(m.verified_same_object >= b.same_object) << " |\n"
      << "| fixations on an object only one eye sees | " << m.monocular_fixations << " | 0 | "
      << verdict(m.monocular_fixations == 0) << " |\n"
      << "| cards: vergence error median (" << m.card_fixations << " fixations) | "
-     << cell(m.card_vergence_median_deg, "%.3f deg")
-     << " | <= " << number(b.card_median_deg, "%.2g") << " deg | "
-     << verdict(m.card_vergence_median_deg <= b.card_median_deg) << " |\n"
+     << cell(m.card_vergence_median_deg, "%.3f deg") << " | <= " << cell(b.card_median_deg, "%.2g")
+     << " deg | " << verdict(m.card_vergence_median_deg <= b.card_median_deg) << " |\n"
      << "| cards: vergence error 95th percentile | " << cell(m.card_vergence_p95_deg, "%.3f deg")
-     << " | <= " << number(b.card_p95_deg, "%.2g") << " deg | "
+     << " | <= " << cell(b.card_p95_deg, "%.2g") << " deg | "
      << verdict(m.card_vergence_p95_deg <= b.card_p95_deg) << " |\n"
      << "| cards 0.4-2.5 m: depth error median (" << m.depth_fixations << " fixations) | "
      << cell(100 * m.card_depth_error_median, "%.2f %%")
-     << " | <= " << number(100 * b.depth_error, "%.0f") << " % | "
+     << " | <= " << cell(100 * b.depth_error, "%.0f") << " % | "
      << verdict(m.card_depth_error_median <= b.depth_error) << " |\n"
      << "| round objects: pointing error median (" << m.round_fixations << " fixations; quartiles "
      << cell(m.round_pointing_p25_deg, "%.2f") << " and " << cell(m.round_pointing_p75_deg, "%.2f")
      << ") | " << cell(m.round_pointing_median_deg, "%.3f deg")
-     << " | <= " << number(b.pointing_deg, "%.2g") << " deg | "
+     << " | <= " << cell(b.pointing_deg, "%.2g") << " deg | "
      << verdict(m.round_pointing_median_deg <= b.pointing_deg) << " |\n"
      << "| convergence after a new landmark, median | " << cell(m.convergence_median_ms, "%.0f ms")
-     << " | <= " << number(b.convergence_ms, "%.0f") << " ms | "
+     << " | <= " << cell(b.convergence_ms, "%.0f") << " ms | "
      << verdict(m.convergence_median_ms <= b.convergence_ms) << " |\n"
      << "| scenes whose first 5 fixations are on 5 different objects (" << m.scenes_short_of_5
      << (m.scenes_short_of_5 == 1 ? " scene" : " scenes") << " made fewer than 5) | "
      << cell(100 * m.first5_distinct_share, "%.0f %%") << " | all | "
      << verdict(m.first5_distinct_share >= 1.0) << " |\n"
      << "| control frames per wall second (one thread, rendering included) | "
-     << cell(m.frames_per_wall_s, "%.1f") << " | >= " << number(b.frames_per_s, "%.0f") << " | "
+     << cell(m.frames_per_wall_s, "%.1f") << " | >= " << cell(b.frames_per_s, "%.0f") << " | "
      << verdict(m.frames_per_wall_s >= b.frames_per_s) << " |\n\n"
      << "Median ms per control frame and stage (median over scenes): grab "
      << cell(m.stage_median.grab_ms, "%.2f") << ", saliency "

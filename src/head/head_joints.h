@@ -26,6 +26,13 @@ inline constexpr std::array<std::string_view, 2> kEyeNames = {"left", "right"};
 inline constexpr int eyePanJoint(Eye e) {
   return static_cast<int>(e == Eye::Left ? HeadJoint::LeftEyePan : HeadJoint::RightEyePan);
 }
+// The fastest pan (rad/s) at joint velocities v: either eye's line of sight (its pan with the
+// neck's) or the neck's own.
+inline double gazePanSpeedRadS(const JointVector& v) {
+  const double pan = v[static_cast<int>(HeadJoint::NeckPan)];
+  return std::max({std::abs(pan + v[eyePanJoint(Eye::Left)]),
+                   std::abs(pan + v[eyePanJoint(Eye::Right)]), std::abs(pan)});
+}
 // How fast the faster eye's line of sight turns (rad/s) at joint velocities v: each eye's pan
 // with the neck's, or the neck's tilt, which turns both.
 inline double gazeSpeedRadS(const JointVector& v) {

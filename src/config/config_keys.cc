@@ -14,6 +14,8 @@ void visitBlob(ParamVisitor& v, BlobParams& p) {
            1e6);
   v.number("max_area_fraction", p.max_area_fraction,
            "a blob larger than this share of the image is background", 1e-4, 1);
+  v.flag("cut_correspondence", p.cut_correspondence,
+         "a face cut by an occluder in one eye: the middle of what both see, not the centroids");
 }
 
 void visitScanPath(ParamVisitor& v, ScanPathParams& p) {

@@ -29,8 +29,12 @@ std::optional<StereoLandmark> LandmarkSelector::verifyByBlob(
       StereoLandmark l;
       l.master = master;
       l.master_region = m;
-      l.position[mi] = mb.centroid;
-      l.position[si] = sb.centroid;
+      std::array<Blob, 2> pair;
+      pair[mi] = mb;
+      pair[si] = sb;
+      const std::array<cv::Point2d, 2> p = blobs_.pointsOf(pair);
+      l.position[0] = p[0];
+      l.position[1] = p[1];
       l.ncc = 1.0 - distance / 255.0;
       l.saliency = m.saliency;
       best = l;

@@ -9,8 +9,12 @@ double LandmarkTracker::scaled(int px) const { return px * width_ / 320.0; }
 void LandmarkTracker::startBlob(const Blob& master_blob, const Blob& slave_blob, int mi) {
   mode_ = Mode::Blob;
   reference_blob_ = master_blob;
-  position_[mi] = master_blob.centroid;
-  position_[1 - mi] = slave_blob.centroid;
+  std::array<Blob, 2> blobs;
+  blobs[mi] = master_blob;
+  blobs[1 - mi] = slave_blob;
+  const std::array<cv::Point2d, 2> p = blobs_.pointsOf(blobs);
+  position_[0] = p[0];
+  position_[1] = p[1];
   score_[0] = score_[1] = 1;
   extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
 }
@@ -91,21 +95,27 @@ bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images,
 
 bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images,
                                  const std::array<cv::Point2d, 2>& predicted) {
+  std::array<Blob, 2> blobs;
   bool ok = true;
   for (int e = 0; e < 2; ++e) {
     // Seed where the landmark should be now; failing that, where it was.
-    Blob b = blobs_.find(images[e], predicted[e]);
+    Blob& b = blobs[e];
+    b = blobs_.find(images[e], predicted[e]);
     if (!blobsAgree(b, reference_blob_)) b = blobs_.find(images[e], position_[e]);
-    if (blobsAgree(b, reference_blob_)) {
-      position_[e] = b.centroid;
-      score_[e] = 1;
-      if (e == 0) extent_px_ = 0.5 * std::hypot(b.box.width, b.box.height);
-    } else {
-      score_[e] = 0;
-      ok = false;
-    }
+    score_[e] = blobsAgree(b, reference_blob_) ? 1 : 0;
+    ok = ok && score_[e] > 0;
   }
-  return ok;
+  if (!ok) {
+    for (int e = 0; e < 2; ++e)
+      if (score_[e] > 0) position_[e] = blobs[e].centroid;
+    return false;
+  }
+  // The same point of the face in both eyes, also where one eye sees it cut by an occluder.
+  const std::array<cv::Point2d, 2> p = blobs_.pointsOf(blobs);
+  position_[0] = p[0];
+  position_[1] = p[1];
+  extent_px_ = 0.5 * std::hypot(blobs[0].box.width, blobs[0].box.height);
+  return true;
 }
 
 bool LandmarkTracker::updateTemplate(const std::array<cv::Mat, 2>& images,

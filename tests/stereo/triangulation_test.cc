@@ -110,6 +110,75 @@ TEST(BlobLocalizer, CentroidOfAPlainDisc) {
   EXPECT_FALSE(blobs.find(img, {300, 220}).valid);
 }
 
+// A red box face 10 px of disparity apart in the two eyes; in the right eye a nearer brown post
+// covers the face's left part (an occluder one eye sees in front of it, as in scenes/occlusion).
+struct CutFacePair {
+  cv::Mat left{240, 320, CV_8UC3, cv::Scalar(190, 190, 190)};
+  cv::Mat right{240, 320, CV_8UC3, cv::Scalar(190, 190, 190)};
+  CutFacePair() {
+    cv::rectangle(left, cv::Rect(140, 100, 40, 30), cv::Scalar(30, 30, 200), cv::FILLED);
+    cv::rectangle(right, cv::Rect(130, 100, 40, 30), cv::Scalar(30, 30, 200), cv::FILLED);
+    cv::rectangle(right, cv::Rect(110, 0, 34, 240), cv::Scalar(40, 60, 90), cv::FILLED);
+  }
+};
+
+TEST(BlobLocalizer, OutlineSidesAndWhatLiesBeyondThem) {
+  const CutFacePair pair;
+  BlobLocalizer blobs;
+  const Blob b = blobs.find(pair.right, {160, 115});
+  ASSERT_TRUE(b.valid);
+  EXPECT_DOUBLE_EQ(b.side[0], 144);  // the post's edge
+  EXPECT_DOUBLE_EQ(b.side[1], 169);
+  EXPECT_DOUBLE_EQ(b.side[2], 100);
+  EXPECT_DOUBLE_EQ(b.side[3], 129);
+  EXPECT_EQ(b.beyond[0], cv::Scalar(40, 60, 90)) << "the post beyond the left side";
+  EXPECT_EQ(b.beyond[1], cv::Scalar(190, 190, 190)) << "the wall beyond the right side";
+}
+
+TEST(BlobLocalizer, CorrespondingPointsOfAFaceCutInOneEye) {
+  const CutFacePair pair;
+  BlobLocalizer blobs;
+  const std::array<Blob, 2> b = {blobs.find(pair.left, {160, 115}),
+                                 blobs.find(pair.right, {160, 115})};
+  ASSERT_TRUE(b[0].valid && b[1].valid);
+  ASSERT_TRUE(blobsAgree(b[0], b[1])) << "the tracker takes them for one face";
+  // The centroids are different points of the face: their disparity is 3 px, not 10.
+  EXPECT_NEAR(b[0].centroid.x - b[1].centroid.x, 3, 0.01);
+  const std::array<cv::Point2d, 2> p = correspondingBlobPoints(b);
+  EXPECT_NEAR(p[0].x - p[1].x, 10, 1e-9) << "the face's own right side in both eyes";
+  EXPECT_NEAR(p[1].x, 156.5, 1e-9) << "the middle of what the right eye sees of it";
+  EXPECT_NEAR(p[0].y, b[0].centroid.y, 1e-9) << "same height in both: the centroids";
+  EXPECT_NEAR(p[1].y, b[1].centroid.y, 1e-9);
+  // What the tracker and the selector take: the centroids unless the option is on.
+  EXPECT_EQ(blobs.pointsOf(b)[0], b[0].centroid);
+  BlobParams cut;
+  cut.cut_correspondence = true;
+  EXPECT_EQ(BlobLocalizer(cut).pointsOf(b)[0], p[0]);
+}
+
+TEST(BlobLocalizer, CorrespondingPointsOfAnUncutFaceAreTheCentroids) {
+  cv::Mat left(240, 320, CV_8UC3, cv::Scalar(190, 190, 190)), right = left.clone();
+  cv::circle(left, {170, 120}, 20, cv::Scalar(20, 40, 220), cv::FILLED);
+  cv::circle(right, {160, 121}, 20, cv::Scalar(20, 40, 220), cv::FILLED);
+  BlobLocalizer blobs;
+  const std::array<Blob, 2> b = {blobs.find(left, {170, 120}), blobs.find(right, {160, 121})};
+  const std::array<cv::Point2d, 2> p = correspondingBlobPoints(b);
+  EXPECT_EQ(p[0], b[0].centroid);
+  EXPECT_EQ(p[1], b[1].centroid);
+}
+
+// A card seen at a slant: narrower in one eye, against the same wall on both sides in both.
+TEST(BlobLocalizer, CorrespondingPointsOfASlantedFaceAreTheCentroids) {
+  cv::Mat left(240, 320, CV_8UC3, cv::Scalar(190, 190, 190)), right = left.clone();
+  cv::rectangle(left, cv::Rect(140, 100, 40, 30), cv::Scalar(30, 30, 200), cv::FILLED);
+  cv::rectangle(right, cv::Rect(134, 100, 32, 30), cv::Scalar(30, 30, 200), cv::FILLED);
+  BlobLocalizer blobs;
+  const std::array<Blob, 2> b = {blobs.find(left, {160, 115}), blobs.find(right, {150, 115})};
+  const std::array<cv::Point2d, 2> p = correspondingBlobPoints(b);
+  EXPECT_EQ(p[0], b[0].centroid);
+  EXPECT_EQ(p[1], b[1].centroid);
+}
+
 TEST(ZeroDisparity, RegionIsTheSurfaceAtZeroDisparity) {
   // Left and right views of a textured disc at zero disparity in front of a textured background
   // with 6 px disparity: the agreeing region around the centre is the disc.

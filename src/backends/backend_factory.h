@@ -37,9 +37,9 @@ struct Backend {
   HeadKinematics kinematics;
   // The simulator's ground truth at the frame's angles; null without a simulator (real cameras).
   std::unique_ptr<GroundTruth> truth;
-  // The simulated scene behind the images, for pictures (the free camera view) only; null on
-  // real cameras. Owned by head.
-  const MujocoHead* world = nullptr;
+  // The simulated scene behind the images, for pictures (the free camera view) and for moving
+  // a calibration board in it (smart calibrate --head); null on real cameras. Owned by head.
+  MujocoHead* world = nullptr;
 };
 
 // Throws SmartError for an unknown backend, a missing or head-less scene, a port that does not

@@ -74,4 +74,20 @@ HeadCalibrationResult calibrateHead(const StereoCalibration& c, const HeadKinema
   return result;
 }
 
+JointVector eyesVergedOn(const HeadKinematics& k, const Eigen::Vector3d& point) {
+  const JointVector zero = JointVector::Zero();
+  JointVector q = zero;
+  for (Eye e : {Eye::Left, Eye::Right}) {
+    const Eigen::Vector3d eye = k.baseTcamera(e, zero).translation();
+    q[eyePanJoint(e)] = std::atan2(point.y() - eye.y(), point.x() - eye.x());
+  }
+  return q;
+}
+
+Eigen::Vector3d cyclopeanEye(const HeadKinematics& k) {
+  const JointVector zero = JointVector::Zero();
+  return 0.5 * (k.baseTcamera(Eye::Left, zero).translation() +
+                k.baseTcamera(Eye::Right, zero).translation());
+}
+
 }  // namespace smart

@@ -38,4 +38,12 @@ HeadCalibrationResult calibrateHead(const StereoCalibration& calibration,
                                     const HeadKinematics& kinematics, const ChessboardSpec& board,
                                     const std::vector<HeadCalibrationView>& views);
 
+// Both eyes turned onto a point (head-base frame) by the kinematics, the neck at rest: the
+// encoder angles the head calibration's views are taken at.
+JointVector eyesVergedOn(const HeadKinematics& kinematics, const Eigen::Vector3d& base_point);
+
+// The point between the two optical centres at rest, head-base frame: where the board's
+// distances are measured from.
+Eigen::Vector3d cyclopeanEye(const HeadKinematics& kinematics);
+
 }  // namespace smart

@@ -7,7 +7,10 @@
 #include <filesystem>
 #include <iostream>
 #include <opencv2/calib3d.hpp>
+#include <optional>
 
+#include "backends/backend_factory.h"
+#include "backends/live_head_calibration.h"
 #include "calibration/calibration_file.h"
 #include "calibration/chessboard.h"
 #include "calibration/head_calibration.h"
@@ -18,6 +21,7 @@
 #include "config/smart_config.h"
 #include "core/error.h"
 #include "head/head_defaults.h"
+#include "sim/calibration_board.h"
 #include "sim/simulated_calibration.h"
 #include "video_stereo_source.h"
 
@@ -37,29 +41,56 @@ struct CalibrateArgs {
   uint64_t camera_seed = 0, seed = 1;
   double baseline_m = kDefaultBaselineM;
   bool head = false;
+  // --head on a running head: the stereo calibration to add the offsets to, and the backend.
+  std::string calibration, backend = "serial", port;
+  int baud = kDefaultBaud;
+  std::vector<double> distances_m = {0.55, 0.75, 1.0, 1.4};
 };
 
 std::string fixedText(double value, int decimals) { return cv::format("%.*f", decimals, value); }
 
+// --out: a file name in a folder that exists, checked before any work.
+void requireOutFile(const std::string& out_text) {
+  namespace fs = std::filesystem;
+  const fs::path out(out_text);
+  const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
+  std::error_code ec;
+  require(fs::is_directory(folder, ec),
+          "--out " + out_text + ": the folder " + folder.string() + " does not exist");
+  require(!fs::is_directory(out, ec), "--out " + out_text + ": is a folder, expected a file name");
+}
+
+// --head --calibration FILE: the command line's own mistakes, before the head is driven.
+void requireLiveHeadArgs(const CalibrateArgs& a) {
+  require(a.images.empty() && a.list.empty(),
+          "calibrate --head --calibration: the views come from the head, not --images or --list");
+  require(a.backend == "serial" || a.backend == "sim",
+          "--backend '" + a.backend + "': expected serial or sim");
+  require(a.backend == "sim" || !a.port.empty(), "--backend serial needs --port DEV");
+  const bool simulated = a.backend == "sim" || a.cameras.empty() || a.cameras == "sim";
+  require(!simulated || !a.scene.empty(),
+          "calibrate --head: rendered cameras (--backend sim or --cameras sim) need --scene FILE");
+  require(simulated || a.scene.empty(),
+          "calibrate --head: --scene is for rendered cameras; real ones (--cameras " + a.cameras +
+              ") see the real board");
+  require(a.distances_m.size() >= 2, "--distances: give at least 2 distances");
+}
+
 // The command line's own mistakes, before any image is read or camera opened.
 void requireCalibrateArgs(const CalibrateArgs& a) {
+  requireOutFile(a.out);
+  if (a.head && !a.calibration.empty()) return requireLiveHeadArgs(a);
   const int modes = !a.images.empty() + !a.list.empty() + !a.cameras.empty() + !a.scene.empty();
   require(modes == 1,
           "calibrate: give exactly one of --images DIR, --list FILE, --cameras L,R, "
           "--scene FILE");
   require(!a.head || !a.scene.empty(),
-          "calibrate: --head needs the simulator (--scene); on the real head see "
-          "docs/CALIBRATION.md");
+          "calibrate: --head needs --calibration FILE (the stereo calibration of the head's "
+          "cameras) or the simulator (--scene); docs/CALIBRATION.md");
   require(a.min_views >= 2, "--min-views " + std::to_string(a.min_views) + ": expected at least 2");
-  namespace fs = std::filesystem;
-  const fs::path out(a.out);
-  const fs::path folder = out.has_parent_path() ? out.parent_path() : fs::path(".");
   std::error_code ec;
-  require(fs::is_directory(folder, ec),
-          "--out " + a.out + ": the folder " + folder.string() + " does not exist");
-  require(!fs::is_directory(out, ec), "--out " + a.out + ": is a folder, expected a file name");
   if (!a.scene.empty()) {
-    require(fs::is_regular_file(a.scene, ec), "--scene " + a.scene + ": no such file");
+    require(std::filesystem::is_regular_file(a.scene, ec), "--scene " + a.scene + ": no such file");
     require(a.views >= a.min_views, "--views " + std::to_string(a.views) +
                                         " is below --min-views " + std::to_string(a.min_views));
   }
@@ -251,10 +282,62 @@ void runSimulatedCalibration(const CalibrateArgs& a, const ChessboardSpec& board
   std::cout << "wrote " << a.out << "\n";
 }
 
+// --head --calibration FILE: the head driven through its backend onto the board at each distance
+// (a person puts it there when asked; in a rendered scene the program does), the offsets added
+// to the stereo calibration and written to --out.
+void runLiveHeadCalibration(const CalibrateArgs& a, const ChessboardSpec& board) {
+  StereoCalibration c = readCalibration(a.calibration);
+  BackendOptions bo;
+  bo.backend = a.backend;
+  bo.port = a.port;
+  bo.baud = a.baud;
+  bo.cameras = a.cameras.empty() ? "sim" : a.cameras;
+  bo.width = c.image_width;
+  bo.height = c.image_height;
+  bo.baseline = c.baseline();
+  bo.camera = loadCameraModel(a.camera);
+  if (a.camera_seed != 0) bo.camera.seed = a.camera_seed;
+  // Raw images: the offsets are found through the calibration's own lens model.
+  bo.calibration.clear();
+  std::optional<SceneWithBoard> scene;
+  if (!a.scene.empty()) {
+    BoardGeometry g;
+    g.inner_cols = board.inner_corners.width;
+    g.inner_rows = board.inner_corners.height;
+    g.square_m = board.square_m;
+    scene.emplace(a.scene, g);
+    bo.scene = scene->file().string();
+  }
+  Backend backend = makeBackend(bo);
+  LiveHeadCalibrationOptions o;
+  o.distances_m = a.distances_m;
+  const BoardPrompt prompt = [&](int view, int views, double d, const std::string& problem) {
+    if (!problem.empty()) std::cerr << "calibrate: " << problem << "\n";
+    std::cerr << "calibrate: view " << view << "/" << views << ": put the board square to the "
+              << "head, its centre on the midline at the eyes' height, " << fixedText(d, 3)
+              << " m in front of the point between the eyes; Enter when it is there, q to stop\n";
+    std::string line;
+    return static_cast<bool>(std::getline(std::cin, line)) && line != "q";
+  };
+  const HeadCalibrationResult h = calibrateHeadLive(
+      backend, c, board, o, prompt,
+      [](const std::string& line) { std::cerr << "calibrate: " << line << "\n"; });
+  printHeadReport(h, nullptr);
+  c.has_head = true;
+  for (int e = 0; e < 2; ++e) {
+    c.zero_offset_deg[e] = h.zero_offset_deg[e];
+    c.pitch_offset_deg[e] = h.pitch_offset_deg[e];
+  }
+  c.source += "; head calibrated on " + backend.head->name() + " backend " + utcTimestamp();
+  writeCalibration(a.out, c);
+  std::cout << "wrote " << a.out << "\n";
+}
+
 void runCalibrate(CalibrateArgs a) {
   if (a.views == 0) a.views = a.scene.empty() ? 20 : 40;
   requireCalibrateArgs(a);
   const ChessboardSpec board = ChessboardSpec::parse(a.board, a.square_m);
+  if (a.head && !a.calibration.empty()) return runLiveHeadCalibration(a, board);
   namespace fs = std::filesystem;
   BoardViews views;
   std::string source;
@@ -320,6 +403,20 @@ void registerCalibrateCommand(CLI::App& app) {
                 "--scene: also the head calibration: each eye's encoder zero offset and pitch "
                 "offset from the board at known distances on the midline");
   cmd->add_option("--save-images", args->image_dir, "--scene: write every view's pair here");
+  cmd->add_option("--calibration", args->calibration,
+                  "--head on a running head: the stereo calibration of its cameras (smart "
+                  "calibrate), to which the offsets are added; --out gets the result")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--backend", args->backend,
+                  "--head --calibration: the head, serial (the firmware) or sim")
+      ->default_val("serial");
+  cmd->add_option("--port", args->port, "--backend serial: serial device of the head");
+  cmd->add_option("--baud", args->baud, "--backend serial: baud rate")->default_val(kDefaultBaud);
+  cmd->add_option("--distances", args->distances_m,
+                  "--head --calibration: the board's distances from the point between the eyes, "
+                  "m")
+      ->delimiter(',')
+      ->default_str("0.55,0.75,1.0,1.4");
   cmd->callback([args] { runCalibrate(*args); });
 }
 

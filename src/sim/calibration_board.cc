@@ -1,6 +1,7 @@
 #include "sim/calibration_board.h"
 
 #include <mujoco/mujoco.h>
+#include <stdlib.h>
 
 #include <fstream>
 #include <regex>
@@ -131,6 +132,25 @@ Eigen::Isometry3d boardFacing(const BoardGeometry& board, const Eigen::Vector3d&
   t.linear() = r;
   t.translation() = centre - r * centre_in_board;
   return t;
+}
+
+SceneWithBoard::SceneWithBoard(const std::filesystem::path& scene, const BoardGeometry& board) {
+  std::string pattern = (std::filesystem::temp_directory_path() / "smart_calib_XXXXXX").string();
+  require(mkdtemp(pattern.data()) != nullptr,
+          "cannot make a temporary folder in " + std::filesystem::temp_directory_path().string());
+  folder_ = pattern;
+  try {
+    file_ = writeSceneWithBoard(scene, board, folder_);
+  } catch (...) {
+    std::error_code ec;
+    std::filesystem::remove_all(folder_, ec);
+    throw;
+  }
+}
+
+SceneWithBoard::~SceneWithBoard() {
+  std::error_code ec;
+  std::filesystem::remove_all(folder_, ec);
 }
 
 }  // namespace smart

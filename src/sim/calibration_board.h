@@ -23,6 +23,20 @@ std::filesystem::path writeSceneWithBoard(const std::filesystem::path& scene,
                                           const BoardGeometry& board,
                                           const std::filesystem::path& dir);
 
+// A copy of a scene with the board (writeSceneWithBoard) in a private temporary folder, which
+// goes with this object.
+class SceneWithBoard {
+ public:
+  SceneWithBoard(const std::filesystem::path& scene, const BoardGeometry& board);
+  ~SceneWithBoard();
+  SceneWithBoard(const SceneWithBoard&) = delete;
+  SceneWithBoard& operator=(const SceneWithBoard&) = delete;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  std::filesystem::path folder_, file_;
+};
+
 // Places the board: board_T is the board frame in the world: origin at the first inner corner,
 // x along the rows of corners (inner_cols), y along the columns (inner_rows), z into the board
 // (its face looks along -z), as OpenCV's object points. Kinematics recomputed.

@@ -24,6 +24,7 @@ class SimStereoSource final : public StereoSource {
   // For the backend factory and tests: the world behind the images (posed at the last grab's
   // angles) and its renderer, for the ground truth and the free camera view.
   const MujocoHead& world() const { return head_; }
+  MujocoHead& world() { return head_; }
   SimulatedCameras& cameras() { return *cameras_; }
 
  private:

@@ -1,7 +1,5 @@
 #include "sim/simulated_calibration.h"
 
-#include <stdlib.h>
-
 #include <algorithm>
 #include <cstdio>
 #include <random>
@@ -16,25 +14,6 @@
 namespace smart {
 namespace {
 
-// A private folder for the scene with the board, removed when done.
-class TemporaryFolder {
- public:
-  TemporaryFolder() {
-    std::string pattern = (std::filesystem::temp_directory_path() / "smart_calib_XXXXXX").string();
-    require(mkdtemp(pattern.data()) != nullptr,
-            "cannot make a temporary folder in " + std::filesystem::temp_directory_path().string());
-    path_ = pattern;
-  }
-  ~TemporaryFolder() {
-    std::error_code ec;
-    std::filesystem::remove_all(path_, ec);
-  }
-  const std::filesystem::path& path() const { return path_; }
-
- private:
-  std::filesystem::path path_;
-};
-
 // The board's views are still and untimed: rendered with 4x multisampling, their edges as a
 // camera integrates them (a single sample leaves staircases that cost 0.25 px of corner RMS).
 constexpr int kCalibrationMultisamples = 4;
@@ -46,24 +25,6 @@ void matchCornerOrder(const std::vector<cv::Point2f>& left, std::vector<cv::Poin
   if (dl.dot(dr) < 0) std::reverse(right.begin(), right.end());
 }
 
-// Both eyes verged on a point (head-base frame) by the kinematics, the neck at rest.
-JointVector vergedOn(const HeadKinematics& k, const Eigen::Vector3d& point) {
-  const JointVector zero = JointVector::Zero();
-  JointVector q = zero;
-  for (Eye e : {Eye::Left, Eye::Right}) {
-    const Eigen::Vector3d eye = k.baseTcamera(e, zero).translation();
-    q[eyePanJoint(e)] = std::atan2(point.y() - eye.y(), point.x() - eye.x());
-  }
-  return q;
-}
-
-// The point between the eyes at rest, head-base frame.
-Eigen::Vector3d cyclopeanEye(const HeadKinematics& k) {
-  const JointVector zero = JointVector::Zero();
-  return 0.5 * (k.baseTcamera(Eye::Left, zero).translation() +
-                k.baseTcamera(Eye::Right, zero).translation());
-}
-
 }  // namespace
 
 SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptions& o,
@@ -73,8 +34,8 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
   geometry.inner_cols = o.board.inner_corners.width;
   geometry.inner_rows = o.board.inner_corners.height;
   geometry.square_m = o.board.square_m;
-  TemporaryFolder folder;
-  MujocoHead head(writeSceneWithBoard(o.scene, geometry, folder.path()));
+  const SceneWithBoard scene(o.scene, geometry);
+  MujocoHead head(scene.file());
   head.setBaseline(o.baseline_m);
   head.setPose(JointVector::Zero());
   sharedEglContext().makeCurrent();
@@ -109,8 +70,8 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
   // head: R and T are those of these encoder angles), the board in front of the scene at random
   // distances around it, places and angles, so that its corners cover the image and its tilt
   // the focal length.
-  head.setPose(vergedOn(out.kinematics,
-                        cyclopeanEye(out.kinematics) + Eigen::Vector3d(o.stereo_vergence_m, 0, 0)));
+  head.setPose(eyesVergedOn(
+      out.kinematics, cyclopeanEye(out.kinematics) + Eigen::Vector3d(o.stereo_vergence_m, 0, 0)));
   std::mt19937_64 rng(o.seed);
   auto uniform = [&](double lo, double hi) {
     return lo + (hi - lo) * (static_cast<double>(rng() >> 11) * 0x1.0p-53);
@@ -153,7 +114,7 @@ SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptio
       const Eigen::Vector3d centre_base = mid_base + Eigen::Vector3d(d, 0, 0);
       const Eigen::Isometry3d world_T_board =
           boardFacing(geometry, world_T_base * centre_base, world_T_base * mid_base, 0, 0, 0);
-      const JointVector q = vergedOn(out.kinematics, centre_base);
+      const JointVector q = eyesVergedOn(out.kinematics, centre_base);
       head.setPose(q);
       placeBoard(head, world_T_board);
       HeadCalibrationView view;

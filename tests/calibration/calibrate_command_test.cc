@@ -141,9 +141,35 @@ TEST_F(CalibrateCommandTest, SimulatorModesAreCheckedBeforeAnyRender) {
   expectFailure({"calibrate", "--scene", scene, "--views", "3", "--out", outFile()},
                 "--views 3 is below --min-views 6");
   expectFailure({"calibrate", "--images", (root_ / "pairs").string(), "--head", "--out", outFile()},
-                "--head needs the simulator");
+                "--head needs --calibration FILE (the stereo calibration of the head's cameras) "
+                "or the simulator (--scene)");
   expectFailure({"calibrate", "--scene", scene, "--camera", "bogus", "--out", outFile()},
                 "neither a preset (ideal, typical, harsh) nor a camera model file");
+}
+
+// --head on a running head: its backend's arguments are checked before any port is opened or
+// calibration read (the scene stands in for an existing file).
+TEST_F(CalibrateCommandTest, RunningHeadModeIsCheckedBeforeTheHeadIsDriven) {
+  const std::string scene = (projectDataDir() / "scenes" / "table_top.xml").string();
+  const std::vector<std::string> live = {"calibrate", "--head", "--calibration",
+                                         scene,       "--out",  outFile()};
+  auto with = [&](std::vector<std::string> extra) {
+    std::vector<std::string> args = live;
+    args.insert(args.end(), extra.begin(), extra.end());
+    return args;
+  };
+  expectFailure(with({"--cameras", "0,1"}), "--backend serial needs --port DEV");
+  expectFailure(with({"--backend", "usb", "--port", "/dev/null"}),
+                "--backend 'usb': expected serial or sim");
+  expectFailure(with({"--backend", "sim"}),
+                "rendered cameras (--backend sim or --cameras sim) need --scene FILE");
+  expectFailure(with({"--port", "/dev/null", "--cameras", "0,1", "--scene", scene}),
+                "--scene is for rendered cameras");
+  expectFailure(with({"--backend", "sim", "--scene", scene, "--distances", "0.8"}),
+                "--distances: give at least 2 distances");
+  expectFailure(with({"--backend", "sim", "--scene", scene, "--images", scene}),
+                "the views come from the head, not --images or --list");
+  EXPECT_FALSE(std::filesystem::exists(outFile()));
 }
 
 TEST_F(CalibrateCommandTest, OutInAMissingFolderIsRefusedBeforeAnyWork) {

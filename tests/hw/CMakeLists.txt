@@ -57,3 +57,9 @@ target_compile_definitions(hw_serial_head_test PRIVATE SMART_HW_BENCH_PATH="$<TA
 smart_add_test(hw_hil_vergence_test hil_nosan hil_vergence_test.cc bench_process.cc LIBS smart_eval)
 add_dependencies(hw_hil_vergence_test smart_hw_bench smart_firmware)
 target_compile_definitions(hw_hil_vergence_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
+
+# The head calibration through the firmware (renders with EGL; the bench paces at real time).
+smart_add_test(hw_live_head_calibration_test hil live_head_calibration_test.cc bench_process.cc
+               LIBS smart_backends smart_sim smart_calibration)
+add_dependencies(hw_live_head_calibration_test smart_hw_bench smart_firmware)
+target_compile_definitions(hw_live_head_calibration_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")

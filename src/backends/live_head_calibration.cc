@@ -13,11 +13,7 @@ namespace {
 // (head-base frame): where a person is asked to put it, and where the simulator puts it.
 Eigen::Isometry3d boardOnMidline(const ChessboardSpec& board, const Eigen::Vector3d& centre,
                                  const Eigen::Vector3d& viewer) {
-  BoardGeometry g;
-  g.inner_cols = board.inner_corners.width;
-  g.inner_rows = board.inner_corners.height;
-  g.square_m = board.square_m;
-  return boardFacing(g, centre, viewer, 0, 0, 0);
+  return boardFacing(boardGeometry(board), centre, viewer, 0, 0, 0);
 }
 
 // The pair at the head's state once it is still: grabbed until no frame in flight shows the

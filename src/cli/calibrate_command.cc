@@ -301,11 +301,7 @@ void runLiveHeadCalibration(const CalibrateArgs& a, const ChessboardSpec& board)
   bo.calibration.clear();
   std::optional<SceneWithBoard> scene;
   if (!a.scene.empty()) {
-    BoardGeometry g;
-    g.inner_cols = board.inner_corners.width;
-    g.inner_rows = board.inner_corners.height;
-    g.square_m = board.square_m;
-    scene.emplace(a.scene, g);
+    scene.emplace(a.scene, boardGeometry(board));
     bo.scene = scene->file().string();
   }
   Backend backend = makeBackend(bo);

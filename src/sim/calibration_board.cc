@@ -153,4 +153,12 @@ SceneWithBoard::~SceneWithBoard() {
   std::filesystem::remove_all(folder_, ec);
 }
 
+BoardGeometry boardGeometry(const ChessboardSpec& board) {
+  BoardGeometry g;
+  g.inner_cols = board.inner_corners.width;
+  g.inner_rows = board.inner_corners.height;
+  g.square_m = board.square_m;
+  return g;
+}
+
 }  // namespace smart

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <string>
 
+#include "calibration/chessboard.h"
 #include "sim/mujoco_head.h"
 
 namespace smart {
@@ -15,6 +16,9 @@ struct BoardGeometry {
   int inner_cols = 9, inner_rows = 6;  // inner corners, OpenCV's pattern size
   double square_m = 0.03;
 };
+
+// The board of a chessboard spec (its inner corners and square side).
+BoardGeometry boardGeometry(const ChessboardSpec& board);
 
 // Writes, into dir, a copy of scene whose file paths are re-rooted to dir, with the board
 // added (body "calibration_board", far behind the head until placed). Returns the new file.

@@ -30,10 +30,7 @@ void matchCornerOrder(const std::vector<cv::Point2f>& left, std::vector<cv::Poin
 SimulatedCalibrationViews renderCalibrationViews(const SimulatedCalibrationOptions& o,
                                                  const std::function<void(int, int)>& progress) {
   require(o.views > 0, "calibrate: --views must be positive");
-  BoardGeometry geometry;
-  geometry.inner_cols = o.board.inner_corners.width;
-  geometry.inner_rows = o.board.inner_corners.height;
-  geometry.square_m = o.board.square_m;
+  const BoardGeometry geometry = boardGeometry(o.board);
   const SceneWithBoard scene(o.scene, geometry);
   MujocoHead head(scene.file());
   head.setBaseline(o.baseline_m);

@@ -30,11 +30,7 @@ TEST(LiveHeadCalibration, ThroughTheFirmwareFindsTheCamerasMountingErrors) {
   const StereoCalibration stereo = calibrateStereo(rendered.stereo, so.board, {});
 
   test::BenchProcess bench({});
-  BoardGeometry g;
-  g.inner_cols = so.board.inner_corners.width;
-  g.inner_rows = so.board.inner_corners.height;
-  g.square_m = so.board.square_m;
-  const SceneWithBoard with_board(scene, g);
+  const SceneWithBoard with_board(scene, boardGeometry(so.board));
   BackendOptions bo;
   bo.backend = "serial";
   bo.port = bench.pty();

@@ -88,7 +88,8 @@ Blob BlobLocalizer::find(const cv::Mat& bgr, cv::Point2d seed_px) {
   if (m.m00 <= 0) return b;
   b.centroid = {box.x + m.m10 / m.m00, box.y + m.m01 / m.m00};
   b.mean_color = cv::mean(bgr(box), region_mask);
-  measureOutline(bgr, region_mask, box, b);
+  // Only what correspondingBlobPoints needs: kept out of the per-frame track when it is off.
+  if (params_.cut_correspondence) measureOutline(bgr, region_mask, box, b);
   b.valid = true;
   return b;
 }

@@ -26,6 +26,7 @@ struct Blob {
   // The outline, side by side (left, right, top, bottom): the mean over the rows of the leftmost
   // and rightmost filled pixel, over the columns of the top and bottom one (pixel centres at
   // integers), and the mean colour (BGR) just beyond each side: what the face is seen against.
+  // Measured with BlobParams::cut_correspondence only (zero otherwise).
   std::array<double, 4> side{};
   std::array<cv::Scalar, 4> beyond;
   double width() const { return side[1] - side[0]; }

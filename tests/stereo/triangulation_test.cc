@@ -122,9 +122,16 @@ struct CutFacePair {
   }
 };
 
+// A localizer that measures the blobs' outlines (BlobParams::cut_correspondence).
+BlobParams measuringOutlines() {
+  BlobParams p;
+  p.cut_correspondence = true;
+  return p;
+}
+
 TEST(BlobLocalizer, OutlineSidesAndWhatLiesBeyondThem) {
   const CutFacePair pair;
-  BlobLocalizer blobs;
+  BlobLocalizer blobs(measuringOutlines());
   const Blob b = blobs.find(pair.right, {160, 115});
   ASSERT_TRUE(b.valid);
   EXPECT_DOUBLE_EQ(b.side[0], 144);  // the post's edge
@@ -137,7 +144,7 @@ TEST(BlobLocalizer, OutlineSidesAndWhatLiesBeyondThem) {
 
 TEST(BlobLocalizer, CorrespondingPointsOfAFaceCutInOneEye) {
   const CutFacePair pair;
-  BlobLocalizer blobs;
+  BlobLocalizer blobs(measuringOutlines());
   const std::array<Blob, 2> b = {blobs.find(pair.left, {160, 115}),
                                  blobs.find(pair.right, {160, 115})};
   ASSERT_TRUE(b[0].valid && b[1].valid);
@@ -150,17 +157,15 @@ TEST(BlobLocalizer, CorrespondingPointsOfAFaceCutInOneEye) {
   EXPECT_NEAR(p[0].y, b[0].centroid.y, 1e-9) << "same height in both: the centroids";
   EXPECT_NEAR(p[1].y, b[1].centroid.y, 1e-9);
   // What the tracker and the selector take: the centroids unless the option is on.
-  EXPECT_EQ(blobs.pointsOf(b)[0], b[0].centroid);
-  BlobParams cut;
-  cut.cut_correspondence = true;
-  EXPECT_EQ(BlobLocalizer(cut).pointsOf(b)[0], p[0]);
+  EXPECT_EQ(BlobLocalizer().pointsOf(b)[0], b[0].centroid);
+  EXPECT_EQ(blobs.pointsOf(b)[0], p[0]);
 }
 
 TEST(BlobLocalizer, CorrespondingPointsOfAnUncutFaceAreTheCentroids) {
   cv::Mat left(240, 320, CV_8UC3, cv::Scalar(190, 190, 190)), right = left.clone();
   cv::circle(left, {170, 120}, 20, cv::Scalar(20, 40, 220), cv::FILLED);
   cv::circle(right, {160, 121}, 20, cv::Scalar(20, 40, 220), cv::FILLED);
-  BlobLocalizer blobs;
+  BlobLocalizer blobs(measuringOutlines());
   const std::array<Blob, 2> b = {blobs.find(left, {170, 120}), blobs.find(right, {160, 121})};
   const std::array<cv::Point2d, 2> p = correspondingBlobPoints(b);
   EXPECT_EQ(p[0], b[0].centroid);
@@ -172,7 +177,7 @@ TEST(BlobLocalizer, CorrespondingPointsOfASlantedFaceAreTheCentroids) {
   cv::Mat left(240, 320, CV_8UC3, cv::Scalar(190, 190, 190)), right = left.clone();
   cv::rectangle(left, cv::Rect(140, 100, 40, 30), cv::Scalar(30, 30, 200), cv::FILLED);
   cv::rectangle(right, cv::Rect(134, 100, 32, 30), cv::Scalar(30, 30, 200), cv::FILLED);
-  BlobLocalizer blobs;
+  BlobLocalizer blobs(measuringOutlines());
   const std::array<Blob, 2> b = {blobs.find(left, {160, 115}), blobs.find(right, {150, 115})};
   const std::array<cv::Point2d, 2> p = correspondingBlobPoints(b);
   EXPECT_EQ(p[0], b[0].centroid);

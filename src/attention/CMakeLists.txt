@@ -8,7 +8,7 @@ add_library(smart_attention
   preference_memory.cc
   memory_file.cc
 )
-target_link_libraries(smart_attention PUBLIC smart_core Eigen3::Eigen PRIVATE ZLIB::ZLIB)
+target_link_libraries(smart_attention PUBLIC smart_core Eigen3::Eigen PRIVATE ZLIB::ZLIB fmt::fmt)
 if(TARGET smart_saliency)
   target_sources(smart_attention PRIVATE preference_modulator.cc scan_path_training.cc)
   target_link_libraries(smart_attention PUBLIC smart_saliency smart_head)

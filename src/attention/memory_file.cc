@@ -1,16 +1,20 @@
 #include "attention/memory_file.h"
 
+#include <fmt/format.h>
 #include <zlib.h>
 
 #include <bit>
+#include <cmath>
 #include <cstring>
 #include <fstream>
 #include <iterator>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_read.h"
 
 namespace smart {
 namespace {
@@ -83,9 +87,7 @@ void savePreferenceMemory(const std::filesystem::path& path, const PreferenceMem
 PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
                                       const FeatureLayout& expected_layout) {
   const std::string name = path.string();
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), name + ": cannot open the memory file");
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes = readFileBytes(path, "memory file");
   require(bytes.size() >= sizeof(kMagic) && std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) == 0,
           name + ": not a SMART memory file (bytes 0-7 are not \"SMARTMEM\")");
   require(
@@ -138,11 +140,28 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
           name + ": memory of " + std::to_string(levels) + " hierarchy levels, expected " +
               std::to_string(HierarchicalArt::kDefaultLevels));
   require(preferred_count >= 0 && refused_count >= 0, name + ": negative category count in header");
-
-  PreferenceMemory memory(layout, art, gain);
+  // Every parameter the memory works with is finite and in its range, named by its header field.
+  const auto check = [&](double v, double lo, double hi, const char* field) {
+    requireFiniteIn(v, lo, hi, name, field);
+  };
+  check(art.choice_alpha, 1e-12, 1e6, "header art.choice_alpha");
+  check(art.vigilance, 0, 1, "header art.vigilance");
+  check(art.learning_rate, 1e-12, 1, "header art.learning_rate");
+  check(gain.reinforcement, 0, 1e6, "header gain.reinforcement");
+  check(gain.inhibition, 0, 1, "header gain.inhibition");
+  check(gain.preference_margin, 0, 0.999999, "header gain.preference_margin");
+  check(gain.recognition_vigilance, -1, 1, "header gain.recognition_vigilance");
+  std::optional<PreferenceMemory> built;
+  try {
+    built.emplace(layout, art, gain);
+  } catch (const SmartError& e) {
+    throw SmartError(name + ": header: " + e.what());
+  }
+  PreferenceMemory& memory = *built;
   const size_t coded = 2 * static_cast<size_t>(layout.shape().size());
   const size_t expected_size =
-      kPrefixBytes + header_bytes + (preferred_count + refused_count) * coded * sizeof(float) + 4;
+      kPrefixBytes + header_bytes +
+      (size_t(preferred_count) + size_t(refused_count)) * coded * sizeof(float) + 4;
   require(bytes.size() == expected_size,
           name + ": " + std::to_string(bytes.size()) + " bytes, the header's " +
               std::to_string(preferred_count) + " + " + std::to_string(refused_count) +
@@ -155,6 +174,10 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
     art_memory.reserve(count);
     for (int j = 0; j < count; ++j, offset += coded * sizeof(float)) {
       std::memcpy(w.data(), bytes.data() + offset, coded * sizeof(float));
+      for (size_t k = 0; k < coded; ++k)
+        require(std::isfinite(w[k]) && w[k] >= 0 && w[k] <= 1,
+                fmt::format("{}: category weight at byte {} is {}, expected a number in [0, 1]",
+                            name, offset + k * sizeof(float), w[k]));
       try {
         art_memory.commitWeights(w);
       } catch (const SmartError& e) {
@@ -162,7 +185,7 @@ PreferenceMemory loadPreferenceMemory(const std::filesystem::path& path,
       }
     }
   }
-  return memory;
+  return std::move(memory);
 }
 
 PreferenceMemory loadOrCreatePreferenceMemory(const std::filesystem::path& path,

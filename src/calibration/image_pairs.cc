@@ -7,6 +7,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/error.h"
+#include "core/image_io.h"
 
 namespace smart {
 namespace {
@@ -19,13 +20,7 @@ bool isImageFile(const std::filesystem::path& p) {
 }
 
 cv::Mat readPairImage(const std::filesystem::path& path) {
-  cv::Mat image;
-  try {
-    image = cv::imread(path.string(), cv::IMREAD_GRAYSCALE);
-  } catch (const cv::Exception&) {
-  }
-  require(!image.empty(), "cannot read image " + path.string());
-  return image;
+  return readImageFile(path, cv::IMREAD_GRAYSCALE);
 }
 
 }  // namespace

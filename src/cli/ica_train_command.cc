@@ -89,7 +89,7 @@ void runIcaTrain(const CLI::App& cmd, IcaTrainArgs a) {
   if (!a.images.empty()) {
     for (const fs::path& file : listImages(a.images)) {
       SaliencyMaps maps;
-      builder.compute(readColorImage(file, kMinSaliencyImageSide), maps);
+      builder.compute(readColorImage(file, kMinSaliencyImageSide, kMaxSaliencyImagePixels), maps);
       maps.image = cv::Mat();  // only the maps are needed; free the pixels
       training.push_back(std::move(maps));
     }

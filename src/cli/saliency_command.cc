@@ -38,7 +38,7 @@ void runSaliency(const CLI::App& cmd, const SaliencyArgs& a) {
   SmartConfig config = loadConfigOption(a.config);
   resolveSaliencyFlags(cmd, config, a.model, a.filters);
   const SaliencyParams& params = config.saliency;
-  const cv::Mat image = readColorImage(a.image, kMinSaliencyImageSide);
+  const cv::Mat image = readColorImage(a.image, kMinSaliencyImageSide, kMaxSaliencyImagePixels);
   SaliencyMapBuilder builder(params);
   SaliencyMaps maps;
   std::vector<double> ms;

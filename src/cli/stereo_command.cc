@@ -60,8 +60,8 @@ void runStereo(const CLI::App& cmd, StereoArgs a) {
   a.pair.landmark = config.vergence.landmark;
   a.pair.search_regions = config.vergence.search.regions;
   a.pair.object_window_ior_radii = config.vergence.aim.object_window_ior_radii;
-  cv::Mat left = readColorImage(a.left, kMinSaliencyImageSide);
-  cv::Mat right = readColorImage(a.right, kMinSaliencyImageSide);
+  cv::Mat left = readColorImage(a.left, kMinSaliencyImageSide, kMaxSaliencyImagePixels);
+  cv::Mat right = readColorImage(a.right, kMinSaliencyImageSide, kMaxSaliencyImagePixels);
   require(left.size() == right.size(),
           a.left + " is " + std::to_string(left.cols) + "x" + std::to_string(left.rows) + " but " +
               a.right + " is " + std::to_string(right.cols) + "x" + std::to_string(right.rows) +

@@ -7,6 +7,7 @@
 
 #include "config/config_keys.h"
 #include "core/error.h"
+#include "core/file_read.h"
 
 namespace smart {
 namespace {
@@ -252,11 +253,9 @@ SmartConfig configFromJson(const json& j, const std::string& source, const Smart
 namespace {
 
 json readJsonFile(const std::filesystem::path& path, const char* what) {
-  std::ifstream in(path);
-  if (!in || std::filesystem::is_directory(path))
-    throw SmartError(path.string() + ": cannot read the " + what + " file");
+  const std::string text = readFileBytes(path, std::string(what) + " file", std::size_t{16} << 20);
   try {
-    return json::parse(in, nullptr, true, /*ignore_comments=*/true);
+    return json::parse(text, nullptr, true, /*ignore_comments=*/true);
   } catch (const json::parse_error& e) {
     throw SmartError(path.string() + ": not a JSON " + what + " (byte " + std::to_string(e.byte) +
                      ": " + e.what() + ")");

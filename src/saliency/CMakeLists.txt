@@ -13,4 +13,4 @@ add_library(smart_saliency
   scan_path.cc
   scan_path_drawing.cc
 )
-target_link_libraries(smart_saliency PUBLIC smart_core opencv_imgproc)
+target_link_libraries(smart_saliency PUBLIC smart_core opencv_imgproc PRIVATE fmt::fmt)

@@ -1,5 +1,7 @@
 #include "saliency/ica_filters.h"
 
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -7,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_read.h"
 #include "core/image_io.h"
 
 namespace smart {
@@ -50,7 +53,35 @@ void checkConsistent(const IcaFilters& f, const std::string& where) {
           where + ": unmixing must be components x " + std::to_string(f.patchDimension()));
   require(f.mean.size() == f.patchDimension(),
           where + ": mean must have " + std::to_string(f.patchDimension()) + " values");
-  require(f.response_scale > 0, where + ": response_scale must be > 0");
+  requireFiniteIn(f.response_scale, kMinIcaResponseScale, kMaxIcaResponseScale, where,
+                  "filters.response_scale");
+  for (Eigen::Index i = 0; i < f.unmixing.rows(); ++i) {
+    for (Eigen::Index j = 0; j < f.unmixing.cols(); ++j)
+      requireFiniteIn(f.unmixing(i, j), -kMaxIcaCoefficient, kMaxIcaCoefficient, where,
+                      fmt::format("filters.unmixing[{}][{}]", i, j));
+    // A filter of zeros responds to nothing: training on flat images makes them.
+    require(f.unmixing.row(i).cwiseAbs().maxCoeff() > 0,
+            fmt::format("{}: filters.unmixing[{}] is all zeros (a filter that responds to nothing; "
+                        "were the training images flat?)",
+                        where, i));
+  }
+  for (Eigen::Index j = 0; j < f.mean.size(); ++j)
+    requireFiniteIn(f.mean(j), -kMaxIcaCoefficient, kMaxIcaCoefficient, where,
+                    fmt::format("filters.mean[{}]", j));
+}
+
+// Numbers are read as double and checked before they become float: 1e39 is not silently inf.
+std::vector<double> finiteNumbers(const nlohmann::json& array, const std::string& where,
+                                  const std::string& field) {
+  require(array.is_array(), where + ": " + field + " must be an array of numbers");
+  std::vector<double> out;
+  out.reserve(array.size());
+  for (size_t j = 0; j < array.size(); ++j) {
+    require(array[j].is_number(), fmt::format("{}: {}[{}] must be a number", where, field, j));
+    out.push_back(requireFiniteIn(array[j].get<double>(), -kMaxIcaCoefficient, kMaxIcaCoefficient,
+                                  where, fmt::format("{}[{}]", field, j)));
+  }
+  return out;
 }
 
 }  // namespace
@@ -67,13 +98,10 @@ void writeIcaFilters(const std::filesystem::path& path, const IcaFilters& filter
 
 IcaFilters readIcaFilters(const std::filesystem::path& path) {
   const std::string where = path.string();
-  std::ifstream in(path, std::ios::binary);
-  require(in.good(), where + ": ICA filter file not found or unreadable");
-  std::stringstream text;
-  text << in.rdbuf();
+  const std::string text = readFileBytes(path, "ICA filter file", std::size_t{64} << 20);
   nlohmann::json file;
   try {
-    file = nlohmann::json::parse(text.str());
+    file = nlohmann::json::parse(text);
   } catch (const nlohmann::json::parse_error& e) {
     throw SmartError(where + ": not an ICA filter file (invalid JSON at byte " +
                      std::to_string(e.byte) + ")");
@@ -93,24 +121,38 @@ IcaFilters readIcaFilters(const std::filesystem::path& path) {
           where + ": checksum mismatch (file corrupt or edited)");
   IcaFilters f;
   try {
-    f.patch_size = payload.at("patch_size").get<int>();
-    f.response_scale = payload.at("response_scale").get<double>();
+    const nlohmann::json& k = payload.at("patch_size");
+    require(k.is_number_integer() && k.get<int64_t>() >= 1 && k.get<int64_t>() <= 31,
+            where + ": filters.patch_size must be an odd integer 1..31, got " + k.dump());
+    f.patch_size = k.get<int>();
+    const nlohmann::json& scale = payload.at("response_scale");
+    require(scale.is_number(), where + ": filters.response_scale must be a number");
+    f.response_scale = scale.get<double>();
     f.trained_on = payload.at("trained_on").get<std::string>();
-    const auto mean = payload.at("mean").get<std::vector<float>>();
-    f.mean = Eigen::Map<const Eigen::VectorXf>(mean.data(), static_cast<Eigen::Index>(mean.size()));
-    const auto rows = payload.at("unmixing").get<std::vector<std::vector<float>>>();
-    require(!rows.empty(), where + ": field \"unmixing\" is empty");
-    f.unmixing.resize(static_cast<Eigen::Index>(rows.size()),
-                      static_cast<Eigen::Index>(rows[0].size()));
+    const std::vector<double> mean = finiteNumbers(payload.at("mean"), where, "filters.mean");
+    f.mean = Eigen::Map<const Eigen::VectorXd>(mean.data(), static_cast<Eigen::Index>(mean.size()))
+                 .cast<float>();
+    const nlohmann::json& rows = payload.at("unmixing");
+    require(rows.is_array() && !rows.empty(), where + ": field \"unmixing\" is empty");
     for (size_t i = 0; i < rows.size(); ++i) {
-      require(rows[i].size() == rows[0].size(), where + ": unmixing rows differ in length");
-      for (size_t j = 0; j < rows[i].size(); ++j) f.unmixing(i, j) = rows[i][j];
+      const std::vector<double> row =
+          finiteNumbers(rows[i], where, fmt::format("filters.unmixing[{}]", i));
+      if (i == 0)
+        f.unmixing.resize(static_cast<Eigen::Index>(rows.size()),
+                          static_cast<Eigen::Index>(row.size()));
+      require(static_cast<Eigen::Index>(row.size()) == f.unmixing.cols(),
+              where + ": unmixing rows differ in length");
+      for (size_t j = 0; j < row.size(); ++j) f.unmixing(i, j) = static_cast<float>(row[j]);
     }
   } catch (const nlohmann::json::exception& e) {
     throw SmartError(where + ": bad field in \"filters\": " + e.what());
   }
   checkConsistent(f, where);
   return f;
+}
+
+std::string icaFilterChecksum(const std::string& payload_json) {
+  return checksumOf(nlohmann::json::parse(payload_json));
 }
 
 std::filesystem::path defaultIcaFilterFile() {

@@ -29,8 +29,18 @@ struct IcaFilters {
 // Writes atomically; throws SmartError when the filters are inconsistent or the file fails.
 void writeIcaFilters(const std::filesystem::path& path, const IcaFilters& filters);
 // Throws SmartError with one line naming the file and the bad field (missing, wrong version,
-// wrong size, checksum mismatch, not JSON).
+// wrong size, checksum mismatch, not JSON, a coefficient that is not finite or out of range, a
+// filter of zeros, a response scale out of range).
 IcaFilters readIcaFilters(const std::filesystem::path& path);
+
+// Ranges a filter file's numbers must lie in (trained filters are within about 10 and their
+// response scale about 30; see docs/SALIENCY.md).
+inline constexpr double kMaxIcaCoefficient = 1e6;
+inline constexpr double kMinIcaResponseScale = 1e-6, kMaxIcaResponseScale = 1e6;
+
+// The checksum a filter file stores for its "filters" payload (JSON text): for tools and tests
+// that edit a file on purpose.
+std::string icaFilterChecksum(const std::string& payload_json);
 
 // projectDataDir()/models/ica_filters_default.json
 std::filesystem::path defaultIcaFilterFile();

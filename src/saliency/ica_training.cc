@@ -1,6 +1,7 @@
 #include "saliency/ica_training.h"
 
 #include <algorithm>
+#include <cmath>
 #include <random>
 
 #include "core/error.h"
@@ -40,6 +41,13 @@ IcaFilters trainIcaFilters(const std::vector<SaliencyMaps>& training,
   require(count >= 2 * dim, "ica-train: " + std::to_string(count) + " patches, need at least " +
                                 std::to_string(2 * dim) + " (more or larger images)");
   const Eigen::Map<const Eigen::MatrixXf> samples(columns.data(), dim, count);
+  // Flat images (no contrast in any feature map) leave nothing to learn: FastICA would return
+  // filters of zeros, which later turn every map into noise scaled up by the response scale.
+  const Eigen::VectorXf centre = samples.rowwise().mean();
+  const double variance = (samples.colwise() - centre).squaredNorm() / double(count);
+  require(std::isfinite(variance) && variance > 1e-10,
+          "ica-train: the training images' feature maps are flat (variance " +
+              std::to_string(variance) + "): nothing to learn filters from");
   FastIcaOptions ica;
   ica.components = std::min(options.components, dim);
   ica.seed = options.seed;

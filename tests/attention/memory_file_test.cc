@@ -9,6 +9,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iterator>
+#include <limits>
 #include <string>
 
 #include "attention/synthetic_patches.h"
@@ -159,6 +160,55 @@ TEST_F(MemoryFileTest, RefusesCorruptTruncatedWrongVersionAndForeignFiles) {
 
   EXPECT_THROW(loadPreferenceMemory(dir_ / "missing.art", {}), SmartError);
   EXPECT_NO_THROW(loadPreferenceMemory(good, {}));
+}
+
+// Re-seals an edited file: the CRC-32 of everything before it, so only the value check can refuse.
+std::string withValidCrc(std::string bytes) {
+  const uint32_t crc = static_cast<uint32_t>(::crc32(
+      0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size() - 4)));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  return bytes;
+}
+
+// Replaces the header's text `from` by `to` of the same length (the header length stays right).
+std::string editedHeader(std::string bytes, const std::string& from, const std::string& to) {
+  EXPECT_EQ(from.size(), to.size());
+  const size_t at = bytes.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) bytes.replace(at, from.size(), to);
+  return withValidCrc(bytes);
+}
+
+TEST_F(MemoryFileTest, RefusesParametersAndWeightsOutOfRangeNamingTheFileAndField) {
+  PreferenceMemory memory;
+  train(memory, 1);
+  const fs::path good = dir_ / "good.art";
+  savePreferenceMemory(good, memory);
+  const std::string bytes = readBytes(good);
+  const size_t at = bytes.find("\"vigilance\":");
+  ASSERT_NE(at, std::string::npos);
+  const size_t end = bytes.find_first_of(",}", at);
+  const std::string field = bytes.substr(at, end - at);  // "vigilance":0.97
+  std::string five = "\"vigilance\":5";
+  five.resize(field.size(), ' ');  // JSON allows the trailing blanks
+  writeBytes(dir_ / "vigilance5.art", editedHeader(bytes, field, five));
+  expectRefused(dir_ / "vigilance5.art", "art.vigilance");
+
+  // One weight NaN: the bytes are right, the value is not.
+  std::string nan_weight = bytes;
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  std::memcpy(nan_weight.data() + nan_weight.size() - 8, &nan, 4);
+  writeBytes(dir_ / "nan.art", withValidCrc(nan_weight));
+  expectRefused(dir_ / "nan.art", "category weight at byte");
+
+  // A folder where the file should be: named, not "basic_filebuf::underflow".
+  fs::create_directories(dir_ / "folder.art");
+  try {
+    loadPreferenceMemory(dir_ / "folder.art", {});
+    ADD_FAILURE() << "loaded a folder";
+  } catch (const SmartError& e) {
+    EXPECT_NE(std::string(e.what()).find("folder.art: is a folder"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <random>
 
 #include "core/error.h"
@@ -122,6 +123,41 @@ TEST_F(IcaFilterFile, RefusesMissingCorruptEditedAndOtherVersions) {
   }
 }
 
+// A filter file that passes the format and checksum checks but holds a bad number: refused where
+// it is read, naming the field (it used to crash smart train in ScanPath::patch).
+TEST_F(IcaFilterFile, RefusesNumbersThatAreNotFiniteOrOutOfRangeEvenWithAValidChecksum) {
+  writeIcaFilters(dir_ / "f.json", smallFilters());
+  const nlohmann::json good = nlohmann::json::parse(text(dir_ / "f.json"));
+  const auto writeEdited = [&](const std::string& name, const auto& edit) {
+    nlohmann::json file = good;
+    edit(file["filters"]);
+    file["checksum_fnv1a64"] = icaFilterChecksum(file["filters"].dump());
+    write(dir_ / name, file.dump(1));
+  };
+  writeEdited("huge.json", [](nlohmann::json& f) { f["unmixing"][0][0] = 1e39; });
+  writeEdited("scale.json", [](nlohmann::json& f) { f["response_scale"] = 1e308; });
+  writeEdited("zero_scale.json", [](nlohmann::json& f) { f["response_scale"] = 0.0; });
+  writeEdited("mean.json", [](nlohmann::json& f) { f["mean"][3] = -1e300; });
+  writeEdited("zeros.json", [](nlohmann::json& f) {
+    for (auto& x : f["unmixing"][1]) x = 0.0;
+  });
+  writeEdited("patch.json", [](nlohmann::json& f) { f["patch_size"] = 3e10; });
+  const std::pair<const char*, const char*> cases[] = {
+      {"huge.json", "filters.unmixing[0][0] is 1e+39"},
+      {"scale.json", "filters.response_scale is 1e+308"},
+      {"zero_scale.json", "filters.response_scale is 0"},
+      {"mean.json", "filters.mean[3]"},
+      {"zeros.json", "filters.unmixing[1] is all zeros"},
+      {"patch.json", "filters.patch_size"}};
+  for (const auto& [name, expected] : cases) {
+    const std::string message = errorOf(dir_ / name);
+    EXPECT_NE(message.find(expected), std::string::npos) << message;
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+  }
+  EXPECT_NE(errorOf(dir_).find("is a folder"), std::string::npos) << errorOf(dir_);
+}
+
 TEST_F(IcaFilterFile, BuilderReportsABadFilterFile) {
   write(dir_ / "bad.json", "{}");
   SaliencyParams params;
@@ -166,6 +202,27 @@ TEST(IcaTraining, LearnsFiltersThatPutSmAtAboutOneOnTheTrainingImages) {
   EXPECT_NEAR(sum / training.size(), 1.0, 1e-3);
   options.patches_per_image = 1;
   EXPECT_THROW(trainIcaFilters(training, options), SmartError);  // too few patches
+}
+
+// Flat images have nothing to learn from: training says so instead of writing filters of zeros
+// (which later gave saliency values of 5e12).
+TEST(IcaTraining, RefusesFlatTrainingImages) {
+  SaliencyParams params;
+  params.model = SaliencyModel::Icos;
+  SaliencyMapBuilder builder(params);
+  std::vector<SaliencyMaps> training(3);
+  for (SaliencyMaps& maps : training)
+    builder.compute(cv::Mat(96, 128, CV_8UC3, cv::Scalar(90, 120, 150)), maps);
+  IcaTrainingOptions options;
+  options.patch_size = 3;
+  options.components = 6;
+  options.patches_per_image = 200;
+  try {
+    trainIcaFilters(training, options);
+    ADD_FAILURE() << "trained filters on flat images";
+  } catch (const SmartError& e) {
+    EXPECT_NE(std::string(e.what()).find("flat"), std::string::npos) << e.what();
+  }
 }
 
 TEST(IcaFilters, ShippedDefaultFileLoads) {

@@ -98,6 +98,45 @@ TEST_F(SaliencyCommand, BadImagesGiveOneLineErrors) {
                      "larger than the limit");
 }
 
+// Truncated files are refused (a JPEG cut short used to decode with a warning and be used), in
+// one line: libpng's and libjpeg's own messages do not reach stderr. A huge image is refused
+// from its header, before it is decoded.
+TEST_F(SaliencyCommand, TruncatedAndHugeImagesAreRefusedBeforeDecodingInOneLine) {
+  const cv::Mat image = test::symmetricAmongClutter(0).image;
+  std::vector<unsigned char> jpeg, png_bytes;
+  ASSERT_TRUE(cv::imencode(".jpg", image, jpeg));
+  ASSERT_TRUE(cv::imencode(".png", image, png_bytes));
+  const auto writeCut = [&](const std::string& name, const std::vector<unsigned char>& bytes) {
+    std::ofstream(dir_ / name, std::ios::binary)
+        .write(reinterpret_cast<const char*>(bytes.data()), bytes.size() * 2 / 3);
+    return (dir_ / name).string();
+  };
+  expectOneLineError({"saliency", writeCut("cut.jpg", jpeg)}, "truncated JPEG");
+  expectOneLineError({"saliency", writeCut("cut.png", png_bytes)}, "cut.png: cannot decode");
+  // 20000 x 20000 from the header alone: the rest of the file is never looked at.
+  std::vector<unsigned char> header(png_bytes.begin(), png_bytes.begin() + 33);
+  for (int at : {16, 20}) {
+    header[at] = 0, header[at + 1] = 0, header[at + 2] = 0x4e, header[at + 3] = 0x20;
+  }
+  header.insert(header.end(), png_bytes.begin() + 33, png_bytes.end());
+  {
+    std::ofstream(dir_ / "big.png", std::ios::binary)
+        .write(reinterpret_cast<const char*>(header.data()), header.size());
+  }
+  expectOneLineError({"saliency", (dir_ / "big.png").string()},
+                     "image is 20000x20000 (header), larger than the limit");
+  expectOneLineError({"saliency", dir_.string()}, "is a folder");
+}
+
+TEST_F(SaliencyCommand, IcaTrainRefusesFlatImages) {
+  const std::string flat = png("flat.png", cv::Mat(120, 160, CV_8UC3, test::kGrey));
+  const std::string out = (dir_ / "filters.json").string();
+  expectOneLineError({"ica-train", "--images", flat + "," + flat, "--patch-size", "3",
+                      "--components", "4", "--out", out},
+                     "flat");
+  EXPECT_FALSE(fs::exists(out));
+}
+
 TEST_F(SaliencyCommand, BadFilterFilesGiveOneLineErrors) {
   const std::string image =
       png("disc.png", test::discOnGrey(160, 120, {50, 60}, 8, cv::Scalar(230, 0, 0)));

@@ -14,6 +14,7 @@ add_executable(smart
   config_command.cc
   config_option.cc
   calibrate_command.cc
+  validators.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and

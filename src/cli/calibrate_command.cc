@@ -18,6 +18,7 @@
 #include "calibration/stereo_calibration.h"
 #include "calibration/view_collector.h"
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "config/smart_config.h"
 #include "core/error.h"
 #include "head/head_defaults.h"
@@ -371,7 +372,9 @@ void registerCalibrateCommand(CLI::App& app) {
       ->default_val("9x6");
   cmd->add_option("--square", args->square_m, "Side of one square, metres (measure it)")
       ->default_val(0.025);
-  cmd->add_option("--out", args->out, "Calibration file to write (YAML)")->required();
+  cmd->add_option("--out", args->out, "Calibration file to write (YAML)")
+      ->required()
+      ->check(outputFile());
   cmd->add_option("--min-views", args->min_views, "Fewest usable pairs to calibrate from")
       ->default_val(6);
   cmd->add_option("--views", args->views,

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "eval/attention_eval.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
@@ -42,6 +43,7 @@ void registerTable1(CLI::App* eval) {
       ->check(CLI::IsMember({"disc", "proto-object"}))
       ->default_str("disc");
   cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")
+      ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
@@ -99,6 +101,7 @@ void registerTable2(CLI::App* eval) {
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val(o->model);
   cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")
+      ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
@@ -145,7 +148,9 @@ void registerPopout(CLI::App* eval) {
   cmd->add_option("--scenes", o->scenes, "Generated scenes")->default_val(20);
   cmd->add_option("--seed", o->seed, "Seed of the first scene")->default_val(1);
   cmd->add_option("--objects", o->objects, "Objects per scene")->default_val(8);
-  cmd->add_option("--fixations", o->fixations, "Fixations per scene and condition")->default_val(5);
+  cmd->add_option("--fixations", o->fixations, "Fixations per scene and condition")
+      ->default_val(5)
+      ->check(atLeast(1));
   cmd->add_option("--tau", o->tau_m, "Depth constant tau of S*exp(-z/tau), metres")
       ->default_val(o->tau_m);
   cmd->add_option("--master-regions", o->master_regions,
@@ -154,6 +159,7 @@ void registerPopout(CLI::App* eval) {
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")
+      ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
@@ -197,10 +203,12 @@ void registerEvalCommand(CLI::App& app) {
   cmd->add_option("--scenes", o->generated_scenes, "Generated scenes (besides the hand-made ones)")
       ->default_val(20);
   cmd->add_option("--seed", o->seed, "Seed of the first generated scene")->default_val(1);
-  cmd->add_option("--fixations", o->fixations_per_scene, "Fixations per scene")->default_val(5);
+  cmd->add_option("--fixations", o->fixations_per_scene, "Fixations per scene")
+      ->default_val(5)
+      ->check(atLeast(1));
   cmd->add_option("--max-frames", o->max_frames_per_scene, "Control frames per scene at most")
       ->default_val(o->max_frames_per_scene)
-      ->check(CLI::PositiveNumber);
+      ->check(atLeast(1));
   cmd->add_option("--scene", o->extra_scenes,
                   "Evaluate only this MJCF scene (repeatable; instead of the hand-made and "
                   "generated ones)")
@@ -212,7 +220,7 @@ void registerEvalCommand(CLI::App& app) {
                   "the scenes rendered at the angles it reports");
   cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
   addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
-  cmd->add_option("--out", *out, "Output folder")->required();
+  cmd->add_option("--out", *out, "Output folder")->check(outputFolder())->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();

@@ -15,6 +15,7 @@
 
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -167,7 +168,7 @@ void registerIcaTrainCommand(CLI::App& app) {
   cmd->add_option("--seed", args->training.seed, "Patch sampling and FastICA seed")->default_val(1);
   cmd->add_flag("--figure-gate", args->figure_gate,
                 "Learn on symmetry maps gated by figure and ground (not in the paper)");
-  cmd->add_option("--out", args->out, "Output filter file (JSON)")->required();
+  cmd->add_option("--out", args->out, "Output filter file (JSON)")->required()->check(outputFile());
   addConfigOption(*cmd, args->config);
   cmd->callback([cmd, args] { runIcaTrain(*cmd, *args); });
 }

@@ -8,6 +8,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/error.h"
 
 int main(int argc, char** argv) {
@@ -26,6 +27,11 @@ int main(int argc, char** argv) {
   smart::cli::registerViewCommand(app);
   smart::cli::registerConfigCommand(app);
   smart::cli::registerCalibrateCommand(app);
+  smart::cli::requireFiniteNumbers(app);
+  // A bad argument is one line too, like every other error (CLI11 adds a second one).
+  app.failure_message([](const CLI::App*, const CLI::Error& e) {
+    return "smart: error: " + std::string(e.what()) + " (smart --help)\n";
+  });
   // The libraries' log goes to stderr: stdout carries the commands' JSON.
   spdlog::set_default_logger(spdlog::stderr_color_st("smart"));
   spdlog::set_pattern("[%l] %v");
@@ -35,7 +41,8 @@ int main(int argc, char** argv) {
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; a bad argument exits 1 like every other error.
+    return app.exit(e) == 0 ? 0 : 1;
   } catch (const smart::SmartError& e) {
     std::cerr << "smart: error: " << e.what() << "\n";
     return 1;

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "config/smart_config.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -55,6 +56,7 @@ cv::Mat depthMillimetres(const cv::Mat& depth_m) {
 }
 
 void runRender(const RenderArgs& a) {
+  checkOutputFolder(a.out, "--out");
   MujocoHead head(a.scene);
   head.setBaseline(a.baseline);
   if (!a.joints.empty()) head.setPose(parseJointVector(a.joints));
@@ -67,11 +69,14 @@ void runRender(const RenderArgs& a) {
   StereoFrame frame;
   cameras.grab(frame, kRenderAll);
 
+  // All seven files or none: a bad target (a folder named right.png) leaves the others as they
+  // were.
+  std::vector<std::pair<fs::path, std::string>> files;
   for (Eye e : {Eye::Left, Eye::Right}) {
     const std::string n(kEyeNames[static_cast<int>(e)]);
-    writePngAtomically(out / (n + ".png"), frame.eye(e).color);
-    writePngAtomically(out / (n + "_depth.png"), depthMillimetres(frame.eye(e).depth));
-    writePngAtomically(out / (n + "_seg.png"), frame.eye(e).segmentation);
+    files.emplace_back(out / (n + ".png"), encodePng(frame.eye(e).color));
+    files.emplace_back(out / (n + "_depth.png"), encodePng(depthMillimetres(frame.eye(e).depth)));
+    files.emplace_back(out / (n + "_seg.png"), encodePng(frame.eye(e).segmentation));
   }
   nlohmann::json joints;
   const JointVector q = head.jointAngles();
@@ -92,7 +97,8 @@ void runRender(const RenderArgs& a) {
   // The cameras' true parameters (ground truth stays geometric: depth and segmentation are the
   // scene's, remapped through the lens to the pixels of the delivered images).
   if (const CameraPairTruth* t = cameras.truth()) info["camera_model"] = toJson(*t);
-  writeTextAtomically(out / "camera.json", info.dump(2) + "\n");
+  files.emplace_back(out / "camera.json", info.dump(2) + "\n");
+  writeFilesAtomically(files);
   std::cout << "rendered " << a.width << "x" << a.height << " stereo pair of " << a.scene
             << " (EGL " << gl.platform() << ") into " << out.string()
             << ": left.png right.png left_depth.png right_depth.png left_seg.png right_seg.png "
@@ -106,7 +112,7 @@ void registerRenderCommand(CLI::App& app) {
   auto args = std::make_shared<RenderArgs>();
   cmd->add_option("--scene", args->scene, "Scene MJCF file (includes models/smart_head.xml)")
       ->required();
-  cmd->add_option("--out", args->out, "Output folder")->required();
+  cmd->add_option("--out", args->out, "Output folder")->required()->check(outputFolder());
   cmd->add_option("--width", args->width, "Image width in pixels")->default_val(kDefaultImageWidth);
   cmd->add_option("--height", args->height, "Image height in pixels")
       ->default_val(kDefaultImageHeight);

@@ -10,6 +10,7 @@
 #include "cli/backend_options.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "controllers/observer_list.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
@@ -120,9 +121,12 @@ void registerRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Closed-loop attention and vergence on a head (headless)");
   auto args = std::make_shared<RunArgs>();
   addBackendOptions(*cmd, args->backend);
-  cmd->add_option("--fixations", args->fixations, "Fixations to make")->default_val(5);
+  cmd->add_option("--fixations", args->fixations, "Fixations to make")
+      ->default_val(5)
+      ->check(atLeast(1));
   cmd->add_option("--max-frames", args->max_frames,
-                  "Give up after this many control frames (0: 40 per fixation)");
+                  "Give up after this many control frames (0: 40 per fixation)")
+      ->check(atLeast(0));
   cmd->add_option("--memory", args->memory, "Top-down preference memory file (smart train)");
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
@@ -130,9 +134,10 @@ void registerRunCommand(CLI::App& app) {
                   "ICA filter file (default: models/ica_filters_default)");
   cmd->add_option("--seed", args->seed, "Seed of the start pose (0: all joints at zero)")
       ->default_val(0);
-  cmd->add_option("--log", args->log, "JSON Lines log of every event");
+  cmd->add_option("--log", args->log, "JSON Lines log of every event")->check(outputFile());
   cmd->add_option("--record", args->record,
-                  "Folder for per-frame PNGs and vergence.avi: what smart view shows");
+                  "Folder for per-frame PNGs and vergence.avi: what smart view shows")
+      ->check(outputFolder());
   addConfigOption(*cmd, args->config);
   addCameraModelOption(*cmd, args->camera);
   cmd->callback([cmd, args] { runClosedLoop(*cmd, *args); });

@@ -14,6 +14,7 @@
 #include "attention/preference_modulator.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "saliency/saliency_map_builder.h"
@@ -113,7 +114,8 @@ void registerSaliencyCommand(CLI::App& app) {
   cmd->add_option("--memory", args->memory,
                   "Preference/refusal memory (smart train) that modulates the scan path");
   cmd->add_option("--out", args->out,
-                  "Folder for saliency.png scanpath.png I.png C.png O.png S.png");
+                  "Folder for saliency.png scanpath.png I.png C.png O.png S.png")
+      ->check(outputFolder());
   addConfigOption(*cmd, args->config);
   cmd->callback([cmd, args] { runSaliency(*cmd, *args); });
 }

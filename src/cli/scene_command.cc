@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "sim/scene_generator.h"
@@ -25,7 +26,7 @@ void registerSceneCommand(CLI::App& app) {
                 "Lower checkered wall with sky above, checkered floor, pillars (Table 1 scenes)");
   cmd->add_flag("--one-target", options->one_target,
                 "Object 1 is the Table 2 target (class \"lips\"), the others distractors");
-  cmd->add_option("--out", *out, "Output MJCF file")->required();
+  cmd->add_option("--out", *out, "Output MJCF file")->required()->check(outputFile());
   cmd->callback([options, out] {
     options->head_include = headIncludePathFor(*out, headModelFile());
     writeTextAtomically(*out, generateScene(*options));

@@ -11,6 +11,7 @@
 #include "calibration/calibration_file.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -131,7 +132,9 @@ void registerStereoCommand(CLI::App& app) {
       ->default_val(kDefaultBaselineM);
   cmd->add_option("--hfov", args->pair.hfov_deg, "Horizontal field of view, degrees")
       ->default_val(50.0);
-  cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")->default_val(5);
+  cmd->add_option("--landmarks", args->pair.landmarks, "Verified landmarks wanted")
+      ->default_val(5)
+      ->check(atLeast(1));
   addCalibrationOption(*cmd, args->calibration,
                        "the pair is rectified by it, and its focal length and baseline replace "
                        "--hfov and --baseline");
@@ -141,7 +144,8 @@ void registerStereoCommand(CLI::App& app) {
       ->default_val(args->pair.landmark.epipolar_tolerance_px);
   cmd->add_option("--model", args->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
-  cmd->add_option("--out", args->out, "Folder for landmarks.png and landmarks.json");
+  cmd->add_option("--out", args->out, "Folder for landmarks.png and landmarks.json")
+      ->check(outputFolder());
   addConfigOption(*cmd, args->config);
   cmd->callback([cmd, args] { runStereo(*cmd, *args); });
 }

@@ -12,6 +12,7 @@
 #include "attention/scan_path_training.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/validators.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "head/head_defaults.h"
@@ -123,7 +124,8 @@ void registerTrainCommand(CLI::App& app) {
   cmd->add_option("--refuse", args->refuse, "Object class to refuse (repeatable)");
   cmd->add_option("--memory", args->memory,
                   "Memory file: trained further when it exists, else created")
-      ->required();
+      ->required()
+      ->check(outputFile());
   cmd->add_flag("--interactive", args->interactive,
                 "Ask at the terminal (y/n/skip) for each region, shown in a PNG");
   cmd->add_option("--review-dir", args->review_dir,

@@ -16,14 +16,22 @@
 
 namespace smart {
 
+std::string encodePng(const cv::Mat& image) {
+  require(!image.empty(), "cannot encode an empty image as PNG");
+  std::vector<unsigned char> bytes;
+  require(cv::imencode(".png", image, bytes), "cannot encode the image as PNG");
+  return std::string(bytes.begin(), bytes.end());
+}
+
 void writePngAtomically(const std::filesystem::path& path, const cv::Mat& image) {
   require(!image.empty(), "cannot write " + path.string() + ": empty image");
-  std::vector<unsigned char> bytes;
-  require(cv::imencode(".png", image, bytes), "cannot encode " + path.string() + " as PNG");
-  writeFileAtomically(path, [&](std::ostream& out) {
-    out.write(reinterpret_cast<const char*>(bytes.data()),
-              static_cast<std::streamsize>(bytes.size()));
-  });
+  std::string bytes;
+  try {
+    bytes = encodePng(image);
+  } catch (const SmartError&) {
+    throw SmartError("cannot encode " + path.string() + " as PNG");
+  }
+  writeTextAtomically(path, bytes);
 }
 
 namespace {

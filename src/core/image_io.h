@@ -5,12 +5,15 @@
 #include <filesystem>
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 #include <string_view>
 
 namespace smart {
 
 // 8-bit (1 or 3 channels, BGR) or 16-bit single-channel images.
 void writePngAtomically(const std::filesystem::path& path, const cv::Mat& image);
+// The PNG file's bytes (for writeFilesAtomically); throws SmartError for an empty image.
+std::string encodePng(const cv::Mat& image);
 
 inline constexpr long kMaxImageFilePixels = 8192L * 8192L;
 

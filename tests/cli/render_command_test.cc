@@ -84,6 +84,20 @@ TEST(RenderCommand, RefusesBadInputWithOneLine) {
   std::filesystem::remove_all(dir);
 }
 
+// All or nothing: right.png a folder in --out used to leave the left images written.
+TEST(RenderCommand, WritesAllItsFilesOrNone) {
+  const std::string out = test::makeTempDir("render-partial");
+  std::filesystem::create_directories(out + "/right.png");
+  expectOneLineError(runSmart({"render", "--scene", kTableTop, "--out", out}),
+                     "right.png: is a folder");
+  for (const char* f : {"left.png", "left_depth.png", "left_seg.png", "camera.json"})
+    EXPECT_FALSE(std::filesystem::exists(out + "/" + f)) << f;
+  int entries = 0;
+  for ([[maybe_unused]] const auto& e : std::filesystem::directory_iterator(out)) ++entries;
+  EXPECT_EQ(entries, 1) << "no temporary left";
+  std::filesystem::remove_all(out);
+}
+
 TEST(SceneCommand, SameSeedSameFile) {
   const std::string dir = test::makeTempDir("scene-cli");
   ASSERT_EQ(runSmart({"scene", "--seed", "7", "--objects", "9", "--out", dir + "/a.xml"}).exit_code,

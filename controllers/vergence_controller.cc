@@ -15,6 +15,7 @@
 #include "controllers/neck_policy.h"
 #include "controllers/object_aim.h"
 #include "controllers/vergence_command.h"
+#include "core/running_median.h"
 #include "stereo/triangulation.h"
 
 namespace smart {
@@ -24,13 +25,6 @@ using Clock = std::chrono::steady_clock;
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  const size_t mid = v.size() / 2;
-  std::nth_element(v.begin(), v.begin() + mid, v.end());
-  return v[mid];
 }
 
 }  // namespace
@@ -68,7 +62,8 @@ struct VergenceController::Impl {
   int fixation_index = 0;
   double first_frame_time = 0;
   RunSummary summary;
-  std::vector<double> t_grab, t_saliency, t_select, t_track, t_command, t_total;
+  // Per-stage medians in fixed memory: a run of any length keeps its RSS flat.
+  RunningMedian t_grab, t_saliency, t_select, t_track, t_command, t_total;
   // The joint angles read at the last frames, by frame number: late images (StereoFrame::
   // frames_late) are paired with the angles they were exposed at.
   static constexpr int kAngleHistory = 16;
@@ -359,15 +354,15 @@ struct VergenceController::Impl {
       obs->onFrame(view);
     }
     ++summary.frames;
-    t_grab.push_back(times.grab_ms);
+    t_grab.add(times.grab_ms);
     if (searched) {
-      t_saliency.push_back(times.saliency_ms);
-      t_select.push_back(times.select_ms);
+      t_saliency.add(times.saliency_ms);
+      t_select.add(times.select_ms);
     } else if (was_verging) {
-      t_track.push_back(times.track_ms);
+      t_track.add(times.track_ms);
     }
-    t_command.push_back(times.command_ms);
-    t_total.push_back(times.total_ms);
+    t_command.add(times.command_ms);
+    t_total.add(times.total_ms);
   }
 };
 
@@ -410,8 +405,8 @@ void VergenceController::reset() {
 RunSummary VergenceController::summary() const {
   const Impl& s = *impl_;
   RunSummary out = s.summary;
-  out.median = {median(s.t_grab),  median(s.t_saliency), median(s.t_select),
-                median(s.t_track), median(s.t_command),  median(s.t_total)};
+  out.median = {s.t_grab.median(),  s.t_saliency.median(), s.t_select.median(),
+                s.t_track.median(), s.t_command.median(),  s.t_total.median()};
   return out;
 }
 

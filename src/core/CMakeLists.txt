@@ -3,6 +3,7 @@ add_library(smart_core
   atomic_file.cc
   image_io.cc
   file_read.cc
+  running_median.cc
   pinhole_camera.cc
   find_program.cc
 )

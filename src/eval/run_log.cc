@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 
 namespace smart {
@@ -16,9 +17,12 @@ nlohmann::json numberOrNull(double v) {
 RunLog::RunLog(const std::filesystem::path& path, const GroundTruth* truth, std::string scene_label)
     : path_(path), truth_(truth), scene_(std::move(scene_label)) {
   if (path_.empty()) return;
+  // A log path that can never be written (a folder, a device) fails now, not after the run.
+  checkOutputFile(path_, "log");
+  target_ = outputTarget(path_);
   std::error_code ec;
-  if (path_.has_parent_path()) std::filesystem::create_directories(path_.parent_path(), ec);
-  partial_ = path_;
+  if (target_.has_parent_path()) std::filesystem::create_directories(target_.parent_path(), ec);
+  partial_ = target_;
   partial_ += ".partial";
   out_.open(partial_, std::ios::trunc);
   require(out_.good(), "cannot write log " + partial_.string());
@@ -74,7 +78,6 @@ void RunLog::onFixation(const FixationEvent& f) {
 }
 
 void RunLog::onRejection(const RejectionEvent& r) {
-  rejections_.push_back(r);
   nlohmann::json j = {{"event", "rejected"},
                       {"t", r.t},
                       {"master", std::string(kEyeNames[static_cast<int>(r.master)])},
@@ -114,7 +117,7 @@ void RunLog::finish(const RunSummary& summary, const nlohmann::json& extra) {
   if (!out_.is_open()) return;
   out_.close();
   std::error_code ec;
-  std::filesystem::rename(partial_, path_, ec);
+  std::filesystem::rename(partial_, target_, ec);
   require(!ec,
           "cannot rename " + partial_.string() + " to " + path_.string() + ": " + ec.message());
 }

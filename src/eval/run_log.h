@@ -1,7 +1,7 @@
 // RunLog: a VergenceObserver that writes the closed loop's events as JSON Lines (one object per
 // fixation or rejection, a summary last) and keeps each fixation with its ground truth
-// (GroundTruth). The file is written as FILE.partial line by line and renamed to FILE when the run
-// ends.
+// (GroundTruth); rejections are written, not kept, so a long run's memory stays flat. The file
+// is written as FILE.partial line by line and renamed to FILE when the run ends.
 #pragma once
 
 #include <filesystem>
@@ -35,7 +35,6 @@ class RunLog : public VergenceObserver {
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
   const std::vector<FixationRecord>& fixations() const { return fixations_; }
-  const std::vector<RejectionEvent>& rejections() const { return rejections_; }
 
   static nlohmann::json fixationJson(const FixationRecord& r);
   static nlohmann::json summaryJson(const RunSummary& s);
@@ -43,12 +42,11 @@ class RunLog : public VergenceObserver {
  private:
   void writeLine(const nlohmann::json& j);
 
-  std::filesystem::path path_, partial_;
+  std::filesystem::path path_, target_, partial_;  // target_: path_ through its symlinks
   std::ofstream out_;
   const GroundTruth* truth_;
   std::string scene_;
   std::vector<FixationRecord> fixations_;
-  std::vector<RejectionEvent> rejections_;
 };
 
 }  // namespace smart

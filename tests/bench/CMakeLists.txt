@@ -13,3 +13,10 @@ target_compile_definitions(smart_bench PRIVATE SMART_DEFAULT_DATA_DIR="${SMART_S
 if(TARGET smart_saliency)
   target_link_libraries(smart_bench PRIVATE opencv_saliency)
 endif()
+
+# smart_soak: memory over a long closed-loop run (issue 30; scripts/soak runs it on every
+# hand-made scene).
+if(TARGET smart_backends AND TARGET smart_eval)
+  add_executable(smart_soak soak.cc)
+  target_link_libraries(smart_soak PRIVATE smart_backends smart_eval smart_controllers CLI11::CLI11)
+endif()

@@ -34,7 +34,7 @@ function(smart_add_test name label)
                                   RUN_SERIAL ${serial})
 endfunction()
 
-foreach(area core head sim camera saliency attention stereo calibration controllers config backends eval hw cli viewer)
+foreach(area core head sim camera saliency attention stereo calibration controllers config backends eval hw cli viewer fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

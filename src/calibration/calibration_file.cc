@@ -102,10 +102,20 @@ cv::Mat readMatrixField(const cv::FileStorage& fs, const std::string& key, int r
   const std::string expected =
       "expected a " + sizeText(rows, cols) + " opencv-matrix of doubles (dt: d)";
   if (!node.isMap()) throw SmartError(file + ": " + key + ": " + expected);
+  // The size the file declares is checked before OpenCV allocates it (rows: 100000000 asked for
+  // 48 GB; found by the fuzzer).
+  const cv::FileNode r = node["rows"], c = node["cols"];
+  if (!r.isInt() || !c.isInt())
+    throw SmartError(file + ": " + key + ": " + expected + ", found no rows and cols");
+  const int declared_rows = static_cast<int>(r), declared_cols = static_cast<int>(c);
+  if (!((declared_rows == rows && declared_cols == cols) ||
+        (vector && declared_rows == cols && declared_cols == rows)))
+    throw SmartError(file + ": " + key + ": " + expected + ", found " +
+                     sizeText(declared_rows, declared_cols));
   cv::Mat m;
   try {
     node >> m;
-  } catch (const cv::Exception&) {
+  } catch (const std::exception&) {
     throw SmartError(file + ": " + key + ": " + expected + ", found an unreadable matrix");
   }
   if (vector && m.rows == cols && m.cols == rows) m = m.reshape(1, rows);
@@ -215,6 +225,10 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
     const std::string why = oneLine(e.err);
     throw SmartError(file + ": not an OpenCV FileStorage YAML/XML file" +
                      (why.find(' ') != std::string::npos ? " (" + why + ")" : ""));
+  } catch (const std::exception& e) {
+    // OpenCV's parser itself failing on a malformed file (a length_error from a string size it
+    // read, found by the fuzzer).
+    throw SmartError(file + ": not an OpenCV FileStorage YAML/XML file (" + e.what() + ")");
   }
   require(fs.isOpened() && fs.root().isMap() && fs.root().size() > 0,
           file + ": not an OpenCV FileStorage YAML/XML file");

@@ -259,6 +259,8 @@ json readJsonFile(const std::filesystem::path& path, const char* what) {
   } catch (const json::parse_error& e) {
     throw SmartError(path.string() + ": not a JSON " + what + " (byte " + std::to_string(e.byte) +
                      ": " + e.what() + ")");
+  } catch (const json::exception& e) {  // a number too large for a double: 1e871
+    throw SmartError(path.string() + ": not a JSON " + what + " (" + e.what() + ")");
   }
 }
 

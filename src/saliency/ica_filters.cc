@@ -105,6 +105,8 @@ IcaFilters readIcaFilters(const std::filesystem::path& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw SmartError(where + ": not an ICA filter file (invalid JSON at byte " +
                      std::to_string(e.byte) + ")");
+  } catch (const nlohmann::json::exception& e) {  // a number too large for a double: 1e871
+    throw SmartError(where + ": not an ICA filter file (" + e.what() + ")");
   }
   require(file.is_object() && file.value("format", "") == kFormat,
           where + ": field \"format\" must be \"" + kFormat + "\"");

@@ -11,6 +11,7 @@
 #include <opencv2/calib3d.hpp>
 
 #include "core/error.h"
+#include "core/image_io.h"
 #include "support/run_smart.h"
 
 namespace smart {
@@ -214,6 +215,19 @@ TEST_F(CalibrationFileTest, AFileThatIsNotFileStorageIsRefused) {
         << "'" << text << "'";
   }
   EXPECT_THAT(readError(dir_ / "absent.yml"), HasSubstr("absent.yml"));
+}
+
+// What the fuzzer found (tests/fuzz): a matrix declaring 100000000 rows made OpenCV allocate
+// 48 GB before its size was checked; a malformed key line made OpenCV's parser throw
+// std::length_error past the reader's cv::Exception handler (the process aborted).
+TEST_F(CalibrationFileTest, WhatTheFuzzerFoundIsRefusedInOneLine) {
+  const fs::path huge = editedFile("T",
+                                   "T: !!opencv-matrix\n   rows: 100000000\n   cols: 1\n   dt: d\n"
+                                   "   data: [ 0.1 ]");
+  EXPECT_THAT(readError(huge), AllOf(HasSubstr("T: expected a 3x1"), HasSubstr("100000000x1")));
+  const fs::path found = projectDataDir() / "tests/fuzz/corpus/calibration_file";
+  for (const char* name : {"found_length_error.yml", "found_huge_matrix.yml"})
+    EXPECT_THAT(readError(found / name), HasSubstr(name));
 }
 
 TEST_F(CalibrationFileTest, ARefusedWriteWritesNothing) {

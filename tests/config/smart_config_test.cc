@@ -103,6 +103,17 @@ TEST(SmartConfig, AFileThatIsNotJsonIsRefusedWithWhere) {
         << e.what();
   }
   EXPECT_THROW(loadConfig(std::filesystem::path(dir) / "missing.json"), SmartError);
+  // A number too large for a double: nlohmann's out_of_range, which escaped as a foreign
+  // exception (found by the fuzzer, tests/fuzz).
+  const std::filesystem::path huge = std::filesystem::path(dir) / "huge.json";
+  std::ofstream(huge) << "{\"camera\": {\"width\": 1e871}}";
+  try {
+    loadConfig(huge);
+    FAIL() << "accepted";
+  } catch (const SmartError& e) {
+    EXPECT_EQ(std::string(e.what()).rfind(huge.string() + ": not a JSON configuration", 0), 0u)
+        << e.what();
+  }
   std::filesystem::remove_all(dir);
 }
 

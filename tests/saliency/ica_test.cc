@@ -156,6 +156,14 @@ TEST_F(IcaFilterFile, RefusesNumbersThatAreNotFiniteOrOutOfRangeEvenWithAValidCh
     EXPECT_EQ(message.find('\n'), std::string::npos) << message;
   }
   EXPECT_NE(errorOf(dir_).find("is a folder"), std::string::npos) << errorOf(dir_);
+  // A number too large for a double is nlohmann's out_of_range, not a parse error: it escaped
+  // as a foreign exception (found by the fuzzer, tests/fuzz).
+  std::string overflow = text(dir_ / "f.json");
+  overflow.replace(overflow.find("\"response_scale\": 2.5"), 21, "\"response_scale\": 9e999");
+  write(dir_ / "overflow.json", overflow);
+  EXPECT_NE(errorOf(dir_ / "overflow.json").find("overflow.json: not an ICA filter file"),
+            std::string::npos)
+      << errorOf(dir_ / "overflow.json");
 }
 
 TEST_F(IcaFilterFile, BuilderReportsABadFilterFile) {

@@ -23,6 +23,9 @@ class ObserverList : public VergenceObserver {
   void onFrame(const FrameView& v) override {
     for (auto* o : observers_) o->onFrame(v);
   }
+  void onLinkOutage(const LinkOutage& l) override {
+    for (auto* o : observers_) o->onLinkOutage(l);
+  }
 
  private:
   std::vector<VergenceObserver*> observers_;

@@ -22,6 +22,8 @@ namespace smart {
 namespace {
 
 using Clock = std::chrono::steady_clock;
+// The firmware's link watchdog (hw/firmware/control.h, SMART_FW_LINK_TIMEOUT_MS): motors off.
+constexpr double kMotorsIdleAfterS = 0.25;
 
 double msSince(Clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
@@ -305,6 +307,17 @@ struct VergenceController::Impl {
     // head with --cameras sim) renders at the angles just read, so the geometry of this frame
     // uses the angles its images were taken at.
     HeadState state = head.read();
+    // A link that was down (a radio dropping out) and came back: logged; after one long enough
+    // for the firmware to idle the motors the landmark's track is stale, so the search starts
+    // over from what the eyes see now (the landmark is not masked: it was not at fault).
+    for (LinkOutage& outage : head.takeLinkOutages()) {
+      outage.ended_at_s = state.time;
+      if (obs) obs->onLinkOutage(outage);
+      if (phase == Phase::Verge && outage.duration_s > kMotorsIdleAfterS) {
+        spdlog::debug("link down {:.2f} s: the landmark is looked for again", outage.duration_s);
+        phase = Phase::Search;
+      }
+    }
     if (summary.frames == 0) first_frame_time = state.time;
     if (!started) {
       neck.start(state);

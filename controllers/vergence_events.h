@@ -8,6 +8,7 @@
 #include <opencv2/core.hpp>
 #include <string>
 
+#include "head/head_backend.h"
 #include "head/head_joints.h"
 #include "head/stereo_frame.h"
 #include "saliency/saliency_maps.h"
@@ -64,6 +65,8 @@ class VergenceObserver {
   virtual void onFixation(const FixationEvent&) {}
   virtual void onRejection(const RejectionEvent&) {}
   virtual void onFrame(const FrameView&) {}
+  // The link to the head came back after an outage (HeadBackend::takeLinkOutages).
+  virtual void onLinkOutage(const LinkOutage&) {}
 };
 
 struct RunSummary {

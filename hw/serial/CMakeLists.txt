@@ -5,4 +5,4 @@ add_library(smart_hw serial_port.cc serial_link.cc serial_head.cc video_stereo_s
 target_include_directories(smart_hw PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}
                            PRIVATE ${SMART_HEAD_CONSTANTS_DIR} ${SMART_SOURCE_DIR}/hw/firmware)
 target_link_libraries(smart_hw PUBLIC smart_head smart_hw_protocol PRIVATE opencv_videoio
-                      opencv_imgproc)
+                      opencv_imgproc spdlog::spdlog fmt::fmt)

@@ -86,7 +86,10 @@ SerialHead::SerialHead(const SerialHeadOptions& options, std::unique_ptr<StereoS
 
 SerialHead::~SerialHead() {
   try {
-    link_.stop();  // leave the motors off, not chasing the last target
+    // Leave the motors off, not chasing the last target; a lost link is not waited for again
+    // (the run that ends may be ending because of it).
+    link_.setGiveUp(std::chrono::milliseconds(0));
+    link_.stop();
   } catch (const SmartError&) {
     // The link is gone; the firmware's watchdog stops the motors within 250 ms.
   }
@@ -121,7 +124,17 @@ HeadState SerialHead::read() {
   }
   moved_state_.reset();
   last_angles_ = h.angles;
+  last_time_s_ = h.time;
   return h;
+}
+
+std::vector<LinkOutage> SerialHead::takeLinkOutages() {
+  std::vector<LinkOutage> out;
+  for (const SerialOutage& o : link_.takeOutages())
+    out.push_back({moved_state_ ? moved_state_->time : last_time_s_,
+                   std::chrono::duration<double>(o.ended - o.began).count(),
+                   messageName(o.request_type)});
+  return out;
 }
 
 void SerialHead::write(const JointVector& targets) {

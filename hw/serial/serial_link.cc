@@ -1,5 +1,8 @@
 #include "serial_link.h"
 
+#include <fmt/format.h>
+#include <spdlog/spdlog.h>
+
 #include <array>
 
 #include "core/error.h"
@@ -57,6 +60,7 @@ SerialLink::SerialLink(const SerialLinkOptions& options)
     : options_(options), port_(options.port, options.baud) {
   require(options.retries >= 0, "serial: retries must be >= 0");
   require(options.reply_timeout.count() > 0, "serial: reply timeout must be positive");
+  require(options.give_up.count() >= 0, "serial: give-up time must be >= 0");
   smart_parser_init(&parser_);
 }
 
@@ -68,22 +72,53 @@ const smart_frame& SerialLink::request(uint8_t type, const uint8_t* payload, uin
   have_reply_ = false;
   Expect expect{type, seq_, &reply_, &have_reply_, &stats_.stale_replies};
   std::array<uint8_t, 256> buffer{};
-  for (int attempt = 0; attempt <= options_.retries; ++attempt) {
+  using Clock = std::chrono::steady_clock;
+  const Clock::time_point first_try = Clock::now();
+  bool down = false;
+  // The same frame, same sequence number, until it is answered: every request is idempotent
+  // (absolute targets), so a late reply to an earlier try is as good as the last one's.
+  for (int attempt = 0;; ++attempt) {
     if (attempt > 0) stats_.resends++;
     port_.write(frame.data(), size);
-    const auto deadline = std::chrono::steady_clock::now() + options_.reply_timeout;
+    const auto deadline = Clock::now() + options_.reply_timeout;
     while (!have_reply_) {
-      const auto left = std::chrono::duration_cast<std::chrono::microseconds>(
-          deadline - std::chrono::steady_clock::now());
+      const auto left =
+          std::chrono::duration_cast<std::chrono::microseconds>(deadline - Clock::now());
       if (left.count() <= 0) break;
       const size_t n = port_.read(buffer.data(), buffer.size(), left);
       for (size_t i = 0; i < n; ++i) smart_parser_push(&parser_, buffer[i], onFrame, &expect);
     }
-    if (have_reply_) return reply_;
+    if (have_reply_) {
+      if (down) {
+        outages_.push_back({type, first_try, Clock::now(), attempt + 1});
+        stats_.outages++;
+        spdlog::warn("serial: {} on {} answered again after {:.2f} s ({} tries)", messageName(type),
+                     port_.device(),
+                     std::chrono::duration<double>(Clock::now() - first_try).count(), attempt + 1);
+      }
+      return reply_;
+    }
+    if (attempt == options_.retries) {
+      down = true;
+      spdlog::warn(
+          "serial: no reply to {} from {} after {} tries: link down, trying again for "
+          "up to {:.1f} s (the firmware idles the motors 250 ms after its last frame)",
+          messageName(type), port_.device(), attempt + 1, options_.give_up.count() / 1000.0);
+    }
+    if (attempt >= options_.retries && Clock::now() - first_try >= options_.give_up)
+      throw SmartError(fmt::format(
+          "serial: no reply to {} from {} for {:.1f} s ({} tries of {} ms): the link is lost, "
+          "giving up (the firmware has idled the motors)",
+          messageName(type), port_.device(),
+          std::chrono::duration<double>(Clock::now() - first_try).count(), attempt + 1,
+          options_.reply_timeout.count()));
   }
-  throw SmartError(std::string("serial: no reply to ") + messageName(type) + " from " +
-                   port_.device() + " after " + std::to_string(options_.retries + 1) +
-                   " tries of " + std::to_string(options_.reply_timeout.count()) + " ms");
+}
+
+std::vector<SerialOutage> SerialLink::takeOutages() {
+  std::vector<SerialOutage> out;
+  out.swap(outages_);
+  return out;
 }
 
 smart_pong SerialLink::ping() {

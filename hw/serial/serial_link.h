@@ -6,6 +6,7 @@
 #include <chrono>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "head/encoder.h"
 #include "head/head_defaults.h"
@@ -19,11 +20,21 @@ struct SerialLinkOptions {
   int baud = kDefaultBaud;
   // A 66-byte state frame takes 11.5 ms at 57600 baud; the ZigBee modules add latency.
   std::chrono::milliseconds reply_timeout{80};
-  int retries = 3;  // resends of an unanswered request before giving up
+  int retries = 3;  // resends of an unanswered request before the link counts as down
+  // A link that is down is tried again every reply_timeout until it answers (an outage, kept for
+  // takeOutages()), for at most this long from the first try; then SmartError.
+  std::chrono::milliseconds give_up{10000};
+};
+
+// An outage: retries + 1 tries went unanswered, and a later one was answered.
+struct SerialOutage {
+  uint8_t request_type = 0;
+  std::chrono::steady_clock::time_point began, ended;
+  int tries = 0;
 };
 
 struct SerialLinkStats {
-  uint64_t requests = 0, resends = 0, stale_replies = 0;
+  uint64_t requests = 0, resends = 0, stale_replies = 0, outages = 0;
   uint32_t bytes_dropped = 0, frames_bad = 0;  // the host parser's counters
 };
 
@@ -43,10 +54,13 @@ class SerialLink {
   smart_ack stop();
 
   SerialLinkStats stats() const;
+  void setGiveUp(std::chrono::milliseconds give_up) { options_.give_up = give_up; }
+  // The outages since the last call, oldest first.
+  std::vector<SerialOutage> takeOutages();
   const std::string& port() const { return port_.device(); }
 
  private:
-  // Sends the request until its reply comes; throws SmartError after the last retry.
+  // Sends the request until its reply comes; throws SmartError when none came within give_up.
   const smart_frame& request(uint8_t type, const uint8_t* payload, uint8_t length);
   smart_ack requestAck(uint8_t type, const uint8_t* payload, uint8_t length);
 
@@ -57,6 +71,7 @@ class SerialLink {
   uint8_t seq_ = 0;
   bool have_reply_ = false;
   SerialLinkStats stats_;
+  std::vector<SerialOutage> outages_;
 };
 
 // "SET_TARGETS" etc., for messages.

@@ -1,5 +1,7 @@
 #include "backends/backend_factory.h"
 
+#include <cmath>
+
 #include "backends/calibrated_head.h"
 #include "calibration/calibration_file.h"
 #include "core/error.h"
@@ -34,6 +36,7 @@ Backend makeSerialBackend(const BackendOptions& o) {
   SerialHeadOptions so;
   so.link.port = o.port;
   so.link.baud = o.baud;
+  so.link.give_up = std::chrono::milliseconds(std::lround(1000 * o.link_give_up_s));
   so.baseline = o.baseline;
   so.cameras.width = o.width;
   so.cameras.height = o.height;

@@ -25,6 +25,8 @@ struct BackendOptions {
   bool realtime = false;                // sim: wait() also waits on the wall clock
   std::string port;                     // serial
   int baud = kDefaultBaud;
+  // serial: a link that stops answering is tried again for this long, then the run ends
+  double link_give_up_s = 10;
   std::string cameras = "sim";  // serial: "sim" (render scene at the encoder angles), "LEFT,RIGHT"
   CameraModelParams camera;     // the simulated eyes' camera model (sim, --cameras sim)
   // A calibration file (smart calibrate): images undistorted, intrinsics, baseline and encoder

@@ -31,6 +31,7 @@ class CalibratedHead final : public HeadBackend {
   JointLimits limits() const override { return limits_; }
   EncoderCalibration encoder() const override { return inner_->encoder(); }
   double baseline() const override { return rectifier_.baseline(); }
+  std::vector<LinkOutage> takeLinkOutages() override { return inner_->takeLinkOutages(); }
 
   // The camera the undistorted images have: square pixels, the calibrated focal length, the
   // principal point at the image centre.

@@ -16,6 +16,11 @@ void addBackendOptions(CLI::App& cmd, BackendOptions& o) {
   cmd.add_flag("--realtime", o.realtime, "Run the simulation no faster than real time");
   cmd.add_option("--port", o.port, "Serial device of the head (--backend serial)");
   cmd.add_option("--baud", o.baud, "Serial baud rate")->default_val(kDefaultBaud);
+  cmd.add_option("--link-give-up", o.link_give_up_s,
+                 "Serial: seconds a link that stopped answering is tried again before the run "
+                 "ends (outages shorter than this are logged and the loop resumes)")
+      ->default_val(o.link_give_up_s)
+      ->check(CLI::Range(0.0, 3600.0));
   cmd.add_option("--cameras", o.cameras,
                  "Cameras of the serial backend: sim (render --scene at the encoder angles) or "
                  "LEFT,RIGHT video devices")

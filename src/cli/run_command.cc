@@ -43,6 +43,10 @@ class ProgressPrinter : public VergenceObserver {
     std::fprintf(stderr, "        t=%.2fs rejected (%.0f, %.0f): %s\n", r.t, r.region.x, r.region.y,
                  r.reason.c_str());
   }
+  void onLinkOutage(const LinkOutage& o) override {
+    std::fprintf(stderr, "        t=%.2fs link to the head down %.2f s (%s), resumed\n",
+                 o.ended_at_s, o.duration_s, o.request.c_str());
+  }
 
  private:
   int total_;
@@ -90,9 +94,11 @@ void runClosedLoop(const CLI::App& cmd, RunArgs a) {
                  {"config", configJson(config)}});
 
   std::printf(
-      "%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)\n",
+      "%d fixations, %d rejected, %d abandoned in %d control frames (%.2f s on the %s clock)%s\n",
       s.fixations, s.rejections, s.abandoned, s.frames, s.head_s,
-      backend.head->name() == "sim" ? "simulation" : "head's");
+      backend.head->name() == "sim" ? "simulation" : "head's",
+      log.linkOutages() > 0 ? (", " + std::to_string(log.linkOutages()) + " link outages").c_str()
+                            : "");
   std::printf("wall %.2f s: %.1f control frames per second\n", s.wall_s,
               s.wall_s > 0 ? s.frames / s.wall_s : 0.0);
   std::printf(

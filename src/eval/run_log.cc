@@ -77,6 +77,14 @@ void RunLog::onFixation(const FixationEvent& f) {
   writeLine(j);
 }
 
+void RunLog::onLinkOutage(const LinkOutage& o) {
+  ++outages_;
+  writeLine({{"event", "link_outage"},
+             {"t", o.ended_at_s},
+             {"duration_s", o.duration_s},
+             {"request", o.request}});
+}
+
 void RunLog::onRejection(const RejectionEvent& r) {
   nlohmann::json j = {{"event", "rejected"},
                       {"t", r.t},

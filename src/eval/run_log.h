@@ -31,10 +31,12 @@ class RunLog : public VergenceObserver {
 
   void onFixation(const FixationEvent& f) override;
   void onRejection(const RejectionEvent& r) override;
+  void onLinkOutage(const LinkOutage& o) override;
   // Writes the summary line and renames the log into place.
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
   const std::vector<FixationRecord>& fixations() const { return fixations_; }
+  int linkOutages() const { return outages_; }
 
   static nlohmann::json fixationJson(const FixationRecord& r);
   static nlohmann::json summaryJson(const RunSummary& s);
@@ -47,6 +49,7 @@ class RunLog : public VergenceObserver {
   const GroundTruth* truth_;
   std::string scene_;
   std::vector<FixationRecord> fixations_;
+  int outages_ = 0;
 };
 
 }  // namespace smart

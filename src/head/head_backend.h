@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "head/encoder.h"
 #include "head/head_joints.h"
@@ -22,6 +23,14 @@ struct HeadState {
   Eigen::Vector3d tilt_acceleration = Eigen::Vector3d::Zero();  // m/s^2, head frame
   uint32_t fault_flags = 0;  // backend-specific bits, 0 = healthy
   double time = 0;           // seconds on the backend's clock
+};
+
+// A time the link to the head did not answer and then came back (a radio dropping for
+// seconds): when it ended on the backend's clock, how long it lasted, and what was waiting.
+struct LinkOutage {
+  double ended_at_s = 0;  // HeadState::time of the first state after it
+  double duration_s = 0;  // wall time from the first unanswered try to the reply
+  std::string request;    // "MOVE", "READ_STATE", ...
 };
 
 class HeadBackend {
@@ -45,6 +54,8 @@ class HeadBackend {
   virtual EncoderCalibration encoder() const = 0;
   // Distance between the optical centres at zero eye pan, metres.
   virtual double baseline() const = 0;
+  // The link outages since the last call (a backend without a link has none).
+  virtual std::vector<LinkOutage> takeLinkOutages() { return {}; }
 };
 
 }  // namespace smart

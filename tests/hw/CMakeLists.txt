@@ -63,3 +63,10 @@ smart_add_test(hw_live_head_calibration_test hil live_head_calibration_test.cc b
                LIBS smart_backends smart_sim smart_calibration)
 add_dependencies(hw_live_head_calibration_test smart_hw_bench smart_firmware)
 target_compile_definitions(hw_live_head_calibration_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
+
+# The loop through link faults (bit errors, cuts of 0.3 to 5 s, a cut past the give-up time):
+# about 90 s of wall clock against the bench's real-time firmware; hil_nosan as the closed loop's.
+smart_add_test(hw_hil_link_outage_test hil_nosan hil_link_outage_test.cc bench_process.cc
+               LIBS smart_backends smart_eval smart_test_support)
+add_dependencies(hw_hil_link_outage_test smart_hw_bench smart_firmware smart)
+target_compile_definitions(hw_hil_link_outage_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")

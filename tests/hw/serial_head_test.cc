@@ -95,6 +95,7 @@ TEST(SerialHeadHil, ADeadLinkEndsInAClearError) {
   SerialHeadOptions o = optionsFor(bench);
   o.calibrate_from_tilt = false;
   o.link.retries = 2;
+  o.link.give_up = milliseconds(0);  // no outage to ride through: the retries are all
   auto head = makeSerialHead(o);
   bench.command("cut");
   ASSERT_TRUE(

@@ -30,6 +30,14 @@ void writeBytes(const fs::path& p, const std::string& bytes) {
   std::ofstream(p, std::ios::binary) << bytes;
 }
 
+// Re-seals an edited file: the CRC-32 of everything before it, so only the value check can refuse.
+std::string withValidCrc(std::string bytes) {
+  const uint32_t crc = static_cast<uint32_t>(::crc32(
+      0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size() - 4)));
+  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
+  return bytes;
+}
+
 class MemoryFileTest : public ::testing::Test {
  protected:
   void SetUp() override {
@@ -149,10 +157,7 @@ TEST_F(MemoryFileTest, RefusesCorruptTruncatedWrongVersionAndForeignFiles) {
   // Version 2 with a valid checksum: the version check itself must refuse it.
   std::string v2 = bytes;
   v2[8] = 2;
-  const uint32_t crc = static_cast<uint32_t>(
-      ::crc32(0L, reinterpret_cast<const Bytef*>(v2.data()), static_cast<uInt>(v2.size() - 4)));
-  std::memcpy(v2.data() + v2.size() - 4, &crc, 4);
-  writeBytes(dir_ / "v2.art", v2);
+  writeBytes(dir_ / "v2.art", withValidCrc(v2));
   expectRefused(dir_ / "v2.art", "version 2");
 
   writeBytes(dir_ / "text.art", "preferred: mug\n");
@@ -160,14 +165,6 @@ TEST_F(MemoryFileTest, RefusesCorruptTruncatedWrongVersionAndForeignFiles) {
 
   EXPECT_THROW(loadPreferenceMemory(dir_ / "missing.art", {}), SmartError);
   EXPECT_NO_THROW(loadPreferenceMemory(good, {}));
-}
-
-// Re-seals an edited file: the CRC-32 of everything before it, so only the value check can refuse.
-std::string withValidCrc(std::string bytes) {
-  const uint32_t crc = static_cast<uint32_t>(::crc32(
-      0L, reinterpret_cast<const Bytef*>(bytes.data()), static_cast<uInt>(bytes.size() - 4)));
-  std::memcpy(bytes.data() + bytes.size() - 4, &crc, 4);
-  return bytes;
 }
 
 // Replaces the header's text `from` by `to` of the same length (the header length stays right).

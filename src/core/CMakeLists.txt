@@ -4,6 +4,7 @@ add_library(smart_core
   image_io.cc
   file_read.cc
   running_median.cc
+  memory_policy.cc
   pinhole_camera.cc
   find_program.cc
 )

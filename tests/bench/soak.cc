@@ -9,6 +9,7 @@
 #include "backends/backend_factory.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
+#include "core/memory_policy.h"
 #include "eval/run_log.h"
 #include "saliency/saliency_params.h"
 
@@ -26,6 +27,7 @@ long residentKb() {
 }  // namespace
 
 int main(int argc, char** argv) {
+  smart::useFixedMmapThreshold();  // as smart's main does
   CLI::App app{"The closed loop for many frames, printing its resident memory", "smart_soak"};
   std::string scene, log;
   int frames = 20000, every = 1000, baseline_frames = 1000;

@@ -12,4 +12,4 @@ add_library(smart_calibration
   frame_rectifier.cc
 )
 target_link_libraries(smart_calibration PUBLIC smart_core smart_head smart_camera opencv_core
-                      PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d)
+                      PRIVATE opencv_imgproc opencv_imgcodecs opencv_calib3d fmt::fmt Threads::Threads)

@@ -1,7 +1,14 @@
 #include "calibration/calibration_file.h"
 
+#include <fmt/format.h>
+
 #include <cmath>
+#include <condition_variable>
+#include <exception>
+#include <memory>
+#include <mutex>
 #include <opencv2/core/persistence.hpp>
+#include <thread>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -212,14 +219,48 @@ void writeCalibration(const std::filesystem::path& path, const StereoCalibration
   writeTextAtomically(path, fs.releaseAndGetString());
 }
 
+std::shared_ptr<cv::FileStorage> openFileStorageWithin(const std::string& file,
+                                                       std::chrono::milliseconds timeout) {
+  struct Job {
+    std::mutex mutex;
+    std::condition_variable finished;
+    bool done = false;
+    std::shared_ptr<cv::FileStorage> storage = std::make_shared<cv::FileStorage>();
+    std::exception_ptr error;
+  };
+  auto job = std::make_shared<Job>();
+  std::thread([job, file] {
+    std::exception_ptr error;
+    try {
+      job->storage->open(file, cv::FileStorage::READ);
+    } catch (...) {
+      error = std::current_exception();
+    }
+    const std::lock_guard<std::mutex> lock(job->mutex);
+    job->error = error;
+    job->done = true;
+    job->finished.notify_all();
+  }).detach();
+  std::unique_lock<std::mutex> lock(job->mutex);
+  if (!job->finished.wait_for(lock, timeout, [&] { return job->done; }))
+    throw SmartError(fmt::format(
+        "{}: not an OpenCV FileStorage YAML/XML file (OpenCV's parser did not finish within "
+        "{:.1f} s; it loops on some malformed files)",
+        file, timeout.count() / 1000.0));
+  if (job->error) std::rethrow_exception(job->error);
+  return job->storage;
+}
+
 StereoCalibration readCalibration(const std::filesystem::path& path) {
   const std::string file = path.string();
   std::error_code ec;
   require(std::filesystem::is_regular_file(path, ec),
           "cannot read calibration " + file + ": no such file");
-  cv::FileStorage fs;
+  std::shared_ptr<cv::FileStorage> storage;
   try {
-    fs.open(file, cv::FileStorage::READ);
+    storage = openFileStorageWithin(file, kFileStorageParseTimeout);
+  } catch (const SmartError&) {
+    throw;
   } catch (const cv::Exception& e) {
     // OpenCV's parse errors are sentences ("Input file is invalid"), its failed asserts one word.
     const std::string why = oneLine(e.err);
@@ -230,6 +271,7 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
     // read, found by the fuzzer).
     throw SmartError(file + ": not an OpenCV FileStorage YAML/XML file (" + e.what() + ")");
   }
+  const cv::FileStorage& fs = *storage;
   require(fs.isOpened() && fs.root().isMap() && fs.root().size() > 0,
           file + ": not an OpenCV FileStorage YAML/XML file");
   for (const char* key : kCalibrationKeys)

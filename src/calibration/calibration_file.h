@@ -3,7 +3,10 @@
 // calibration, or a SmartError naming the file and the field.
 #pragma once
 
+#include <chrono>
 #include <filesystem>
+#include <memory>
+#include <opencv2/core/persistence.hpp>
 
 #include "calibration/stereo_calibration.h"
 
@@ -19,6 +22,14 @@ void writeCalibration(const std::filesystem::path& path, const StereoCalibration
 // <= 0, an R that is not a rotation (R R^T = I within 1e-6, det 1), T = 0, and a file that is not
 // FileStorage YAML, XML or JSON at all.
 StereoCalibration readCalibration(const std::filesystem::path& path);
+
+// Opens an OpenCV FileStorage file for reading on a thread of its own and waits at most timeout:
+// OpenCV 4.6's YAML parser loops forever on some malformed files (the fuzzer found one,
+// tests/fuzz/known/). A parse that has not finished by then is left running (it ends with the
+// process) and SmartError names the file. OpenCV's own exceptions come through as they are.
+inline constexpr std::chrono::milliseconds kFileStorageParseTimeout{2000};
+std::shared_ptr<cv::FileStorage> openFileStorageWithin(const std::string& file,
+                                                       std::chrono::milliseconds timeout);
 
 // Throws SmartError naming the file, the calibration's image size and the images' when they
 // differ: a calibration holds for the image size it was made at only.

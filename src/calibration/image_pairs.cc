@@ -6,6 +6,7 @@
 #include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
+#include "calibration/calibration_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
 
@@ -50,12 +51,15 @@ std::vector<ImagePair> readImageList(const std::filesystem::path& list) {
   const std::string file = list.string();
   std::error_code ec;
   require(std::filesystem::is_regular_file(list, ec), "--list " + file + ": no such file");
-  cv::FileStorage fs;
+  std::shared_ptr<cv::FileStorage> storage;
   try {
-    fs.open(file, cv::FileStorage::READ);
-  } catch (const cv::Exception&) {
+    storage = openFileStorageWithin(file, kFileStorageParseTimeout);
+  } catch (const SmartError& e) {
+    throw SmartError("--list " + std::string(e.what()));
+  } catch (const std::exception&) {
     throw SmartError("--list " + file + ": not an OpenCV FileStorage YAML/XML image list");
   }
+  const cv::FileStorage& fs = *storage;
   require(fs.isOpened(), "--list " + file + ": not an OpenCV FileStorage YAML/XML image list");
   const cv::FileNode names = fs.getFirstTopLevelNode();
   require(names.isSeq() && names.size() > 0,

@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <filesystem>
 #include <fstream>
 #include <opencv2/calib3d.hpp>
@@ -228,6 +229,12 @@ TEST_F(CalibrationFileTest, WhatTheFuzzerFoundIsRefusedInOneLine) {
   const fs::path found = projectDataDir() / "tests/fuzz/corpus/calibration_file";
   for (const char* name : {"found_length_error.yml", "found_huge_matrix.yml"})
     EXPECT_THAT(readError(found / name), HasSubstr(name));
+  // An 80-byte file OpenCV 4.6's YAML parser loops on forever: refused after the parse timeout.
+  const fs::path loop = projectDataDir() / "tests/fuzz/known/opencv_filestorage_yaml_loop.yml";
+  const auto start = std::chrono::steady_clock::now();
+  EXPECT_THAT(readError(loop), AllOf(HasSubstr("opencv_filestorage_yaml_loop.yml"),
+                                     HasSubstr("did not finish within 2.0 s")));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count(), 4);
 }
 
 TEST_F(CalibrationFileTest, ARefusedWriteWritesNothing) {

@@ -124,16 +124,14 @@ HeadState SerialHead::read() {
   }
   moved_state_.reset();
   last_angles_ = h.angles;
-  last_time_s_ = h.time;
   return h;
 }
 
 std::vector<LinkOutage> SerialHead::takeLinkOutages() {
   std::vector<LinkOutage> out;
   for (const SerialOutage& o : link_.takeOutages())
-    out.push_back({moved_state_ ? moved_state_->time : last_time_s_,
-                   std::chrono::duration<double>(o.ended - o.began).count(),
-                   messageName(o.request_type)});
+    out.push_back(
+        {0, std::chrono::duration<double>(o.ended - o.began).count(), messageName(o.request_type)});
   return out;
 }
 

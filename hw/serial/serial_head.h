@@ -49,7 +49,8 @@ class SerialHead final : public HeadBackend {
   JointLimits limits() const override { return limits_; }
   EncoderCalibration encoder() const override { return encoder_; }
   double baseline() const override { return options_.baseline; }
-  // The link's outages (SerialLink::takeOutages), ended at the time of the latest state read.
+  // The link's outages (SerialLink::takeOutages); the controller stamps ended_at_s with the
+  // state it reads next.
   std::vector<LinkOutage> takeLinkOutages() override;
 
   SerialLink& link() { return link_; }
@@ -69,7 +70,6 @@ class SerialHead final : public HeadBackend {
                     uint16_t tilt_adc);
 
   JointVector last_angles_ = JointVector::Zero();
-  double last_time_s_ = 0;  // HeadState::time of the latest state from the firmware
   std::chrono::steady_clock::time_point next_tick_{};  // wait(): the end of the current period
   // MOVE's state, and when it arrived: read() uses it when it came less than
   // SerialHeadOptions::reuse_state_within ago (the loop went straight on to its next frame).

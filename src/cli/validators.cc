@@ -36,6 +36,21 @@ void addFiniteCheck(CLI::App& app) {
   for (CLI::App* sub : app.get_subcommands([](CLI::App*) { return true; })) addFiniteCheck(*sub);
 }
 
+// A validator from one of core/atomic_file.h's output checks: its SmartError is CLI11's message.
+CLI::Validator pathCheck(void (*check)(const std::filesystem::path&, std::string_view),
+                         const char* name) {
+  return CLI::Validator(
+      [check](std::string& path) -> std::string {
+        try {
+          check(path, "");
+        } catch (const SmartError& e) {
+          return e.what();
+        }
+        return {};
+      },
+      "", name);
+}
+
 }  // namespace
 
 void requireFiniteNumbers(CLI::App& app) { addFiniteCheck(app); }
@@ -54,30 +69,8 @@ CLI::Validator atLeast(long min) {
       "", "AT_LEAST");
 }
 
-CLI::Validator outputFile() {
-  return CLI::Validator(
-      [](std::string& path) -> std::string {
-        try {
-          checkOutputFile(path, "");
-        } catch (const SmartError& e) {
-          return e.what();
-        }
-        return {};
-      },
-      "", "OUTPUT_FILE");
-}
+CLI::Validator outputFile() { return pathCheck(checkOutputFile, "OUTPUT_FILE"); }
 
-CLI::Validator outputFolder() {
-  return CLI::Validator(
-      [](std::string& path) -> std::string {
-        try {
-          checkOutputFolder(path, "");
-        } catch (const SmartError& e) {
-          return e.what();
-        }
-        return {};
-      },
-      "", "OUTPUT_FOLDER");
-}
+CLI::Validator outputFolder() { return pathCheck(checkOutputFolder, "OUTPUT_FOLDER"); }
 
 }  // namespace smart::cli

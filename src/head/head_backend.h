@@ -28,7 +28,7 @@ struct HeadState {
 // A time the link to the head did not answer and then came back (a radio dropping for
 // seconds): when it ended on the backend's clock, how long it lasted, and what was waiting.
 struct LinkOutage {
-  double ended_at_s = 0;  // HeadState::time of the first state after it
+  double ended_at_s = 0;  // HeadState::time of the first state after it (set by the controller)
   double duration_s = 0;  // wall time from the first unanswered try to the reply
   std::string request;    // "MOVE", "READ_STATE", ...
 };

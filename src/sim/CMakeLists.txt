@@ -9,9 +9,10 @@ add_library(smart_sim
   simulator_ground_truth.cc
   sim_stereo_source.cc
   scene_generator.cc
+  scene_values.cc
   simulated_cameras.cc
   calibration_board.cc
   simulated_calibration.cc
 )
 target_link_libraries(smart_sim PUBLIC smart_core smart_head smart_camera mujoco::mujoco opencv_core
-                      PRIVATE smart_calibration OpenGL::EGL OpenGL::OpenGL)
+                      PRIVATE smart_calibration fmt::fmt OpenGL::EGL OpenGL::OpenGL)

@@ -1,16 +1,22 @@
 #include "sim/mujoco_head.h"
 
+#include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
 #include <cmath>
+#include <cstdlib>
 
 #include "core/error.h"
+#include "core/file_read.h"
 #include "sim/mujoco_errors.h"
+#include "sim/scene_values.h"
 
 namespace smart {
 namespace {
 
 constexpr const char* kHeadHint = " (a scene must include models/smart_head.xml)";
+// Eye separation accepted from a scene and from setBaseline (--baseline).
+constexpr double kMinBaseline = 0.02, kMaxBaseline = 0.5;
 
 int requireId(const mjModel* m, mjtObj type, std::string_view name, const char* what,
               const std::filesystem::path& file) {
@@ -30,6 +36,10 @@ const mjtNum* requireNumeric(const mjModel* m, const char* name, int size,
                      std::to_string(size) + " numbers, has " + std::to_string(m->numeric_size[id]));
   return m->numeric_data + m->numeric_adr[id];
 }
+
+// A float of mjVisual as the scene wrote it (its shortest decimal), not its binary expansion, so
+// that an error quotes 0.002 and not 0.0020000000949949026.
+double asWritten(float f) { return std::strtod(fmt::format("{}", f).c_str(), nullptr); }
 
 }  // namespace
 
@@ -51,6 +61,7 @@ MujocoHead::MujocoHead(const std::filesystem::path& scene_file) : scene_file_(sc
     throw SmartError(scene_file.string() + ": cannot load MJCF: " + message);
   }
   takeMujocoWarnings();  // compile-time notes are not the caller's business
+  requireFiniteScene(model_.get(), scene_file);
   data_.reset(mj_makeData(model_.get()));
   require(data_ != nullptr, scene_file.string() + ": MuJoCo cannot allocate mjData");
   validateHead();
@@ -60,48 +71,83 @@ MujocoHead::MujocoHead(const std::filesystem::path& scene_file) : scene_file_(sc
 
 MujocoHead::~MujocoHead() = default;
 
+// The values of the scene the project interprets itself, each checked in range with the file and
+// field named (every number is already known to be finite, requireFiniteScene).
 void MujocoHead::validateHead() {
   const mjModel* m = model_.get();
+  const std::string file = scene_file_.string();
   for (int i = 0; i < kHeadJointCount; ++i) {
-    const int j = requireId(m, mjOBJ_JOINT, kHeadJointNames[i], "joint", scene_file_);
+    const std::string name(kHeadJointNames[i]);
+    const int j = requireId(m, mjOBJ_JOINT, name, "joint", scene_file_);
     if (m->jnt_type[j] != mjJNT_HINGE)
-      throw SmartError(scene_file_.string() + ": joint '" + std::string(kHeadJointNames[i]) +
-                       "' must be a hinge");
+      throw SmartError(file + ": joint '" + name + "' must be a hinge");
     qpos_adr_[i] = m->jnt_qposadr[j];
     dof_adr_[i] = m->jnt_dofadr[j];
-    actuator_ids_[i] = requireId(m, mjOBJ_ACTUATOR, kHeadJointNames[i], "actuator", scene_file_);
+    actuator_ids_[i] = requireId(m, mjOBJ_ACTUATOR, name, "actuator", scene_file_);
     if (m->actuator_trnid[2 * actuator_ids_[i]] != j)
-      throw SmartError(scene_file_.string() + ": actuator '" + std::string(kHeadJointNames[i]) +
-                       "' does not drive joint '" + std::string(kHeadJointNames[i]) + "'");
+      throw SmartError(file + ": actuator '" + name + "' does not drive joint '" + name + "'");
     if (m->jnt_limited[j]) {
-      limits_.lower[i] = m->jnt_range[2 * j];
-      limits_.upper[i] = m->jnt_range[2 * j + 1];
+      // The head rests at 0 (the encoders' zero) and an eye or the neck turns less than a half
+      // turn.
+      limits_.lower[i] = requireFiniteIn(m->jnt_range[2 * j], -M_PI, 0, file,
+                                         "joint '" + name + "' range[0] (rad)");
+      limits_.upper[i] = requireFiniteIn(m->jnt_range[2 * j + 1], 0, M_PI, file,
+                                         "joint '" + name + "' range[1] (rad)");
     } else {
       limits_.lower[i] = -M_PI;
       limits_.upper[i] = M_PI;
     }
+    // A servo that clips its target short of the joint range would stop where the loop never
+    // commanded it.
+    const int a = actuator_ids_[i];
+    if (m->actuator_ctrllimited[a] && (m->actuator_ctrlrange[2 * a] > limits_.lower[i] ||
+                                       m->actuator_ctrlrange[2 * a + 1] < limits_.upper[i]))
+      throw SmartError(
+          fmt::format("{}: actuator '{}' ctrlrange [{}, {}] must cover its joint's range [{}, {}]",
+                      file, name, m->actuator_ctrlrange[2 * a], m->actuator_ctrlrange[2 * a + 1],
+                      limits_.lower[i], limits_.upper[i]));
   }
   for (int e = 0; e < 2; ++e) {
-    camera_ids_[e] = requireId(m, mjOBJ_CAMERA, kEyeCameraNames[e], "camera", scene_file_);
+    const std::string name(kEyeCameraNames[e]);
+    camera_ids_[e] = requireId(m, mjOBJ_CAMERA, name, "camera", scene_file_);
+    requireFiniteIn(m->cam_fovy[camera_ids_[e]], 1, 170, file, "camera '" + name + "' fovy (deg)");
     const mjtNum* q = m->cam_quat + 4 * camera_ids_[e];
     model_camera_quat_[e] = Eigen::Quaterniond(q[0], q[1], q[2], q[3]);
-    eye_body_ids_[e] = requireId(m, mjOBJ_BODY, kEyeCameraNames[e], "body", scene_file_);
+    eye_body_ids_[e] = requireId(m, mjOBJ_BODY, name, "body", scene_file_);
   }
   head_body_id_ = requireId(m, mjOBJ_BODY, "head_base", "body", scene_file_);
   tilt_body_id_ = requireId(m, mjOBJ_BODY, "neck_tilt_link", "body", scene_file_);
+  // Eyes on the head's left (+y) and right, no farther apart than --baseline accepts.
+  const mjtNum* l = m->body_pos + 3 * eye_body_ids_[0];
+  const mjtNum* r = m->body_pos + 3 * eye_body_ids_[1];
+  requireFiniteIn(l[1] - r[1], kMinBaseline, kMaxBaseline, file,
+                  "baseline (left_eye pos[1] - right_eye pos[1], m)");
   const int tilt = requireId(m, mjOBJ_SENSOR, "tilt_sensor", "sensor", scene_file_);
   if (m->sensor_type[tilt] != mjSENS_ACCELEROMETER)
-    throw SmartError(scene_file_.string() + ": sensor 'tilt_sensor' must be an accelerometer");
+    throw SmartError(file + ": sensor 'tilt_sensor' must be an accelerometer");
   tilt_sensor_adr_ = m->sensor_adr[tilt];
-  encoder_counts_per_rev_ = *requireNumeric(m, "smart_encoder_counts_per_rev", 1, scene_file_);
-  require(encoder_counts_per_rev_ >= 1,
-          scene_file_.string() + ": smart_encoder_counts_per_rev must be at least 1");
+  // Counts travel as int32 at up to half a turn either side of a zero offset.
+  encoder_counts_per_rev_ =
+      requireFiniteIn(*requireNumeric(m, "smart_encoder_counts_per_rev", 1, scene_file_), 100, 1e8,
+                      file, "custom numeric 'smart_encoder_counts_per_rev'");
+  if (encoder_counts_per_rev_ != std::round(encoder_counts_per_rev_))
+    throw SmartError(
+        fmt::format("{}: custom numeric 'smart_encoder_counts_per_rev' is {}, expected "
+                    "a whole number of counts",
+                    file, encoder_counts_per_rev_));
   const mjtNum* v = requireNumeric(m, "smart_velocity_limit", kHeadJointCount, scene_file_);
-  for (int i = 0; i < kHeadJointCount; ++i) {
-    require(v[i] > 0, scene_file_.string() + ": smart_velocity_limit of " +
-                          std::string(kHeadJointNames[i]) + " must be positive");
-    limits_.velocity[i] = v[i];
-  }
+  for (int i = 0; i < kHeadJointCount; ++i)
+    limits_.velocity[i] =
+        requireFiniteIn(v[i], 1e-3, 50, file,
+                        fmt::format("custom numeric 'smart_velocity_limit'[{}] ({}, rad/s)", i,
+                                    kHeadJointNames[i]));
+  // A control frame (20 ms) needs physics steps of its own; MuJoCo accepts 0 and negatives.
+  requireFiniteIn(m->opt.timestep, 1e-5, 0.01, file, "option timestep (s)");
+  // The renderer's clipping planes: the nearest object (0.3 m) must be in front of the near one.
+  const double znear = asWritten(m->vis.map.znear) * m->stat.extent;
+  const double zfar = asWritten(m->vis.map.zfar) * m->stat.extent;
+  requireFiniteIn(znear, 1e-4, 0.25, file, "visual map znear * statistic extent (near plane, m)");
+  requireFiniteIn(zfar, 2 * znear, 1e6, file, "visual map zfar * statistic extent (far plane, m)");
 }
 
 void MujocoHead::collectObjects() {
@@ -259,8 +305,8 @@ double MujocoHead::baseline() const {
 }
 
 void MujocoHead::setBaseline(double metres) {
-  require(std::isfinite(metres) && metres >= 0.02 && metres <= 0.5,
-          "baseline " + std::to_string(metres) + " m is outside [0.02, 0.5] m");
+  require(std::isfinite(metres) && metres >= kMinBaseline && metres <= kMaxBaseline,
+          fmt::format("baseline {} m is outside [{}, {}] m", metres, kMinBaseline, kMaxBaseline));
   model_->body_pos[3 * eye_body_ids_[0] + 1] = 0.5 * metres;
   model_->body_pos[3 * eye_body_ids_[1] + 1] = -0.5 * metres;
   mj_forward(model_.get(), data_.get());

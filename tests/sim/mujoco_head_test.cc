@@ -55,6 +55,85 @@ TEST(MujocoHead, RejectsMissingMalformedAndHeadlessScenes) {
   std::filesystem::remove_all(dir);
 }
 
+// A scene holding one ball (ball_pos, ball_size as written) whose head model is the real one with
+// `from` replaced by `to`, both written to dir; returns the scene's path.
+std::filesystem::path sceneWithEditedHead(const std::filesystem::path& dir, const std::string& from,
+                                          const std::string& to,
+                                          const std::string& ball_pos = "1 0 1.1",
+                                          const std::string& ball_size = "0.05") {
+  std::ifstream in(projectDataDir() / "models" / "smart_head.xml");
+  std::string head((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const size_t at = head.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  if (at != std::string::npos) head.replace(at, from.size(), to);
+  std::ofstream(dir / "head.xml") << head;
+  std::ofstream(dir / "scene.xml")
+      << "<mujoco><include file=\"head.xml\"/><worldbody>"
+      << "<body name=\"ball_1\" pos=\"" << ball_pos << "\"><geom type=\"sphere\" size=\""
+      << ball_size << "\"/></body></worldbody></mujoco>";
+  return dir / "scene.xml";
+}
+
+TEST(MujocoHead, RefusesNumbersThatAreNotFiniteNamingTheElement) {
+  const std::filesystem::path dir = test::makeTempDir("head-finite");
+  auto error = [&](const std::string& from, const std::string& to,
+                   const std::string& pos = "1 0 1.1", const std::string& size = "0.05") {
+    return errorOf(sceneWithEditedHead(dir, from, to, pos, size));
+  };
+  EXPECT_EQ(error("", ""), "");  // the unedited head and ball load
+  // MuJoCo 2.2 parses "nan" and "inf" anywhere; a non-finite ball would make NaN ground truth.
+  EXPECT_THAT(error("", "", "1 nan 1.1"),
+              HasSubstr("scene.xml: body 'ball_1': body_pos[1] is nan, every number in a scene "
+                        "must be finite"));
+  // The geom's size, not the body mass MuJoCo derives from it, and the unnamed geom by its body.
+  EXPECT_THAT(error("", "", "1 0 1.1", "inf"), HasSubstr("of body 'ball_1': geom_size[0] is inf"));
+  EXPECT_THAT(
+      error("body name=\"head_base\" pos=\"0 0 1.06\"", "body name=\"head_base\" pos=\"0 0 -inf\""),
+      HasSubstr("body 'head_base': body_pos[2] is -inf"));
+  EXPECT_THAT(error("data=\"3.0 3.0 8.0 8.0\"", "data=\"3.0 3.0 8.0 nan\""),
+              HasSubstr("numeric 'smart_velocity_limit': numeric_data[3] is nan"));
+  EXPECT_THAT(error("timestep=\"0.002\"", "timestep=\"inf\""),
+              HasSubstr("option: timestep[0] is inf"));
+  EXPECT_THAT(error("znear=\"0.005\"", "znear=\"nan\""), HasSubstr("visual map: znear[0] is nan"));
+  EXPECT_THAT(error("range=\"-0.6 0.8\"", "range=\"-0.6 inf\""),
+              HasSubstr("joint 'neck_tilt': jnt_range[1] is inf"));
+  std::filesystem::remove_all(dir);
+}
+
+TEST(MujocoHead, RefusesHeadValuesOutOfRangeNamingTheField) {
+  const std::filesystem::path dir = test::makeTempDir("head-range");
+  auto error = [&](const std::string& from, const std::string& to) {
+    return errorOf(sceneWithEditedHead(dir, from, to));
+  };
+  // Each used to load and run: a timestep of 0 asks for infinitely many steps per frame, 1 s
+  // steps skip the servo dynamics, a fraction of a count per revolution is no encoder.
+  EXPECT_THAT(error("timestep=\"0.002\"", "timestep=\"0\""),
+              HasSubstr("scene.xml: option timestep (s) is 0, expected a finite number in"));
+  EXPECT_THAT(error("timestep=\"0.002\"", "timestep=\"1\""), HasSubstr("option timestep (s) is 1"));
+  EXPECT_THAT(error("data=\"100000\"", "data=\"1000.5\""),
+              HasSubstr("'smart_encoder_counts_per_rev' is 1000.5, expected a whole number"));
+  EXPECT_THAT(error("data=\"100000\"", "data=\"1e300\""),
+              HasSubstr("'smart_encoder_counts_per_rev' is 1e+300, expected a finite number in"));
+  EXPECT_THAT(error("data=\"3.0 3.0 8.0 8.0\"", "data=\"3.0 0 8.0 8.0\""),
+              HasSubstr("'smart_velocity_limit'[1] (neck_tilt, rad/s) is 0"));
+  EXPECT_THAT(error("range=\"-0.6 0.8\"", "range=\"-10 10\""),
+              HasSubstr("joint 'neck_tilt' range[0] (rad) is -10"));
+  EXPECT_THAT(error("range=\"-0.6 0.8\"", "range=\"0.1 0.8\""),
+              HasSubstr("joint 'neck_tilt' range[0] (rad) is 0.1"));  // the rest pose 0 is out
+  EXPECT_THAT(error("ctrlrange=\"-0.6 0.8\"", "ctrlrange=\"-0.3 0.8\""),
+              HasSubstr("actuator 'neck_tilt' ctrlrange [-0.3, 0.8] must cover its joint's range"));
+  EXPECT_THAT(error("fovy=\"38.55\"", "fovy=\"0\""),
+              HasSubstr("scene.xml: camera 'left_eye' fovy (deg) is 0"));
+  EXPECT_THAT(error("body name=\"left_eye\" pos=\"0.03 0.06 0.06\"",
+                    "body name=\"left_eye\" pos=\"0.03 -0.06 0.06\""),
+              HasSubstr("baseline (left_eye pos[1] - right_eye pos[1], m) is 0, expected"));
+  EXPECT_THAT(error("znear=\"0.005\"", "znear=\"0\""),
+              HasSubstr("visual map znear * statistic extent (near plane, m) is 0"));
+  EXPECT_THAT(error("zfar=\"30\"", "zfar=\"0.001\""),
+              HasSubstr("visual map zfar * statistic extent (far plane, m) is"));
+  std::filesystem::remove_all(dir);
+}
+
 TEST(MujocoHead, EyePanTurnsOnlyThatCameraAboutItsVerticalAxis) {
   MujocoHead head(tableTop());
   const Eigen::Vector3d right_before = head.cameraPose(Eye::Right).linear().col(2);

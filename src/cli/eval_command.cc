@@ -8,10 +8,12 @@
 #include "cli/commands.h"
 #include "cli/config_option.h"
 #include "cli/validators.h"
+#include "core/error.h"
 #include "eval/attention_eval.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
 #include "eval/vergence_eval.h"
+#include "eval/vergence_parts.h"
 #include "head/head_defaults.h"
 
 namespace smart::cli {
@@ -191,6 +193,28 @@ void registerPopout(CLI::App* eval) {
   });
 }
 
+// `smart eval merge OUT PART...`: the parts of a sharded evaluation into what one process would
+// have written.
+void registerMerge(CLI::App* eval) {
+  auto* cmd = eval->add_subcommand(
+      "merge", "Combine the parts of smart eval vergence --shard K/N into one result");
+  auto out = std::make_shared<std::string>();
+  auto parts = std::make_shared<std::vector<std::string>>();
+  cmd->add_option("out", *out, "Output folder: summary.json, results.md and the plots")
+      ->check(outputFolder())
+      ->required();
+  cmd->add_option("parts", *parts,
+                  "Partial results: vergence-part-K-of-N.json files, or folders holding them")
+      ->required();
+  cmd->callback([out, parts] {
+    const std::vector<std::filesystem::path> paths(parts->begin(), parts->end());
+    const VergenceEvalResult result = mergeVergenceParts(paths, *out);
+    std::cout << result.markdown();
+    std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "
+              << "depth_estimated_vs_true.png, convergence_time.png\n";
+  });
+}
+
 }  // namespace
 
 void registerEvalCommand(CLI::App& app) {
@@ -225,8 +249,24 @@ void registerEvalCommand(CLI::App& app) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
-  cmd->callback([cmd, o, out, config_path, camera] {
+  auto shard = std::make_shared<std::string>("0/1");
+  cmd->add_option("--shard", *shard,
+                  "Run only part K of N (K/N, from 0/N): every N-th scene from the K-th; --out "
+                  "gets vergence-part-K-of-N.json for smart eval merge")
+      ->default_val("0/1")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parseShard(text);
+              return std::string();
+            } catch (const SmartError& e) {
+              return std::string(e.what());
+            }
+          },
+          "K/N"));
+  cmd->callback([cmd, o, out, config_path, camera, shard] {
     o->out_dir = *out;
+    o->shard = parseShard(*shard);
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
     resolveCameraModelFlag(*cmd, config, *camera);
@@ -249,9 +289,16 @@ void registerEvalCommand(CLI::App& app) {
           100 * m.card_depth_error_median, m.round_pointing_median_deg);
     });
     std::cout << result.markdown();
+    if (!o->shard.whole()) {
+      std::cout << "\npart " << o->shard.label() << " (the table covers its own scenes): wrote "
+                << *out << "/" << vergencePartFileName(o->shard) << "; combine the "
+                << o->shard.count << " parts with smart eval merge OUT PART...\n";
+      return;
+    }
     std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "
               << "depth_estimated_vs_true.png, convergence_time.png\n";
   });
+  registerMerge(eval);
   registerTable1(eval);
   registerTable2(eval);
   registerPopout(eval);

@@ -7,6 +7,7 @@ add_library(smart_core
   memory_policy.cc
   pinhole_camera.cc
   find_program.cc
+  code_identity.cc
 )
 target_include_directories(smart_core PUBLIC ${SMART_SOURCE_DIR}/src)
 target_compile_definitions(smart_core PRIVATE SMART_DEFAULT_DATA_DIR="${SMART_SOURCE_DIR}")

@@ -17,6 +17,7 @@
 #include "core/image_io.h"
 #include "eval/gnuplot.h"
 #include "eval/paper_scenes.h"
+#include "eval/vergence_parts.h"
 #include "saliency/saliency_params.h"
 #include "sim/scene_generator.h"
 
@@ -184,58 +185,33 @@ VergenceMetrics scoreFixations(const std::vector<ScoredFixation>& all, int scene
   return m;
 }
 
-VergenceEvalResult evaluateVergence(
-    const VergenceEvalOptions& o,
-    const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress) {
-  namespace fs = std::filesystem;
-  // A calibration file for other images is refused before anything is written.
-  readCalibrationFor(o.calibration, o.width, o.height);
-  std::vector<fs::path> scenes;
-  if (o.include_hand_made)
-    for (const char* name : {"table_top", "occlusion", "near_far", "outdoor"})
-      scenes.push_back(projectDataDir() / "scenes" / (std::string(name) + ".xml"));
-  scenes.insert(scenes.end(), o.extra_scenes.begin(), o.extra_scenes.end());
-  fs::path gen_dir =
-      o.out_dir.empty() ? fs::temp_directory_path() / "smart-eval-scenes" : o.out_dir / "scenes";
-  fs::create_directories(gen_dir);
-  for (int i = 0; i < o.generated_scenes; ++i) {
-    SceneGeneratorOptions g;
-    g.seed = o.seed + i;
-    g.objects = 8;
-    char name[32];
-    std::snprintf(name, sizeof name, "generated_%03d.xml", i);
-    const fs::path file = gen_dir / name;
-    g.head_include = headIncludePathFor(file, headModelFile());
-    writeTextAtomically(file, generateScene(g));
-    scenes.push_back(file);
-  }
+VergenceEvalResult finishVergenceEval(const std::vector<std::string>& names,
+                                      const std::vector<VergenceSceneRun>& runs,
+                                      const VergenceBars& bars, const nlohmann::json& config,
+                                      const std::filesystem::path& out_dir, bool plots) {
   VergenceEvalResult result;
-  std::vector<std::string> names;
-  for (const fs::path& scene : scenes) names.push_back(stem(scene));
   std::vector<double> grab, sal, sel, track, cmd, total;
-  for (size_t i = 0; i < scenes.size(); ++i) {
-    RunSummary s;
-    auto fixations = runVergenceScene(scenes[i], o, &s);
-    result.fixations.insert(result.fixations.end(), fixations.begin(), fixations.end());
-    result.metrics.frames += s.frames;
-    result.metrics.rejections += s.rejections;
-    result.metrics.wall_s += s.wall_s;
-    // Per-scene medians weighted equally: a fair summary of the per-frame cost.
-    grab.push_back(s.median.grab_ms);
-    sal.push_back(s.median.saliency_ms);
-    sel.push_back(s.median.select_ms);
-    track.push_back(s.median.track_ms);
-    cmd.push_back(s.median.command_ms);
-    total.push_back(s.median.total_ms);
-    VergenceMetrics so_far = scoreFixations(result.fixations, static_cast<int>(i + 1));
-    if (progress)
-      progress(static_cast<int>(i + 1), static_cast<int>(scenes.size()), stem(scenes[i]), so_far);
-  }
-  result.config = o.config;
-  result.bars = vergenceBars(o.camera, !o.calibration.empty());
+  for (const std::string& name : names)
+    for (const VergenceSceneRun& run : runs) {
+      if (run.scene != name) continue;
+      result.fixations.insert(result.fixations.end(), run.fixations.begin(), run.fixations.end());
+      const RunSummary& s = run.summary;
+      result.metrics.frames += s.frames;
+      result.metrics.rejections += s.rejections;
+      result.metrics.wall_s += s.wall_s;
+      // Per-scene medians weighted equally: a fair summary of the per-frame cost.
+      grab.push_back(s.median.grab_ms);
+      sal.push_back(s.median.saliency_ms);
+      sel.push_back(s.median.select_ms);
+      track.push_back(s.median.track_ms);
+      cmd.push_back(s.median.command_ms);
+      total.push_back(s.median.total_ms);
+    }
+  result.config = config;
+  result.bars = bars;
   result.scenes = sceneOutcomes(names, result.fixations);
   const VergenceMetrics totals = result.metrics;
-  result.metrics = scoreFixations(result.fixations, static_cast<int>(scenes.size()));
+  result.metrics = scoreFixations(result.fixations, static_cast<int>(names.size()));
   result.metrics.frames = totals.frames;
   result.metrics.rejections = totals.rejections;
   result.metrics.wall_s = totals.wall_s;
@@ -243,10 +219,10 @@ VergenceEvalResult evaluateVergence(
   result.metrics.stage_median = {quantile(grab, 0.5),  quantile(sal, 0.5), quantile(sel, 0.5),
                                  quantile(track, 0.5), quantile(cmd, 0.5), quantile(total, 0.5)};
 
-  if (!o.out_dir.empty()) {
-    writeTextAtomically(o.out_dir / "summary.json", result.json().dump(2) + "\n");
-    writeTextAtomically(o.out_dir / "results.md", result.markdown());
-    if (o.plots) {
+  if (!out_dir.empty()) {
+    writeTextAtomically(out_dir / "summary.json", result.json().dump(2) + "\n");
+    writeTextAtomically(out_dir / "results.md", result.markdown());
+    if (plots) {
       std::vector<double> verg, est, truth, conv;
       for (const ScoredFixation& f : result.fixations) {
         conv.push_back(1000 * f.record.event.convergence_s);
@@ -259,16 +235,76 @@ VergenceEvalResult evaluateVergence(
         }
       }
       plotHistogram(
-          o.out_dir / "vergence_error_cards.png", verg, 30,
+          out_dir / "vergence_error_cards.png", verg, 30,
           {"Vergence error on cards", "residual disparity at the image centre (deg)", "fixations"},
           0.1);
-      plotScatterWithIdentity(o.out_dir / "depth_estimated_vs_true.png", truth, est,
+      plotScatterWithIdentity(out_dir / "depth_estimated_vs_true.png", truth, est,
                               {"Depth by triangulation", "true depth (m)", "estimated depth (m)"});
-      plotHistogram(o.out_dir / "convergence_time.png", conv, 25,
+      plotHistogram(out_dir / "convergence_time.png", conv, 25,
                     {"Convergence after a new landmark", "simulated time (ms)", "fixations"}, 200);
     }
   }
   return result;
+}
+
+std::string vergencePartFileName(const EvalShard& shard) {
+  return fmt::format("vergence-part-{}-of-{}.json", shard.index, shard.count);
+}
+
+VergenceEvalResult evaluateVergence(
+    const VergenceEvalOptions& o,
+    const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress) {
+  namespace fs = std::filesystem;
+  // A calibration file for other images is refused before anything is written.
+  readCalibrationFor(o.calibration, o.width, o.height);
+  // The work: every scene in a fixed order; a part runs (and generates) only the ones it owns.
+  std::vector<fs::path> scenes;
+  if (o.include_hand_made)
+    for (const char* name : {"table_top", "occlusion", "near_far", "outdoor"})
+      scenes.push_back(projectDataDir() / "scenes" / (std::string(name) + ".xml"));
+  scenes.insert(scenes.end(), o.extra_scenes.begin(), o.extra_scenes.end());
+  const size_t first_generated = scenes.size();
+  fs::path gen_dir =
+      o.out_dir.empty() ? fs::temp_directory_path() / "smart-eval-scenes" : o.out_dir / "scenes";
+  for (int i = 0; i < o.generated_scenes; ++i) {
+    char name[32];
+    std::snprintf(name, sizeof name, "generated_%03d.xml", i);
+    scenes.push_back(gen_dir / name);
+  }
+  std::vector<std::string> names, own_names;
+  for (const fs::path& scene : scenes) names.push_back(stem(scene));
+  std::vector<VergenceSceneRun> runs;
+  int owned = 0;
+  for (size_t i = 0; i < scenes.size(); ++i) owned += o.shard.owns(static_cast<int>(i));
+  for (size_t i = 0; i < scenes.size(); ++i) {
+    if (!o.shard.owns(static_cast<int>(i))) continue;
+    if (i >= first_generated) {
+      SceneGeneratorOptions g;
+      g.seed = o.seed + (i - first_generated);
+      g.objects = 8;
+      fs::create_directories(gen_dir);
+      g.head_include = headIncludePathFor(scenes[i], headModelFile());
+      writeTextAtomically(scenes[i], generateScene(g));
+    }
+    VergenceSceneRun run;
+    run.scene = names[i];
+    run.fixations = runVergenceScene(scenes[i], o, &run.summary);
+    runs.push_back(std::move(run));
+    own_names.push_back(names[i]);
+    if (progress) {
+      std::vector<ScoredFixation> so_far;
+      for (const VergenceSceneRun& r : runs)
+        so_far.insert(so_far.end(), r.fixations.begin(), r.fixations.end());
+      progress(static_cast<int>(runs.size()), owned, names[i],
+               scoreFixations(so_far, static_cast<int>(runs.size())));
+    }
+  }
+  const VergenceBars bars = vergenceBars(o.camera, !o.calibration.empty());
+  if (o.shard.whole()) return finishVergenceEval(names, runs, bars, o.config, o.out_dir, o.plots);
+  if (!o.out_dir.empty())
+    writeTextAtomically(o.out_dir / vergencePartFileName(o.shard),
+                        vergencePartJson(o, names, runs, bars).dump() + "\n");
+  return finishVergenceEval(own_names, runs, bars, o.config, {}, false);
 }
 
 nlohmann::json VergenceEvalResult::json() const {

@@ -12,6 +12,7 @@
 
 #include "camera/camera_model.h"
 #include "controllers/vergence_controller.h"
+#include "eval/eval_shard.h"
 #include "eval/run_log.h"
 #include "head/head_defaults.h"
 
@@ -38,6 +39,9 @@ struct VergenceEvalOptions {
   int baud = kDefaultBaud;
   CameraModelParams camera;  // the simulated eyes' camera model (the same pair in every scene)
   std::string calibration;   // non-empty: the controller sees the head through this file
+  // A part of the work (`--shard K/N`): only the scenes it owns are run, and out_dir receives
+  // vergence-part-K-of-N.json for `smart eval merge` instead of the summary, table and plots.
+  EvalShard shard;
 };
 
 struct ScoredFixation {
@@ -103,7 +107,27 @@ struct VergenceEvalResult {
   std::string markdown() const;  // the table with the bars and pass/fail
 };
 
-// progress(i, n, scene, metrics so far) is called after each scene.
+// One scene's closed-loop run: its fixations, scored, and the loop's summary (frames, times).
+struct VergenceSceneRun {
+  std::string scene;  // the scene file's stem
+  std::vector<ScoredFixation> fixations;
+  RunSummary summary;
+};
+
+// The result over `runs` (in the order of scene_names, each scene at most once; a scene without
+// a run counts as one without fixations) and, when out_dir is not empty, summary.json,
+// results.md and the plots written there. What evaluateVergence does after the runs, and what
+// `smart eval merge` does with the parts' runs.
+VergenceEvalResult finishVergenceEval(const std::vector<std::string>& scene_names,
+                                      const std::vector<VergenceSceneRun>& runs,
+                                      const VergenceBars& bars, const nlohmann::json& config,
+                                      const std::filesystem::path& out_dir, bool plots);
+
+// The file a part writes into its out_dir: vergence-part-K-of-N.json.
+std::string vergencePartFileName(const EvalShard& shard);
+
+// progress(i, n, scene, metrics so far) is called after each scene. With a shard that is not the
+// whole work the result covers the part's own scenes, and out_dir gets the part file only.
 VergenceEvalResult evaluateVergence(
     const VergenceEvalOptions& options,
     const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress = {});

@@ -1,0 +1,13 @@
+// The identity of the running code: a hash of this process's own executable, so that results
+// made by two different builds (partial evaluation results, say) are never mixed.
+#pragma once
+
+#include <string>
+
+namespace smart {
+
+// "fnv1a64:<16 hex digits>" of /proc/self/exe's bytes, computed once; "unknown" when the
+// executable cannot be read.
+const std::string& codeIdentity();
+
+}  // namespace smart

@@ -1,0 +1,131 @@
+// `smart eval vergence --shard K/N` and `smart eval merge`: the parts of a split evaluation
+// merge into exactly what one process writes over the whole work (all numbers but wall times),
+// and parts that do not belong together are refused in one line naming the file.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "core/image_io.h"
+#include "support/run_smart.h"
+
+namespace smart {
+namespace {
+
+namespace fs = std::filesystem;
+
+std::string sceneFile(const std::string& name) {
+  return (projectDataDir() / "scenes" / (name + ".xml")).string();
+}
+
+// Three hand-made scenes, two fixations each: a small work with a part of two scenes and one of
+// one.
+std::vector<std::string> vergence(const std::string& out, const std::vector<std::string>& more) {
+  std::vector<std::string> args = {"eval",         "vergence",
+                                   "--scene",      sceneFile("near_far"),
+                                   "--scene",      sceneFile("table_top"),
+                                   "--scene",      sceneFile("occlusion"),
+                                   "--fixations",  "2",
+                                   "--max-frames", "80",
+                                   "--out",        out};
+  args.insert(args.end(), more.begin(), more.end());
+  return args;
+}
+
+// summary.json without what wall-clock time decides.
+nlohmann::json withoutWallTimes(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
+  j.erase("wall_s");
+  j.erase("frames_per_wall_s");
+  j.erase("ms_per_stage");
+  return j;
+}
+
+// results.md without its lines of wall-clock figures.
+std::string tableWithoutWallTimes(const fs::path& file) {
+  std::istringstream in(test::readFileBytes(file.string()));
+  std::string line, kept;
+  while (std::getline(in, line))
+    if (line.find("wall") == std::string::npos &&
+        line.find("ms per control frame") == std::string::npos)
+      kept += line + "\n";
+  return kept;
+}
+
+class EvalMerge : public ::testing::Test {
+ protected:
+  void SetUp() override { dir_ = test::makeTempDir("eval-merge"); }
+  void TearDown() override { fs::remove_all(dir_); }
+  std::string path(const std::string& name) const { return (fs::path(dir_) / name).string(); }
+  std::string dir_;
+};
+
+TEST_F(EvalMerge, PartsMergeIntoWhatOneProcessWrites) {
+  const auto whole = test::runSmart(vergence(path("whole"), {}));
+  ASSERT_EQ(whole.exit_code, 0) << whole.err;
+  for (const std::string k : {"0", "1"}) {
+    const auto part = test::runSmart(vergence(path("part" + k), {"--shard", k + "/2"}));
+    ASSERT_EQ(part.exit_code, 0) << part.err;
+    EXPECT_NE(part.out.find("vergence-part-" + k + "-of-2.json"), std::string::npos) << part.out;
+    EXPECT_FALSE(fs::exists(path("part" + k) + "/summary.json")) << "a part writes its part only";
+  }
+  // Parts given as files, in any order, or as the folders holding them.
+  const auto merged = test::runSmart({"eval", "merge", path("merged"),
+                                      path("part1") + "/vergence-part-1-of-2.json", path("part0")});
+  ASSERT_EQ(merged.exit_code, 0) << merged.err;
+  const nlohmann::json one = withoutWallTimes(path("whole") + "/summary.json");
+  EXPECT_EQ(one["scenes"], 3);
+  EXPECT_GT(one["fixations"].get<int>(), 0);
+  EXPECT_EQ(withoutWallTimes(path("merged") + "/summary.json"), one);
+  EXPECT_EQ(tableWithoutWallTimes(path("merged") + "/results.md"),
+            tableWithoutWallTimes(path("whole") + "/results.md"));
+  for (const char* plot :
+       {"vergence_error_cards.png", "depth_estimated_vs_true.png", "convergence_time.png"})
+    EXPECT_TRUE(fs::exists(path("merged") + "/" + plot)) << plot;
+
+  // Missing, repeated and foreign parts are refused, nothing written.
+  const auto alone = test::runSmart({"eval", "merge", path("m1"), path("part0")});
+  EXPECT_NE(alone.exit_code, 0);
+  EXPECT_NE(alone.err.find("1 of 2 parts missing: 1/2 (rerun them with --shard)"),
+            std::string::npos)
+      << alone.err;
+  const auto twice =
+      test::runSmart({"eval", "merge", path("m2"), path("part0"), path("part0"), path("part1")});
+  EXPECT_NE(twice.err.find("part 0/2 is given twice"), std::string::npos) << twice.err;
+  const auto other = test::runSmart(vergence(path("other"), {"--shard", "1/2", "--seed", "7"}));
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  const auto foreign = test::runSmart({"eval", "merge", path("m3"), path("part0"), path("other")});
+  EXPECT_NE(foreign.err.find("other/vergence-part-1-of-2.json: another work than"),
+            std::string::npos)
+      << foreign.err;
+  EXPECT_NE(foreign.err.find("/work/seed"), std::string::npos) << foreign.err;
+  std::ofstream(path("cut.json"))
+      << test::readFileBytes(path("part1") + "/vergence-part-1-of-2.json").substr(0, 100);
+  const auto cut = test::runSmart({"eval", "merge", path("m4"), path("part0"), path("cut.json")});
+  EXPECT_NE(cut.err.find("cut.json: malformed partial result"), std::string::npos) << cut.err;
+  for (const auto* r : {&alone, &twice, &foreign, &cut}) {
+    EXPECT_NE(r->exit_code, 0);
+    EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
+  }
+  for (const char* m : {"m1", "m2", "m3", "m4"})
+    EXPECT_FALSE(fs::exists(path(m) + "/summary.json"));
+}
+
+TEST_F(EvalMerge, BadShardsGiveOneLine) {
+  for (const auto& [shard, expected] :
+       std::vector<std::pair<std::string, std::string>>{{"3/2", "K must be in [0, 1]"},
+                                                        {"0/0", "N must be in [1, 100000]"},
+                                                        {"1", "expected K/N"},
+                                                        {"-1/2", "K must be in [0, 1]"}}) {
+    const auto r = test::runSmart(vergence(path("bad"), {"--shard", shard}));
+    EXPECT_NE(r.exit_code, 0) << shard;
+    EXPECT_NE(r.err.find(expected), std::string::npos) << shard << ": " << r.err;
+    EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+  }
+  EXPECT_FALSE(fs::exists(path("bad")));
+}
+
+}  // namespace
+}  // namespace smart

@@ -15,6 +15,7 @@ add_executable(smart
   config_option.cc
   calibrate_command.cc
   validators.cc
+  local_parts.cc
 )
 target_compile_definitions(smart PRIVATE SMART_VERSION="${PROJECT_VERSION}")
 # A sanitizer build's smart gets the tests' sanitizer defaults too (LeakSanitizer's use_tls=0 and

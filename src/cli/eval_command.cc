@@ -2,11 +2,14 @@
 // vergence: the closed loop on hand-made and generated scenes; table1, table2, popout: the
 // paper's Tables 1 and 2 and Fig. 14 (section 4.2). JSON on stdout, files in --out, progress on
 // stderr.
+#include <fmt/format.h>
+
 #include <cstdio>
 #include <iostream>
 
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/local_parts.h"
 #include "cli/validators.h"
 #include "core/error.h"
 #include "eval/attention_eval.h"
@@ -193,6 +196,12 @@ void registerPopout(CLI::App* eval) {
   });
 }
 
+// The last line of eval vergence and eval merge: what was written where.
+void printVergenceOutputs(const std::string& out, const std::string& note = "") {
+  std::cout << "\nwrote " << out << "/summary.json, results.md, vergence_error_cards.png, "
+            << "depth_estimated_vs_true.png, convergence_time.png" << note << "\n";
+}
+
 // `smart eval merge OUT PART...`: the parts of a sharded evaluation into what one process would
 // have written.
 void registerMerge(CLI::App* eval) {
@@ -208,10 +217,8 @@ void registerMerge(CLI::App* eval) {
       ->required();
   cmd->callback([out, parts] {
     const std::vector<std::filesystem::path> paths(parts->begin(), parts->end());
-    const VergenceEvalResult result = mergeVergenceParts(paths, *out);
-    std::cout << result.markdown();
-    std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "
-              << "depth_estimated_vs_true.png, convergence_time.png\n";
+    std::cout << mergeVergenceParts(paths, *out).markdown();
+    printVergenceOutputs(*out);
   });
 }
 
@@ -264,9 +271,34 @@ void registerEvalCommand(CLI::App& app) {
             }
           },
           "K/N"));
-  cmd->callback([cmd, o, out, config_path, camera, shard] {
+  auto jobs = std::make_shared<int>(1);
+  cmd->add_option("--jobs", *jobs,
+                  "Run as parts in this many processes at a time and merge them (--out DIR/parts "
+                  "keeps each part and its log)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 64));
+  cmd->callback([cmd, o, out, config_path, camera, shard, jobs] {
     o->out_dir = *out;
     o->shard = parseShard(*shard);
+    if (*jobs > 1 && !o->shard.whole())
+      throw SmartError("--jobs runs every part itself: not with --shard");
+    if (!o->extra_scenes.empty()) {
+      o->include_hand_made = false;
+      o->generated_scenes = 0;
+    }
+    // Two parts per process: one that ends early takes the next, the load evens out (each part
+    // costs 0.6-0.8 s of start-up: models, EGL context, plots).
+    const int parts = std::min(vergenceWorkSize(*o), 2 * *jobs);
+    if (*jobs > 1 && parts > 1) {
+      const std::filesystem::path parts_dir = std::filesystem::path(*out) / "parts";
+      runLocalParts(withoutOptions(commandLine(), {"--jobs", "--out", "--shard"}), parts, *jobs,
+                    parts_dir);
+      std::vector<std::filesystem::path> part_dirs;
+      for (int k = 0; k < parts; ++k) part_dirs.push_back(parts_dir / std::to_string(k));
+      std::cout << mergeVergenceParts(part_dirs, *out).markdown();
+      printVergenceOutputs(*out, fmt::format(" ({} parts in {})", parts, parts_dir.string()));
+      return;
+    }
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
     resolveCameraModelFlag(*cmd, config, *camera);
@@ -276,10 +308,6 @@ void registerEvalCommand(CLI::App& app) {
     o->params = config.vergence;
     o->saliency = config.saliency;
     o->config = configJson(config);
-    if (!o->extra_scenes.empty()) {
-      o->include_hand_made = false;
-      o->generated_scenes = 0;
-    }
     const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,
                                                 const VergenceMetrics& m) {
       std::fprintf(
@@ -295,8 +323,7 @@ void registerEvalCommand(CLI::App& app) {
                 << o->shard.count << " parts with smart eval merge OUT PART...\n";
       return;
     }
-    std::cout << "\nwrote " << *out << "/summary.json, results.md, vergence_error_cards.png, "
-              << "depth_estimated_vs_true.png, convergence_time.png\n";
+    printVergenceOutputs(*out);
   });
   registerMerge(eval);
   registerTable1(eval);

@@ -8,12 +8,14 @@
 #include <iostream>
 
 #include "cli/commands.h"
+#include "cli/local_parts.h"
 #include "cli/validators.h"
 #include "core/error.h"
 #include "core/memory_policy.h"
 
 int main(int argc, char** argv) {
-  smart::useFixedMmapThreshold();  // flat memory over long runs (core/memory_policy.h)
+  smart::useFixedMmapThreshold();          // flat memory over long runs (core/memory_policy.h)
+  smart::cli::setCommandLine(argc, argv);  // for the parts of eval vergence --jobs
   CLI::App app{"SMART: active stereo vision with a stereo saliency map (SMART-v1.0 head)", "smart"};
   app.require_subcommand(1);
   app.set_version_flag("--version", std::string("smart ") + SMART_VERSION);

@@ -247,6 +247,11 @@ VergenceEvalResult finishVergenceEval(const std::vector<std::string>& names,
   return result;
 }
 
+int vergenceWorkSize(const VergenceEvalOptions& o) {
+  return (o.include_hand_made ? 4 : 0) + static_cast<int>(o.extra_scenes.size()) +
+         o.generated_scenes;
+}
+
 std::string vergencePartFileName(const EvalShard& shard) {
   return fmt::format("vergence-part-{}-of-{}.json", shard.index, shard.count);
 }

@@ -123,6 +123,9 @@ VergenceEvalResult finishVergenceEval(const std::vector<std::string>& scene_name
                                       const VergenceBars& bars, const nlohmann::json& config,
                                       const std::filesystem::path& out_dir, bool plots);
 
+// How many scenes the work has (hand-made, --scene files, generated): what --shard divides.
+int vergenceWorkSize(const VergenceEvalOptions& options);
+
 // The file a part writes into its out_dir: vergence-part-K-of-N.json.
 std::string vergencePartFileName(const EvalShard& shard);
 

@@ -84,6 +84,12 @@ TEST_F(EvalMerge, PartsMergeIntoWhatOneProcessWrites) {
   for (const char* plot :
        {"vergence_error_cards.png", "depth_estimated_vs_true.png", "convergence_time.png"})
     EXPECT_TRUE(fs::exists(path("merged") + "/" + plot)) << plot;
+  // --jobs runs the parts as child processes and merges them: the same result again.
+  const auto jobs = test::runSmart(vergence(path("jobs"), {"--jobs", "2"}));
+  ASSERT_EQ(jobs.exit_code, 0) << jobs.err;
+  EXPECT_EQ(withoutWallTimes(path("jobs") + "/summary.json"), one);
+  EXPECT_NE(jobs.err.find("[parts 3/3]"), std::string::npos) << jobs.err;
+  EXPECT_TRUE(fs::exists(path("jobs") + "/parts/2/vergence-part-2-of-3.json"));
 
   // Missing, repeated and foreign parts are refused, nothing written.
   const auto alone = test::runSmart({"eval", "merge", path("m1"), path("part0")});
@@ -125,6 +131,17 @@ TEST_F(EvalMerge, BadShardsGiveOneLine) {
     EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
   }
   EXPECT_FALSE(fs::exists(path("bad")));
+  const auto both = test::runSmart(vergence(path("bad"), {"--shard", "0/2", "--jobs", "2"}));
+  EXPECT_NE(both.err.find("--jobs runs every part itself: not with --shard"), std::string::npos)
+      << both.err;
+  // A part that fails is named with the last line of its log.
+  std::ofstream(path("bad.yml")) << "%YAML:1.0\nnot: a calibration\n";
+  const auto failing =
+      test::runSmart(vergence(path("failing"), {"--jobs", "2", "--calibration", path("bad.yml")}));
+  EXPECT_NE(failing.exit_code, 0);
+  EXPECT_NE(failing.err.find("3 of 3 parts failed, logs in"), std::string::npos) << failing.err;
+  EXPECT_NE(failing.err.find("bad.yml"), std::string::npos) << "the part's own error";
+  EXPECT_FALSE(fs::exists(path("failing") + "/summary.json"));
 }
 
 }  // namespace

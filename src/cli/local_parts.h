@@ -1,0 +1,25 @@
+// Local parts: `smart eval vergence --jobs N` runs the evaluation as parts in child processes of
+// this same binary (each its own EGL context), at most N at a time, and merges them.
+#pragma once
+
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace smart::cli {
+
+// The command line smart was started with (main sets it), for the children.
+void setCommandLine(int argc, char** argv);
+const std::vector<std::string>& commandLine();
+
+// `args` without every occurrence of the options named (as "--out X" or "--out=X").
+std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
+                                        const std::vector<std::string>& names);
+
+// Runs `/proc/self/exe args... --shard K/P --out parts_dir/K` for K = 0..P-1, at most `jobs` at a
+// time, each child's stdout and stderr in parts_dir/K.log, a line on stderr as each ends. Throws
+// SmartError naming every part that failed, with the last line of its log.
+void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
+                   const std::filesystem::path& parts_dir);
+
+}  // namespace smart::cli

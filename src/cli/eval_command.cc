@@ -289,6 +289,16 @@ void registerEvalCommand(CLI::App& app) {
     // Two parts per process: one that ends early takes the next, the load evens out (each part
     // costs 0.6-0.8 s of start-up: models, EGL context, plots).
     const int parts = std::min(vergenceWorkSize(*o), 2 * *jobs);
+    SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
+    resolveCameraModelFlag(*cmd, config, *camera);
+    o->camera = config.camera.model;
+    resolveSaliencyFlags(*cmd, config, o->model, "");
+    o->model = std::string(saliencyModelName(config.saliency.model));
+    o->params = config.vergence;
+    o->saliency = config.saliency;
+    o->config = configJson(config);
+    // The configuration is read (and refused) here once, and again by every part.
     if (*jobs > 1 && parts > 1) {
       const std::filesystem::path parts_dir = std::filesystem::path(*out) / "parts";
       runLocalParts(withoutOptions(commandLine(), {"--jobs", "--out", "--shard"}), parts, *jobs,
@@ -299,15 +309,6 @@ void registerEvalCommand(CLI::App& app) {
       printVergenceOutputs(*out, fmt::format(" ({} parts in {})", parts, parts_dir.string()));
       return;
     }
-    SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
-    resolveCameraModelFlag(*cmd, config, *camera);
-    o->camera = config.camera.model;
-    resolveSaliencyFlags(*cmd, config, o->model, "");
-    o->model = std::string(saliencyModelName(config.saliency.model));
-    o->params = config.vergence;
-    o->saliency = config.saliency;
-    o->config = configJson(config);
     const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,
                                                 const VergenceMetrics& m) {
       std::fprintf(

@@ -170,7 +170,8 @@ Part readPart(const std::filesystem::path& file) {
                    {"config", j.at("config")},
                    {"bars", j.at("bars")},
                    {"code", j.at("code")}};
-    j.at("bars").get<VergenceBars>();  // well formed
+    j.at("bars").get<VergenceBars>();  // well formed, as the work's scene list
+    j.at("work").at("scenes").get<std::vector<std::string>>();
     for (const nlohmann::json& r : j.at("runs")) {
       VergenceSceneRun run;
       run.scene = r.at("scene").get<std::string>();

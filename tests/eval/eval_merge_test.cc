@@ -110,12 +110,23 @@ TEST_F(EvalMerge, PartsMergeIntoWhatOneProcessWrites) {
   std::ofstream(path("cut.json"))
       << test::readFileBytes(path("part1") + "/vergence-part-1-of-2.json").substr(0, 100);
   const auto cut = test::runSmart({"eval", "merge", path("m4"), path("part0"), path("cut.json")});
+  // A part whose work lists no scenes' names is malformed too, named by its file.
+  {
+    nlohmann::json j =
+        nlohmann::json::parse(test::readFileBytes(path("part1") + "/vergence-part-1-of-2.json"));
+    j["work"]["scenes"] = 3;
+    std::ofstream(path("noscenes.json")) << j.dump();
+  }
+  const auto noscenes =
+      test::runSmart({"eval", "merge", path("m5"), path("part0"), path("noscenes.json")});
+  EXPECT_NE(noscenes.err.find("noscenes.json: malformed partial result"), std::string::npos)
+      << noscenes.err;
   EXPECT_NE(cut.err.find("cut.json: malformed partial result"), std::string::npos) << cut.err;
-  for (const auto* r : {&alone, &twice, &foreign, &cut}) {
+  for (const auto* r : {&alone, &twice, &foreign, &cut, &noscenes}) {
     EXPECT_NE(r->exit_code, 0);
     EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
   }
-  for (const char* m : {"m1", "m2", "m3", "m4"})
+  for (const char* m : {"m1", "m2", "m3", "m4", "m5"})
     EXPECT_FALSE(fs::exists(path(m) + "/summary.json"));
 }
 

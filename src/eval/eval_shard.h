@@ -12,6 +12,8 @@ struct EvalShard {
   bool whole() const { return count == 1; }
   // Item i of the work (0-based, in the work's order) belongs to this part.
   bool owns(int item) const { return item % count == index; }
+  // How many of a work's `items` this part owns.
+  int share(int items) const { return items > index ? (items - index + count - 1) / count : 0; }
   std::string label() const;  // "K/N"
 };
 

@@ -279,8 +279,8 @@ VergenceEvalResult evaluateVergence(
   std::vector<std::string> names, own_names;
   for (const fs::path& scene : scenes) names.push_back(stem(scene));
   std::vector<VergenceSceneRun> runs;
-  int owned = 0;
-  for (size_t i = 0; i < scenes.size(); ++i) owned += o.shard.owns(static_cast<int>(i));
+  std::vector<ScoredFixation> so_far;  // for the progress line
+  const int owned = o.shard.share(static_cast<int>(scenes.size()));
   for (size_t i = 0; i < scenes.size(); ++i) {
     if (!o.shard.owns(static_cast<int>(i))) continue;
     if (i >= first_generated) {
@@ -297,9 +297,7 @@ VergenceEvalResult evaluateVergence(
     runs.push_back(std::move(run));
     own_names.push_back(names[i]);
     if (progress) {
-      std::vector<ScoredFixation> so_far;
-      for (const VergenceSceneRun& r : runs)
-        so_far.insert(so_far.end(), r.fixations.begin(), r.fixations.end());
+      so_far.insert(so_far.end(), runs.back().fixations.begin(), runs.back().fixations.end());
       progress(static_cast<int>(runs.size()), owned, names[i],
                scoreFixations(so_far, static_cast<int>(runs.size())));
     }

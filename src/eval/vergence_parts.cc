@@ -283,8 +283,7 @@ VergenceEvalResult mergeVergenceParts(const std::vector<std::filesystem::path>& 
       first.common.at("work").at("scenes").get<std::vector<std::string>>();
   std::vector<VergenceSceneRun> runs;
   for (const Part& p : parts) {
-    int owned = 0;
-    for (size_t i = 0; i < names.size(); ++i) owned += p.shard.owns(static_cast<int>(i));
+    const int owned = p.shard.share(static_cast<int>(names.size()));
     if (static_cast<int>(p.runs.size()) != owned)
       throw SmartError(fmt::format("{}: part {} holds {} of its {} scenes", p.file.string(),
                                    p.shard.label(), p.runs.size(), owned));

@@ -13,6 +13,7 @@
 #include "cli/validators.h"
 #include "core/error.h"
 #include "eval/attention_eval.h"
+#include "eval/eval_parts.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
 #include "eval/vergence_eval.h"
@@ -24,6 +25,103 @@ namespace {
 
 // One progress line per step for short runs, about every 5 % for long ones.
 bool reportStep(int i, int n) { return n <= 20 || i == n || i % ((n + 19) / 20) == 0; }
+
+// --shard K/N and --jobs N, as every evaluation takes them.
+struct PartFlags {
+  std::string shard = "0/1";
+  int jobs = 1;
+};
+
+std::shared_ptr<PartFlags> addPartOptions(CLI::App& cmd, const std::string& items,
+                                          const std::string& eval) {
+  auto f = std::make_shared<PartFlags>();
+  cmd.add_option("--shard", f->shard,
+                 fmt::format("Run only part K of N (K/N, from 0/N): every N-th of the {} from the "
+                             "K-th; --out gets {}-part-K-of-N.json for smart eval merge",
+                             items, eval))
+      ->default_val("0/1")
+      ->check(CLI::Validator(
+          [](std::string& text) {
+            try {
+              parseShard(text);
+              return std::string();
+            } catch (const SmartError& e) {
+              return std::string(e.what());
+            }
+          },
+          "K/N"));
+  cmd.add_option("--jobs", f->jobs,
+                 "Run as parts in this many processes at a time and merge them (--out DIR/parts "
+                 "keeps each part and its log)")
+      ->default_val(1)
+      ->check(CLI::Range(1, 64));
+  return f;
+}
+
+// The shard asked for; --jobs with a --shard is refused.
+EvalShard shardOf(const PartFlags& f) {
+  const EvalShard shard = parseShard(f.shard);
+  if (f.jobs > 1 && !shard.whole())
+    throw SmartError("--jobs runs every part itself: not with --shard");
+  return shard;
+}
+
+// The files each evaluation writes into --out, for the last line of its run and of its merge.
+std::string outputsOf(const std::string& eval) {
+  if (eval == "vergence")
+    return "summary.json, results.md, vergence_error_cards.png, depth_estimated_vs_true.png, "
+           "convergence_time.png";
+  if (eval == "table1") return "table1.json, table1.md, fig11_scan_paths.png";
+  if (eval == "table2")
+    return "table2.json, table2.md, fig12_training.png, fig13_preferred_target.png";
+  return "popout.json, popout.md, fig14_stereo_saliency.png";
+}
+
+// `smart eval merge`'s work for the parts of any evaluation: the merged result on stdout as the
+// evaluation itself prints it (the Markdown table of vergence, the JSON of the others).
+void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::string& out,
+                const std::string& note = "") {
+  const std::vector<std::filesystem::path> files = partFiles(inputs);
+  const std::string eval = partEvaluation(files.front());
+  if (eval == "vergence") {
+    std::cout << mergeVergenceParts(files, out).markdown();
+    std::cout << "\nwrote " << out << "/" << outputsOf(eval) << note << "\n";
+    return;
+  }
+  if (eval == "table1")
+    std::cout << mergeTable1Parts(files, out).json().dump() << "\n";
+  else if (eval == "table2")
+    std::cout << mergeTable2Parts(files, out).json().dump() << "\n";
+  else if (eval == "popout")
+    std::cout << mergePopoutParts(files, out).json().dump() << "\n";
+  else
+    throw SmartError(files.front().string() + ": parts of smart eval " + eval +
+                     " cannot be merged (vergence, table1, table2, popout)");
+  std::fprintf(stderr, "wrote %s/%s%s\n", out.c_str(), outputsOf(eval).c_str(), note.c_str());
+}
+
+// With --jobs N > 1 and more than one item: the evaluation as 2N parts (fewer with fewer items)
+// in child processes, N at a time, merged into out. Returns whether it ran so. Two parts per
+// process: one that ends early takes the next, the load evens out (each part costs 0.6-0.8 s of
+// start-up: models, EGL context, figures).
+bool runAsLocalParts(const PartFlags& f, int items, const std::string& out) {
+  const int parts = std::min(items, 2 * f.jobs);
+  if (f.jobs <= 1 || parts <= 1) return false;
+  const std::filesystem::path parts_dir = std::filesystem::path(out) / "parts";
+  runLocalParts(withoutOptions(commandLine(), {"--jobs", "--out", "--shard"}), parts, f.jobs,
+                parts_dir);
+  std::vector<std::filesystem::path> part_dirs;
+  for (int k = 0; k < parts; ++k) part_dirs.push_back(parts_dir / std::to_string(k));
+  mergeParts(part_dirs, out, fmt::format(" ({} parts in {})", parts, parts_dir.string()));
+  return true;
+}
+
+// The line a part ends with: where its part went and how to combine the parts.
+void printPartWritten(const std::string& eval, const EvalShard& shard, const std::string& out) {
+  std::fprintf(stderr,
+               "part %s: wrote %s/%s; combine the %d parts with smart eval merge OUT PART...\n",
+               shard.label().c_str(), out.c_str(), partFileName(eval, shard).c_str(), shard.count);
+}
 
 void registerTable1(CLI::App* eval) {
   auto* cmd =
@@ -55,7 +153,8 @@ void registerTable1(CLI::App* eval) {
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
   addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
-  cmd->callback([cmd, o, out, ior, config_path, camera] {
+  auto parts = addPartOptions(*cmd, "images", "table1");
+  cmd->callback([cmd, o, out, ior, config_path, camera, parts] {
     o->out_dir = *out;
     // The configuration's saliency section where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
@@ -71,11 +170,15 @@ void registerTable1(CLI::App* eval) {
     o->config = configJson(config);
     // What the images were rectified through, with the configuration they were made under.
     if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
+    o->shard = shardOf(*parts);
+    o->validate();
+    if (runAsLocalParts(*parts, o->images, *out)) return;
     const auto result = evaluateObjectPreference(*o, [](int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table1: image %d/%d\n", i, n);
     });
     std::fprintf(stderr, "table1: %d images in %.1f s\n", result.images, result.wall_s);
     std::cout << result.json().dump() << "\n";
+    if (!o->shard.whole()) printPartWritten("table1", o->shard, *out);
   });
 }
 
@@ -113,7 +216,8 @@ void registerTable2(CLI::App* eval) {
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
   addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
-  cmd->callback([cmd, o, out, config_path, camera] {
+  auto parts = addPartOptions(*cmd, "test images", "table2");
+  cmd->callback([cmd, o, out, config_path, camera, parts] {
     o->out_dir = *out;
     // With --config, its top-down keys where no flag says otherwise.
     SmartConfig config = loadConfigOption(*config_path);
@@ -137,12 +241,16 @@ void registerTable2(CLI::App* eval) {
     o->config = configJson(config);
     // What the images were rectified through, with the configuration they were made under.
     if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
+    o->shard = shardOf(*parts);
+    o->validate();
+    if (runAsLocalParts(*parts, o->test, *out)) return;
     const auto result = evaluatePreference(*o, [](const std::string& phase, int i, int n) {
       if (reportStep(i, n)) std::fprintf(stderr, "table2: %s image %d/%d\n", phase.c_str(), i, n);
     });
     std::fprintf(stderr, "table2: %d + %d images in %.1f s\n", result.train, result.test,
                  result.wall_s);
     std::cout << result.json().dump() << "\n";
+    if (!o->shard.whole()) printPartWritten("table2", o->shard, *out);
   });
 }
 
@@ -171,7 +279,8 @@ void registerPopout(CLI::App* eval) {
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
   addCalibrationOption(*cmd, o->calibration, "the images rectified through it");
-  cmd->callback([cmd, o, out, config_path, camera] {
+  auto parts = addPartOptions(*cmd, "scenes", "popout");
+  cmd->callback([cmd, o, out, config_path, camera, parts] {
     o->out_dir = *out;
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
@@ -189,36 +298,32 @@ void registerPopout(CLI::App* eval) {
     o->config = configJson(config);
     // What the images were rectified through, with the configuration they were made under.
     if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
+    o->shard = shardOf(*parts);
+    o->validate();
+    if (runAsLocalParts(*parts, o->scenes, *out)) return;
     const auto result = evaluatePopout(*o, [](const std::string& condition, int i, int n) {
       std::fprintf(stderr, "popout: %s scene %d/%d\n", condition.c_str(), i, n);
     });
     std::cout << result.json().dump() << "\n";
+    if (!o->shard.whole()) printPartWritten("popout", o->shard, *out);
   });
-}
-
-// The last line of eval vergence and eval merge: what was written where.
-void printVergenceOutputs(const std::string& out, const std::string& note = "") {
-  std::cout << "\nwrote " << out << "/summary.json, results.md, vergence_error_cards.png, "
-            << "depth_estimated_vs_true.png, convergence_time.png" << note << "\n";
 }
 
 // `smart eval merge OUT PART...`: the parts of a sharded evaluation into what one process would
 // have written.
 void registerMerge(CLI::App* eval) {
   auto* cmd = eval->add_subcommand(
-      "merge", "Combine the parts of smart eval vergence --shard K/N into one result");
+      "merge", "Combine the parts of smart eval vergence|table1|table2|popout --shard K/N");
   auto out = std::make_shared<std::string>();
   auto parts = std::make_shared<std::vector<std::string>>();
-  cmd->add_option("out", *out, "Output folder: summary.json, results.md and the plots")
+  cmd->add_option("out", *out, "Output folder: what the evaluation writes over the whole work")
       ->check(outputFolder())
       ->required();
   cmd->add_option("parts", *parts,
-                  "Partial results: vergence-part-K-of-N.json files, or folders holding them")
+                  "Partial results: *-part-K-of-N.json files, or folders holding them")
       ->required();
   cmd->callback([out, parts] {
-    const std::vector<std::filesystem::path> paths(parts->begin(), parts->end());
-    std::cout << mergeVergenceParts(paths, *out).markdown();
-    printVergenceOutputs(*out);
+    mergeParts(std::vector<std::filesystem::path>(parts->begin(), parts->end()), *out);
   });
 }
 
@@ -256,39 +361,14 @@ void registerEvalCommand(CLI::App& app) {
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
   addCameraModelOption(*cmd, *camera);
-  auto shard = std::make_shared<std::string>("0/1");
-  cmd->add_option("--shard", *shard,
-                  "Run only part K of N (K/N, from 0/N): every N-th scene from the K-th; --out "
-                  "gets vergence-part-K-of-N.json for smart eval merge")
-      ->default_val("0/1")
-      ->check(CLI::Validator(
-          [](std::string& text) {
-            try {
-              parseShard(text);
-              return std::string();
-            } catch (const SmartError& e) {
-              return std::string(e.what());
-            }
-          },
-          "K/N"));
-  auto jobs = std::make_shared<int>(1);
-  cmd->add_option("--jobs", *jobs,
-                  "Run as parts in this many processes at a time and merge them (--out DIR/parts "
-                  "keeps each part and its log)")
-      ->default_val(1)
-      ->check(CLI::Range(1, 64));
-  cmd->callback([cmd, o, out, config_path, camera, shard, jobs] {
+  auto parts = addPartOptions(*cmd, "scenes", "vergence");
+  cmd->callback([cmd, o, out, config_path, camera, parts] {
     o->out_dir = *out;
-    o->shard = parseShard(*shard);
-    if (*jobs > 1 && !o->shard.whole())
-      throw SmartError("--jobs runs every part itself: not with --shard");
+    o->shard = shardOf(*parts);
     if (!o->extra_scenes.empty()) {
       o->include_hand_made = false;
       o->generated_scenes = 0;
     }
-    // Two parts per process: one that ends early takes the next, the load evens out (each part
-    // costs 0.6-0.8 s of start-up: models, EGL context, plots).
-    const int parts = std::min(vergenceWorkSize(*o), 2 * *jobs);
     SmartConfig config = loadConfigOption(*config_path);
     resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
     resolveCameraModelFlag(*cmd, config, *camera);
@@ -299,16 +379,7 @@ void registerEvalCommand(CLI::App& app) {
     o->saliency = config.saliency;
     o->config = configJson(config);
     // The configuration is read (and refused) here once, and again by every part.
-    if (*jobs > 1 && parts > 1) {
-      const std::filesystem::path parts_dir = std::filesystem::path(*out) / "parts";
-      runLocalParts(withoutOptions(commandLine(), {"--jobs", "--out", "--shard"}), parts, *jobs,
-                    parts_dir);
-      std::vector<std::filesystem::path> part_dirs;
-      for (int k = 0; k < parts; ++k) part_dirs.push_back(parts_dir / std::to_string(k));
-      std::cout << mergeVergenceParts(part_dirs, *out).markdown();
-      printVergenceOutputs(*out, fmt::format(" ({} parts in {})", parts, parts_dir.string()));
-      return;
-    }
+    if (runAsLocalParts(*parts, vergenceWorkSize(*o), *out)) return;
     const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,
                                                 const VergenceMetrics& m) {
       std::fprintf(
@@ -320,11 +391,11 @@ void registerEvalCommand(CLI::App& app) {
     std::cout << result.markdown();
     if (!o->shard.whole()) {
       std::cout << "\npart " << o->shard.label() << " (the table covers its own scenes): wrote "
-                << *out << "/" << vergencePartFileName(o->shard) << "; combine the "
+                << *out << "/" << partFileName("vergence", o->shard) << "; combine the "
                 << o->shard.count << " parts with smart eval merge OUT PART...\n";
       return;
     }
-    printVergenceOutputs(*out);
+    std::cout << "\nwrote " << *out << "/" << outputsOf("vergence") << "\n";
   });
   registerMerge(eval);
   registerTable1(eval);

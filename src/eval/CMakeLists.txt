@@ -4,6 +4,7 @@ add_library(smart_eval
   gnuplot.cc
   vergence_eval.cc
   vergence_parts.cc
+  eval_parts.cc
   eval_shard.cc
   paper_scenes.cc
   paper_figures.cc

@@ -4,10 +4,12 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <sstream>
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "eval/paper_scenes.h"
 #include "saliency/ica_filters.h"
@@ -35,6 +37,71 @@ const PaperRow* paperRow(const std::string& model) {
     if (model == row.model) return &row;
   return nullptr;
 }
+
+void addMisses(const nlohmann::json& j, Table1Misses& m) {
+  for (const auto& [surface, n] : j.at("surface").items()) m.surface[surface] += n.get<int>();
+  m.beside_object += j.at("beside_object").get<int>();
+  m.pillar_again += j.at("pillar_again").get<int>();
+}
+
+// A part's raw counts (no totals or shares: those follow from the sums).
+nlohmann::json table1Counts(const Table1Result& r) {
+  nlohmann::json models = nlohmann::json::array();
+  for (const ModelObjectCounts& m : r.models)
+    models.push_back({{"model", m.model},
+                      {"per_rank", m.per_rank},
+                      {"per_rank_tolerant", m.per_rank_tolerant},
+                      {"misses", m.misses.json()}});
+  nlohmann::json single = nlohmann::json::array();
+  for (size_t f = 0; f < kConspicuityMaps.size(); ++f)
+    single.push_back(
+        {{"on_objects", r.single_map_on_objects[f]}, {"misses", r.single_map_misses[f].json()}});
+  return {{"images", r.images},
+          {"models", models},
+          {"single_map_done", r.single_map_done},
+          {"single_map", single}};
+}
+
+// Adds a part's counts to r (whose models are those of the work, in its order).
+void addTable1Counts(const nlohmann::json& j, Table1Result& r) {
+  const nlohmann::json& models = j.at("models");
+  require(models.size() == r.models.size(), "counts of " + std::to_string(models.size()) +
+                                                " models, the work has " +
+                                                std::to_string(r.models.size()));
+  for (size_t m = 0; m < r.models.size(); ++m) {
+    const nlohmann::json& c = models.at(m);
+    require(c.at("model").get<std::string>() == r.models[m].model,
+            "model " + c.at("model").dump() + " where the work has " + r.models[m].model);
+    const auto per_rank = c.at("per_rank").get<std::array<int, kTable1Ranks>>();
+    const auto tolerant = c.at("per_rank_tolerant").get<std::array<int, kTable1Ranks>>();
+    for (int k = 0; k < kTable1Ranks; ++k) {
+      r.models[m].per_rank[k] += per_rank[k];
+      r.models[m].per_rank_tolerant[k] += tolerant[k];
+    }
+    addMisses(c.at("misses"), r.models[m].misses);
+  }
+  const nlohmann::json& single = j.at("single_map");
+  require(single.size() == kConspicuityMaps.size(), "single_map must list 4 maps");
+  for (size_t f = 0; f < kConspicuityMaps.size(); ++f) {
+    r.single_map_on_objects[f] += single.at(f).at("on_objects").get<int>();
+    addMisses(single.at(f).at("misses"), r.single_map_misses[f]);
+  }
+  r.single_map_done = r.single_map_done || j.at("single_map_done").get<bool>();
+}
+
+// Totals and shares of r.images images.
+void finishTable1Counts(Table1Result& r) {
+  for (ModelObjectCounts& m : r.models) {
+    m.total = 0;
+    m.total_tolerant = 0;
+    for (int c : m.per_rank) m.total += c;
+    for (int c : m.per_rank_tolerant) m.total_tolerant += c;
+    m.percent = r.images > 0 ? 100.0 * m.total / (kTable1Ranks * r.images) : 0;
+    m.percent_tolerant = r.images > 0 ? 100.0 * m.total_tolerant / (kTable1Ranks * r.images) : 0;
+  }
+}
+
+constexpr const char* kFig11 = "fig11_scan_paths.png";
 
 }  // namespace
 
@@ -104,7 +171,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
   std::vector<SaliencyMapBuilder> builders;
   std::vector<SaliencyParams> params;
   Table1Result result;
-  result.images = o.images;
+  result.images = o.shard.share(o.images);
   if (!o.config.is_null()) result.settings["config"] = o.config;
   result.settings.update(
       {{"busy_background", o.busy_background},
@@ -129,7 +196,9 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
   ScratchDir scenes("smart-table1");
   SaliencyMaps maps, single;
   std::vector<FigurePanel> fig_paths, fig_maps;
+  int done = 0;
   for (int i = 0; i < o.images; ++i) {
+    if (!o.shard.owns(i)) continue;
     SceneGeneratorOptions g;
     g.seed = o.seed + i;
     g.objects = o.objects;
@@ -168,23 +237,58 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
                             o.models[m] + " saliency map"});
       }
     }
-    if (progress) progress(i + 1, o.images);
+    if (progress) progress(++done, result.images);
   }
-  for (ModelObjectCounts& m : result.models) {
-    m.total = 0;
-    for (int c : m.per_rank) m.total += c;
-    for (int c : m.per_rank_tolerant) m.total_tolerant += c;
-    m.percent = 100.0 * m.total / (kTable1Ranks * o.images);
-    m.percent_tolerant = 100.0 * m.total_tolerant / (kTable1Ranks * o.images);
-  }
+  finishTable1Counts(result);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-  if (!o.out_dir.empty()) {
-    writeTextAtomically(o.out_dir / "table1.json", result.json().dump(2) + "\n");
-    writeTextAtomically(o.out_dir / "table1.md", result.markdown());
-    writeFigure(o.out_dir / "fig11_scan_paths.png",
+  if (o.out_dir.empty()) return result;
+  if (o.shard.owns(0))
+    writeFigure(o.out_dir / kFig11,
                 "Fig. 11: first five salient areas of the three bottom-up models",
                 {fig_paths, fig_maps}, {320, 240});
+  if (o.shard.whole()) {
+    writeTextAtomically(o.out_dir / "table1.json", result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / "table1.md", result.markdown());
+    return result;
   }
+  const nlohmann::json work = {{"images", o.images},        {"seed", o.seed},
+                               {"objects", o.objects},      {"busy_background", o.busy_background},
+                               {"models", o.models},        {"image", {o.width, o.height}},
+                               {"camera", o.camera.preset}, {"calibration", o.calibration}};
+  nlohmann::json part = partEnvelope("table1", o.shard, work, result.settings);
+  part["counts"] = table1Counts(result);
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig11);
+  writeTextAtomically(o.out_dir / partFileName("table1", o.shard), part.dump() + "\n");
+  return result;
+}
+
+Table1Result mergeTable1Parts(const std::vector<std::filesystem::path>& files,
+                              const std::filesystem::path& out_dir) {
+  // Each part's counts are read on their own first; summed once the parts are known to be one
+  // work's.
+  std::map<std::filesystem::path, Table1Result> counts_of;
+  const std::vector<EvalPart> parts = readEvalParts(files, "table1", {}, [&](const EvalPart& p) {
+    const nlohmann::json& counts = p.json.at("counts");
+    Table1Result& r = counts_of[p.file];
+    for (const nlohmann::json& m : counts.at("models"))
+      r.models.push_back({m.at("model").get<std::string>()});
+    addTable1Counts(counts, r);
+    const int share = p.shard.share(p.json.at("work").at("images").get<int>());
+    r.images = counts.at("images").get<int>();
+    require(r.images == share, "part " + p.shard.label() + " counts " + std::to_string(r.images) +
+                                   " images, its share of the work is " + std::to_string(share));
+  });
+  Table1Result result;
+  result.images = parts.front().json.at("work").at("images").get<int>();
+  result.settings = parts.front().json.at("config");
+  for (const ModelObjectCounts& m : counts_of.at(parts.front().file).models)
+    result.models.push_back({m.model});
+  for (const EvalPart& p : parts) addTable1Counts(p.json.at("counts"), result);
+  finishTable1Counts(result);
+  std::filesystem::create_directories(out_dir);
+  writeFilesAtomically({{out_dir / kFig11, partFigure(parts.front(), kFig11)},
+                        {out_dir / "table1.json", result.json().dump(2) + "\n"},
+                        {out_dir / "table1.md", result.markdown()}});
   return result;
 }
 

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "camera/camera_model.h"
+#include "eval/eval_shard.h"
 #include "head/head_defaults.h"
 #include "saliency/scan_path.h"
 
@@ -60,6 +61,9 @@ struct Table1Options {
   void validate() const;          // throws SmartError naming the bad option
   CameraModelParams camera;       // the simulated eyes' camera model (ideal: the pinhole)
   std::string calibration;  // non-empty: the images rectified through this file (smart calibrate)
+  // A part of the work (`--shard K/N`): only the images it owns; out_dir receives
+  // table1-part-K-of-N.json (and Fig. 11 from the part that owns image 0).
+  EvalShard shard;
 };
 
 struct ModelObjectCounts {
@@ -104,8 +108,13 @@ std::array<bool, kTable1Ranks> regionsOnObjects(const cv::Mat& segmentation,
                                                 const std::vector<AttendedRegion>& regions,
                                                 int tolerance_px = 0);
 
-// progress(i, n) after each image.
+// progress(i, n) after each image. With a shard that is not the whole work the result counts the
+// part's own images.
 Table1Result evaluateObjectPreference(const Table1Options& options,
                                       const std::function<void(int, int)>& progress = {});
+// `smart eval merge` of table1 parts (files, as partFiles gives them): their counts summed into
+// what one process over the whole work writes (table1.json, table1.md, Fig. 11 from part 0).
+Table1Result mergeTable1Parts(const std::vector<std::filesystem::path>& parts,
+                              const std::filesystem::path& out_dir);
 
 }  // namespace smart

@@ -1,5 +1,7 @@
 #include "eval/popout_eval.h"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -11,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "eval/paper_scenes.h"
 #include "eval/vergence_eval.h"
@@ -65,6 +68,102 @@ cv::Mat drawFixations(const RenderedView& view, const std::vector<ScoredFixation
     previous = c;
   }
   return out;
+}
+
+constexpr const char* kFig14 = "fig14_stereo_saliency.png";
+
+// A result of `scenes` scenes with no scene yet: the two conditions named, tau set.
+PopoutResult popoutOf(const nlohmann::json& config, int scenes, int master_regions, double tau_m) {
+  PopoutResult r;
+  r.config = config;
+  r.scenes = scenes;
+  r.master_regions = master_regions;
+  r.with_depth = {"with_depth_term", tau_m};
+  r.without_depth = {"without_depth_term", INFINITY};
+  return r;
+}
+
+// The conditions' figures from the scenes' runs, in scene order (the means summed in that order).
+void summarizePopout(PopoutResult& r) {
+  for (PopoutCondition* c : {&r.with_depth, &r.without_depth}) {
+    std::vector<double> correlations, first_depths;
+    c->wall_s = 0;
+    for (const PopoutScene& s : r.per_scene) {
+      const PopoutSceneRun& run = c == &r.with_depth ? s.with_depth : s.without_depth;
+      c->fixations += static_cast<int>(run.fixated.size());
+      c->wall_s += run.wall_s;
+      if (run.fixated.empty()) continue;
+      ++c->scenes_with_fixation;
+      const std::string& first = run.fixated.front();
+      c->first_on_nearest += !first.empty() && first == s.nearest;
+      for (size_t k = 0; k < s.by_depth.size() && k < 2; ++k)
+        c->first_on_two_nearest += !first.empty() && first == s.by_depth[k];
+      if (std::isfinite(run.first_depth_m)) first_depths.push_back(run.first_depth_m);
+      if (std::isfinite(run.rank_correlation)) correlations.push_back(run.rank_correlation);
+    }
+    c->first_on_nearest_share = r.scenes > 0 ? double(c->first_on_nearest) / r.scenes : 0;
+    c->correlated_scenes = static_cast<int>(correlations.size());
+    if (!correlations.empty())
+      c->rank_correlation_mean =
+          std::accumulate(correlations.begin(), correlations.end(), 0.0) / correlations.size();
+    c->first_depth_median_m = median(first_depths);
+  }
+}
+
+nlohmann::json runJson(const PopoutSceneRun& r) {
+  return {{"fixated", r.fixated},
+          {"first_depth_m", exactJson(r.first_depth_m)},
+          {"rank_correlation", exactJson(r.rank_correlation)},
+          {"wall_s", exactJson(r.wall_s)}};
+}
+
+PopoutSceneRun runFrom(const nlohmann::json& j) {
+  return {j.at("fixated").get<std::vector<std::string>>(), exactFromJson(j.at("first_depth_m")),
+          exactFromJson(j.at("rank_correlation")), exactFromJson(j.at("wall_s"))};
+}
+
+nlohmann::json sceneJson(const PopoutScene& s) {
+  return {{"nearest", s.nearest},
+          {"by_depth", s.by_depth},
+          {"with_depth_term", runJson(s.with_depth)},
+          {"without_depth_term", runJson(s.without_depth)}};
+}
+
+PopoutScene sceneFrom(const nlohmann::json& j) {
+  return {j.at("nearest").get<std::string>(), j.at("by_depth").get<std::vector<std::string>>(),
+          runFrom(j.at("with_depth_term")), runFrom(j.at("without_depth_term"))};
+}
+
+// Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
+// applied with the rendered depth everywhere, as a picture of what the term does), and the
+// fixations of the closed loop with and without the depth term.
+void writeFig14(const PopoutOptions& o, const StereoCalibration* calibration,
+                const std::filesystem::path& scene, const std::string& nearest,
+                const std::map<std::string, std::vector<ScoredFixation>>& fixations) {
+  const RenderedView view = renderRestView(scene, o.width, o.height, o.camera, calibration);
+  SaliencyParams sp = o.saliency;
+  sp.model = parseSaliencyModel(o.model);
+  SaliencyMapBuilder builder(sp);
+  SaliencyMaps maps;
+  builder.compute(view.frame.left.color, maps);
+  cv::Mat depth_small, stereo_sm;
+  cv::resize(view.frame.left.depth, depth_small, maps.saliency.size(), 0, 0, cv::INTER_AREA);
+  cv::exp(depth_small * (-1.0 / o.tau_m), stereo_sm);
+  stereo_sm = stereo_sm.mul(maps.saliency);
+  const cv::Size size = view.frame.left.color.size();
+  char tau[48];
+  std::snprintf(tau, sizeof tau, "stereo SM  S*exp(-z/%.1f m)", o.tau_m);
+  writeFigure(
+      o.out_dir / kFig14,
+      "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
+          ", nearest: " + (nearest.empty() ? "none" : nearest) + ")",
+      {{{view.frame.left.color, "left eye"},
+        {view.frame.right.color, "right eye"},
+        {mapPanelImage(maps.saliency, size), "static SM (left)"}},
+       {{mapPanelImage(stereo_sm, size), tau},
+        {drawFixations(view, fixations.at("with_depth_term")), "fixations, with depth term"},
+        {drawFixations(view, fixations.at("without_depth_term")), "fixations, without"}}},
+      size);
 }
 
 }  // namespace
@@ -124,113 +223,106 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
   if (!o.out_dir.empty()) requireWritableDir(o.out_dir, "popout");
   sharedEglContext();
   ScratchDir dir("smart-popout");
-  PopoutResult result;
-  result.config = o.config;
-  result.scenes = o.scenes;
-  result.master_regions = o.master_regions;
-  result.per_scene.resize(o.scenes);
-  result.with_depth = {"with_depth_term", o.tau_m};
-  result.without_depth = {"without_depth_term", INFINITY};
-  std::vector<std::filesystem::path> scenes;
-  std::vector<std::string> nearest;
+  PopoutResult result = popoutOf(o.config, o.shard.share(o.scenes), o.master_regions, o.tau_m);
+  VergenceEvalOptions vo;
+  vo.params = o.params;
+  vo.saliency = o.saliency;
+  vo.fixations_per_scene = o.fixations;
+  vo.max_frames_per_scene = o.max_frames;
+  vo.model = o.model;
+  vo.width = o.width;
+  vo.height = o.height;
+  vo.baseline_m = o.baseline_m;
+  vo.camera = o.camera;
+  vo.calibration = o.calibration;
+  vo.params.landmark.master_regions = o.master_regions;
+  std::filesystem::path first_scene;                               // scene 0, for Fig. 14
+  std::map<std::string, std::vector<ScoredFixation>> first_fixed;  // its fixations
   for (int i = 0; i < o.scenes; ++i) {
+    if (!o.shard.owns(i)) continue;
     SceneGeneratorOptions g;
     g.seed = o.seed + i;
     g.objects = o.objects;
-    scenes.push_back(writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g));
-    result.per_scene[i].by_depth = visibleObjectsByDepth(renderRestView(
-        scenes.back(), o.width, o.height, o.camera, calibration ? &*calibration : nullptr));
-    const auto& by_depth = result.per_scene[i].by_depth;
-    nearest.push_back(by_depth.empty() ? "" : by_depth.front());
-    result.per_scene[i].nearest = nearest.back();
-  }
-  std::map<std::string, std::vector<ScoredFixation>> first_scene;  // for Fig. 14
-  for (PopoutCondition* c : {&result.with_depth, &result.without_depth}) {
-    const auto start = std::chrono::steady_clock::now();
-    VergenceEvalOptions vo;
-    vo.params = o.params;
-    vo.saliency = o.saliency;
-    vo.fixations_per_scene = o.fixations;
-    vo.max_frames_per_scene = o.max_frames;
-    vo.model = o.model;
-    vo.width = o.width;
-    vo.height = o.height;
-    vo.baseline_m = o.baseline_m;
-    vo.camera = o.camera;
-    vo.calibration = o.calibration;
-    vo.params.landmark.tau_m = c->tau_m;
-    vo.params.landmark.master_regions = o.master_regions;
-    std::vector<double> correlations, first_depths;
-    for (int i = 0; i < o.scenes; ++i) {
-      const auto fixations = runVergenceScene(scenes[i], vo, nullptr);
-      if (i == 0) first_scene[c->name] = fixations;
-      auto& fixated = c == &result.with_depth ? result.per_scene[i].with_depth
-                                              : result.per_scene[i].without_depth;
-      for (const ScoredFixation& f : fixations)
-        fixated.push_back(f.record.truth ? f.record.truth->object : "");
-      c->fixations += static_cast<int>(fixations.size());
-      if (!fixations.empty()) {
-        ++c->scenes_with_fixation;
-        const auto& truth = fixations.front().record.truth;
-        c->first_on_nearest += truth && !nearest[i].empty() && truth->object == nearest[i];
-        const auto& by_depth = result.per_scene[i].by_depth;
-        for (size_t k = 0; k < by_depth.size() && k < 2; ++k)
-          c->first_on_two_nearest += truth && truth->object == by_depth[k];
-        if (truth && std::isfinite(truth->depth_m)) first_depths.push_back(truth->depth_m);
+    const auto scene = writeGeneratedScene(dir.path(), "scene_" + std::to_string(i) + ".xml", g);
+    PopoutScene& s = result.per_scene.emplace_back();
+    s.by_depth = visibleObjectsByDepth(
+        renderRestView(scene, o.width, o.height, o.camera, calibration ? &*calibration : nullptr));
+    s.nearest = s.by_depth.empty() ? "" : s.by_depth.front();
+    for (const PopoutCondition* c : {&result.with_depth, &result.without_depth}) {
+      const auto start = std::chrono::steady_clock::now();
+      vo.params.landmark.tau_m = c->tau_m;
+      const auto fixations = runVergenceScene(scene, vo, nullptr);
+      if (i == 0) {
+        first_scene = scene;
+        first_fixed[c->name] = fixations;
       }
+      PopoutSceneRun& run = c == &result.with_depth ? s.with_depth : s.without_depth;
+      for (const ScoredFixation& f : fixations)
+        run.fixated.push_back(f.record.truth ? f.record.truth->object : "");
+      if (!fixations.empty() && fixations.front().record.truth)
+        run.first_depth_m = fixations.front().record.truth->depth_m;
       std::vector<double> order, depth;
       for (const ScoredFixation& f : fixations)
         if (f.record.truth && std::isfinite(f.record.truth->depth_m)) {
           order.push_back(static_cast<double>(order.size() + 1));
           depth.push_back(f.record.truth->depth_m);
         }
-      if (order.size() >= 3) {
-        const double rho = spearmanRankCorrelation(order, depth);
-        if (std::isfinite(rho)) correlations.push_back(rho);
-      }
-      if (progress) progress(c->name, i + 1, o.scenes);
+      if (order.size() >= 3) run.rank_correlation = spearmanRankCorrelation(order, depth);
+      run.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+      if (progress) progress(c->name, static_cast<int>(result.per_scene.size()), result.scenes);
     }
-    c->first_on_nearest_share = double(c->first_on_nearest) / o.scenes;
-    c->correlated_scenes = static_cast<int>(correlations.size());
-    if (!correlations.empty())
-      c->rank_correlation_mean =
-          std::accumulate(correlations.begin(), correlations.end(), 0.0) / correlations.size();
-    c->first_depth_median_m = median(first_depths);
-    c->wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   }
-
-  if (!o.out_dir.empty()) {
+  summarizePopout(result);
+  if (o.out_dir.empty()) return result;
+  if (o.shard.owns(0))
+    writeFig14(o, calibration ? &*calibration : nullptr, first_scene,
+               result.per_scene.front().nearest, first_fixed);
+  if (o.shard.whole()) {
     writeTextAtomically(o.out_dir / "popout.json", result.json().dump(2) + "\n");
     writeTextAtomically(o.out_dir / "popout.md", result.markdown());
-    // Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
-    // applied with the rendered depth everywhere, as a picture of what the term does), and the
-    // fixations of the closed loop with and without the depth term.
-    const RenderedView view = renderRestView(scenes[0], o.width, o.height, o.camera,
-                                             calibration ? &*calibration : nullptr);
-    SaliencyParams sp = o.saliency;
-    sp.model = parseSaliencyModel(o.model);
-    SaliencyMapBuilder builder(sp);
-    SaliencyMaps maps;
-    builder.compute(view.frame.left.color, maps);
-    cv::Mat depth_small, stereo_sm;
-    cv::resize(view.frame.left.depth, depth_small, maps.saliency.size(), 0, 0, cv::INTER_AREA);
-    cv::exp(depth_small * (-1.0 / o.tau_m), stereo_sm);
-    stereo_sm = stereo_sm.mul(maps.saliency);
-    const cv::Size size = view.frame.left.color.size();
-    char tau[48];
-    std::snprintf(tau, sizeof tau, "stereo SM  S*exp(-z/%.1f m)", o.tau_m);
-    writeFigure(
-        o.out_dir / "fig14_stereo_saliency.png",
-        "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
-            ", nearest: " + (nearest[0].empty() ? "none" : nearest[0]) + ")",
-        {{{view.frame.left.color, "left eye"},
-          {view.frame.right.color, "right eye"},
-          {mapPanelImage(maps.saliency, size), "static SM (left)"}},
-         {{mapPanelImage(stereo_sm, size), tau},
-          {drawFixations(view, first_scene["with_depth_term"]), "fixations, with depth term"},
-          {drawFixations(view, first_scene["without_depth_term"]), "fixations, without"}}},
-        size);
+    return result;
   }
+  const nlohmann::json work = {{"scenes", o.scenes},           {"seed", o.seed},
+                               {"objects", o.objects},         {"fixations", o.fixations},
+                               {"max_frames", o.max_frames},   {"model", o.model},
+                               {"image", {o.width, o.height}}, {"baseline_m", o.baseline_m},
+                               {"camera", o.camera.preset},    {"calibration", o.calibration}};
+  nlohmann::json part = partEnvelope("popout", o.shard, work, o.config);
+  part["tau_m"] = exactJson(o.tau_m);
+  part["master_regions"] = o.master_regions;
+  nlohmann::json scenes = nlohmann::json::array();
+  for (const PopoutScene& s : result.per_scene) scenes.push_back(sceneJson(s));
+  part["per_scene"] = scenes;
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig14);
+  writeTextAtomically(o.out_dir / partFileName("popout", o.shard), part.dump() + "\n");
+  return result;
+}
+
+PopoutResult mergePopoutParts(const std::vector<std::filesystem::path>& files,
+                              const std::filesystem::path& out_dir) {
+  std::map<std::filesystem::path, std::vector<PopoutScene>> scenes_of;
+  const std::vector<EvalPart> parts =
+      readEvalParts(files, "popout", {"tau_m", "master_regions"}, [&](const EvalPart& p) {
+        auto& scenes = scenes_of[p.file];
+        for (const nlohmann::json& s : p.json.at("per_scene")) scenes.push_back(sceneFrom(s));
+        const int share = p.shard.share(p.json.at("work").at("scenes").get<int>());
+        require(static_cast<int>(scenes.size()) == share,
+                fmt::format("part {} holds {} scenes, its share of the work is {}", p.shard.label(),
+                            scenes.size(), share));
+      });
+  const nlohmann::json& first = parts.front().json;
+  PopoutResult result =
+      popoutOf(first.at("config"), first.at("work").at("scenes").get<int>(),
+               first.at("master_regions").get<int>(), exactFromJson(first.at("tau_m")));
+  // Scene i is the (i / N)-th of part i % N.
+  const int n = parts.front().shard.count;
+  for (int i = 0; i < result.scenes; ++i)
+    result.per_scene.push_back(scenes_of.at(parts[i % n].file).at(i / n));
+  summarizePopout(result);
+  std::filesystem::create_directories(out_dir);
+  writeFilesAtomically({{out_dir / kFig14, partFigure(parts.front(), kFig14)},
+                        {out_dir / "popout.json", result.json().dump(2) + "\n"},
+                        {out_dir / "popout.md", result.markdown()}});
   return result;
 }
 
@@ -254,8 +346,8 @@ nlohmann::json PopoutResult::json() const {
   for (const PopoutScene& s : per_scene)
     list.push_back({{"nearest", s.nearest},
                     {"visible_by_depth", s.by_depth},
-                    {"with_depth_term", s.with_depth},
-                    {"without_depth_term", s.without_depth}});
+                    {"with_depth_term", s.with_depth.fixated},
+                    {"without_depth_term", s.without_depth.fixated}});
   nlohmann::json j = {{"scenes", scenes},
                       {"master_regions", master_regions},
                       {"with_depth_term", cond(with_depth)},

@@ -12,6 +12,7 @@
 
 #include "camera/camera_model.h"
 #include "controllers/vergence_params.h"
+#include "eval/eval_shard.h"
 #include "eval/paper_scenes.h"
 #include "head/head_defaults.h"
 #include "saliency/saliency_params.h"
@@ -39,6 +40,9 @@ struct PopoutOptions {
   void validate() const;
   CameraModelParams camera;  // the simulated eyes' camera model (ideal: the pinhole)
   std::string calibration;   // non-empty: the images rectified through this file (smart calibrate)
+  // A part of the work (`--shard K/N`): only the scenes it owns; out_dir receives
+  // popout-part-K-of-N.json (and Fig. 14 from the part that owns scene 0).
+  EvalShard shard;
 };
 
 struct PopoutCondition {
@@ -55,10 +59,21 @@ struct PopoutCondition {
   double wall_s = 0;
 };
 
+// One scene's closed loop under one condition: the fixated objects in order ("" = not known),
+// the true depth of the first fixation (NaN: none, or not known), Spearman's correlation of
+// fixation order and true depth over its fixations of known depth (NaN: fewer than 3, or no
+// spread), and its wall time.
+struct PopoutSceneRun {
+  std::vector<std::string> fixated;
+  double first_depth_m = NAN;
+  double rank_correlation = NAN;
+  double wall_s = 0;
+};
+
 struct PopoutScene {
-  std::string nearest;                                 // nearestVisibleObject at the rest pose
-  std::vector<std::string> by_depth;                   // visibleObjectsByDepth
-  std::vector<std::string> with_depth, without_depth;  // fixated objects in order ("" = none)
+  std::string nearest;                // nearestVisibleObject at the rest pose
+  std::vector<std::string> by_depth;  // visibleObjectsByDepth
+  PopoutSceneRun with_depth, without_depth;
 };
 
 struct PopoutResult {
@@ -84,5 +99,9 @@ std::string nearestVisibleObject(const RenderedView& view, int min_pixels = 30);
 // progress(condition, i, n) after each scene.
 PopoutResult evaluatePopout(const PopoutOptions& options,
                             const std::function<void(const std::string&, int, int)>& progress = {});
+// `smart eval merge` of popout parts (files, as partFiles gives them): their scenes into what one
+// process over the whole work writes (popout.json, popout.md, Fig. 14 from part 0).
+PopoutResult mergePopoutParts(const std::vector<std::filesystem::path>& parts,
+                              const std::filesystem::path& out_dir);
 
 }  // namespace smart

@@ -13,6 +13,7 @@
 #include "attention/scan_path_training.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path_drawing.h"
@@ -26,7 +27,10 @@ constexpr int kFigureRegions = 5;
 // Paper, Table 2: 96 training images (all with the lips first), 90 test images.
 constexpr int kPaperTrain = 96, kPaperTest = 90, kPaperBottomUp = 35, kPaperTopDown = 88;
 
-HitCount hitCount(int hits, int images) { return {hits, 100.0 * hits / images}; }
+HitCount hitCount(int hits, int images) { return {hits, images > 0 ? 100.0 * hits / images : 0}; }
+
+constexpr const char* kFig12 = "fig12_training.png";
+constexpr const char* kFig13 = "fig13_preferred_target.png";
 
 // The scan path with each region's supervision marked: P (preferred) green, R (refused) red.
 cv::Mat drawSupervisedPath(const cv::Mat& image, const std::vector<SupervisedRegion>& decisions) {
@@ -164,7 +168,7 @@ Table2Result evaluatePreference(const Table2Options& o,
   Table2Result result;
   result.config = o.config;
   result.train = o.train;
-  result.test = o.test;
+  result.test = o.shard.share(o.test);
 
   // Training (Fig. 12 (a)): the supervisor judges the bottom-up scan path of each image.
   std::optional<RenderedView> fig12_view;
@@ -197,10 +201,12 @@ Table2Result evaluatePreference(const Table2Options& o,
   LoggedModulator logged(modulator);
   std::optional<RenderedView> fig13_view;
   bool fig13_turned = false;
+  int fig13_image = -1, tested = 0;
   int bottom_up = 0, top_down = 0, top_down_near = 0;
   // A target smaller than one SM pixel (4 x 4 image pixels) cannot be attended.
   constexpr int kVisibleTargetPixels = 16;
   for (int j = 0; j < o.test; ++j) {
+    if (!o.shard.owns(j)) continue;
     RenderedView view = render(o.seed + o.train + j);
     const int target_pixels = targetPixels(view);
     result.test_target_visible += target_pixels >= kVisibleTargetPixels;
@@ -221,25 +227,30 @@ Table2Result evaluatePreference(const Table2Options& o,
     top_down += td;
     top_down_near += firstAreaNearTarget(view, td_path);
     // Fig. 13 shows the first test image the memory turns to the target (else the first one).
+    // (A part: the first of its own images; the merge takes the first over all parts.)
     if (!fig13_view || (td && !bu && !fig13_turned)) {
       fig13_turned = td && !bu;
+      fig13_image = j;
       fig13_view = std::move(view);
     }
-    if (progress) progress("test", j + 1, o.test);
+    if (progress) progress("test", ++tested, result.test);
   }
-  result.bottom_up = hitCount(bottom_up, o.test);
-  result.top_down = hitCount(top_down, o.test);
-  result.top_down_near = hitCount(top_down_near, o.test);
+  result.bottom_up = hitCount(bottom_up, result.test);
+  result.top_down = hitCount(top_down, result.test);
+  result.top_down_near = hitCount(top_down_near, result.test);
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
-  if (!o.out_dir.empty()) {
+  if (o.out_dir.empty()) return result;
+  if (o.shard.whole()) {
     writeTextAtomically(o.out_dir / "table2.json", result.json().dump(2) + "\n");
     writeTextAtomically(o.out_dir / "table2.md", result.markdown());
-    const cv::Size size = fig12_view->frame.left.color.size();
+  }
+  const cv::Size size = fig12_view->frame.left.color.size();
+  if (o.shard.owns(0)) {
     // Fig. 12: training scene 1 before training (its judged regions) and after all training.
     builder.compute(fig12_view->frame.left.color, maps);
     const TopDownPath after = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
-    writeFigure(o.out_dir / "fig12_training.png",
+    writeFigure(o.out_dir / kFig12,
                 "Fig. 12: (a) training (P prefer, R refuse), (b) after training",
                 {{{drawSupervisedPath(fig12_view->frame.left.color, fig12_decisions),
                    "(a) bottom-up scan path, supervised"},
@@ -248,12 +259,14 @@ Table2Result evaluatePreference(const Table2Options& o,
                  {{mapPanelImage(maps.saliency, size), "static SM"},
                   {mapPanelImage(after.modified, size), "modified SM (preference and refusal)"}}},
                 size);
+  }
+  if (fig13_view) {
     // Fig. 13: the preferred target on a test scene.
     builder.compute(fig13_view->frame.left.color, maps);
     const auto bu_path = computeScanPath(maps, kFigureRegions, params.scan_path);
     const TopDownPath td_path = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
     writeFigure(
-        o.out_dir / "fig13_preferred_target.png",
+        o.out_dir / kFig13,
         std::string("Fig. 13: \"") + kTargetClass + "\"-preferable attention on a test scene",
         {{{drawScanPath(fig13_view->frame.left.color, bu_path), "(a) without top-down"},
           {drawScanPath(fig13_view->frame.left.color, td_path.regions),
@@ -261,6 +274,87 @@ Table2Result evaluatePreference(const Table2Options& o,
           {mapPanelImage(td_path.modified, size), "(c) SM after the top-down process"}}},
         size);
   }
+  if (o.shard.whole()) return result;
+  const nlohmann::json work = {{"train", o.train},
+                               {"test", o.test},
+                               {"seed", o.seed},
+                               {"objects", o.objects},
+                               {"train_regions", o.train_regions},
+                               {"model", o.model},
+                               {"image", {o.width, o.height}},
+                               {"camera", o.camera.preset},
+                               {"calibration", o.calibration}};
+  nlohmann::json part = partEnvelope("table2", o.shard, work, o.config);
+  part["training"] = {{"target_in_path", result.train_target_in_path},
+                      {"target_first", result.train_target_first},
+                      {"preferred_categories", result.preferred_categories},
+                      {"refused_categories", result.refused_categories}};
+  part["counts"] = {{"test", result.test},
+                    {"target_visible", result.test_target_visible},
+                    {"bottom_up", bottom_up},
+                    {"top_down", top_down},
+                    {"top_down_near", top_down_near}};
+  part["fig13"] = {{"image", fig13_image}, {"turned", fig13_turned}};
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig12);
+  if (fig13_view) addPartFigure(part, o.out_dir / kFig13);
+  writeTextAtomically(o.out_dir / partFileName("table2", o.shard), part.dump() + "\n");
+  return result;
+}
+
+Table2Result mergeTable2Parts(const std::vector<std::filesystem::path>& files,
+                              const std::filesystem::path& out_dir) {
+  const std::vector<EvalPart> parts =
+      readEvalParts(files, "table2", {"training"}, [](const EvalPart& p) {
+        const nlohmann::json& c = p.json.at("counts");
+        const int share = p.shard.share(p.json.at("work").at("test").get<int>());
+        require(c.at("test").get<int>() == share,
+                "part " + p.shard.label() + " counts " + c.at("test").dump() +
+                    " test images, its share of the work is " + std::to_string(share));
+        for (const char* key : {"target_visible", "bottom_up", "top_down", "top_down_near"})
+          c.at(key).get<int>();
+        p.json.at("fig13").at("image").get<int>();
+        p.json.at("fig13").at("turned").get<bool>();
+        const nlohmann::json& t = p.json.at("training");
+        for (const char* key :
+             {"target_in_path", "target_first", "preferred_categories", "refused_categories"})
+          t.at(key).get<int>();
+      });
+  const nlohmann::json& first = parts.front().json;
+  Table2Result result;
+  result.config = first.at("config");
+  result.train = first.at("work").at("train").get<int>();
+  result.test = first.at("work").at("test").get<int>();
+  const nlohmann::json& t = first.at("training");
+  result.train_target_in_path = t.at("target_in_path").get<int>();
+  result.train_target_first = t.at("target_first").get<int>();
+  result.preferred_categories = t.at("preferred_categories").get<int>();
+  result.refused_categories = t.at("refused_categories").get<int>();
+  int bottom_up = 0, top_down = 0, top_down_near = 0;
+  // Fig. 13 as one process chooses it: the first test image the memory turns to the target,
+  // else test image 0 (part 0's first).
+  const EvalPart* fig13 = &parts.front();
+  int fig13_turned_image = -1;
+  for (const EvalPart& p : parts) {
+    const nlohmann::json& c = p.json.at("counts");
+    result.test_target_visible += c.at("target_visible").get<int>();
+    bottom_up += c.at("bottom_up").get<int>();
+    top_down += c.at("top_down").get<int>();
+    top_down_near += c.at("top_down_near").get<int>();
+    const int image = p.json.at("fig13").at("image").get<int>();
+    if (p.json.at("fig13").at("turned").get<bool>() &&
+        (fig13_turned_image < 0 || image < fig13_turned_image)) {
+      fig13_turned_image = image;
+      fig13 = &p;
+    }
+  }
+  result.bottom_up = hitCount(bottom_up, result.test);
+  result.top_down = hitCount(top_down, result.test);
+  result.top_down_near = hitCount(top_down_near, result.test);
+  std::filesystem::create_directories(out_dir);
+  writeFilesAtomically({{out_dir / kFig12, partFigure(parts.front(), kFig12)},
+                        {out_dir / kFig13, partFigure(*fig13, kFig13)},
+                        {out_dir / "table2.json", result.json().dump(2) + "\n"},
+                        {out_dir / "table2.md", result.markdown()}});
   return result;
 }
 

@@ -13,6 +13,7 @@
 
 #include "attention/preference_memory.h"
 #include "camera/camera_model.h"
+#include "eval/eval_shard.h"
 #include "eval/paper_scenes.h"
 #include "head/head_defaults.h"
 #include "saliency/scan_path.h"
@@ -46,6 +47,10 @@ struct Table2Options {
   void validate() const;          // throws SmartError naming the bad option
   CameraModelParams camera;       // the simulated eyes' camera model (ideal: the pinhole)
   std::string calibration;  // non-empty: the images rectified through this file (smart calibrate)
+  // A part of the work (`--shard K/N`): every part trains the memory on all training images (it
+  // learns image after image, an order no split keeps) and tests the test images it owns; out_dir
+  // receives table2-part-K-of-N.json with its Fig. 13 candidate (and Fig. 12 from part 0).
+  EvalShard shard;
 };
 
 struct HitCount {
@@ -87,5 +92,10 @@ bool firstAreaNearTarget(const RenderedView& view, const std::vector<AttendedReg
 Table2Result evaluatePreference(
     const Table2Options& options,
     const std::function<void(const std::string&, int, int)>& progress = {});
+
+// `smart eval merge` of table2 parts (files, as partFiles gives them): their test counts summed
+// into what one process over the whole work writes (table2.json, table2.md, Figs. 12 and 13).
+Table2Result mergeTable2Parts(const std::vector<std::filesystem::path>& parts,
+                              const std::filesystem::path& out_dir);
 
 }  // namespace smart

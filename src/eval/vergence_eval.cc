@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "eval/eval_parts.h"
 #include "eval/gnuplot.h"
 #include "eval/paper_scenes.h"
 #include "eval/vergence_parts.h"
@@ -252,10 +253,6 @@ int vergenceWorkSize(const VergenceEvalOptions& o) {
          o.generated_scenes;
 }
 
-std::string vergencePartFileName(const EvalShard& shard) {
-  return fmt::format("vergence-part-{}-of-{}.json", shard.index, shard.count);
-}
-
 VergenceEvalResult evaluateVergence(
     const VergenceEvalOptions& o,
     const std::function<void(int, int, const std::string&, const VergenceMetrics&)>& progress) {
@@ -305,7 +302,7 @@ VergenceEvalResult evaluateVergence(
   const VergenceBars bars = vergenceBars(o.camera, !o.calibration.empty());
   if (o.shard.whole()) return finishVergenceEval(names, runs, bars, o.config, o.out_dir, o.plots);
   if (!o.out_dir.empty())
-    writeTextAtomically(o.out_dir / vergencePartFileName(o.shard),
+    writeTextAtomically(o.out_dir / partFileName("vergence", o.shard),
                         vergencePartJson(o, names, runs, bars).dump() + "\n");
   return finishVergenceEval(own_names, runs, bars, o.config, {}, false);
 }

@@ -126,9 +126,6 @@ VergenceEvalResult finishVergenceEval(const std::vector<std::string>& scene_name
 // How many scenes the work has (hand-made, --scene files, generated): what --shard divides.
 int vergenceWorkSize(const VergenceEvalOptions& options);
 
-// The file a part writes into its out_dir: vergence-part-K-of-N.json.
-std::string vergencePartFileName(const EvalShard& shard);
-
 // progress(i, n, scene, metrics so far) is called after each scene. With a shard that is not the
 // whole work the result covers the part's own scenes, and out_dir gets the part file only.
 VergenceEvalResult evaluateVergence(

@@ -1,6 +1,6 @@
-// `smart eval vergence --shard K/N` and `smart eval merge`: the parts of a split evaluation
-// merge into exactly what one process writes over the whole work (all numbers but wall times),
-// and parts that do not belong together are refused in one line naming the file.
+// `smart eval vergence|table1|table2|popout --shard K/N` and `smart eval merge`: the parts of a
+// split evaluation merge into exactly what one process writes over the whole work (all numbers but
+// wall times), and parts that do not belong together are refused in one line naming the file.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -128,6 +128,104 @@ TEST_F(EvalMerge, PartsMergeIntoWhatOneProcessWrites) {
   }
   for (const char* m : {"m1", "m2", "m3", "m4", "m5"})
     EXPECT_FALSE(fs::exists(path(m) + "/summary.json"));
+}
+
+// table1, table2 and popout: their parts merge into the bytes one process writes (popout.json
+// and popout.md but their wall times), the figures included; --jobs gives the same.
+struct PaperEval {
+  std::string name;
+  std::vector<std::string> args;   // the evaluation and its small work
+  std::vector<std::string> files;  // what it writes into --out
+  int parts;
+};
+
+nlohmann::json jsonWithoutWallTimes(const fs::path& file) {
+  nlohmann::json j = nlohmann::json::parse(std::ifstream(file));
+  for (const char* condition : {"with_depth_term", "without_depth_term"})
+    if (j.contains(condition)) j[condition].erase("wall_s");
+  return j;
+}
+
+TEST_F(EvalMerge, PaperEvaluationsMergeIntoWhatOneProcessWrites) {
+  const std::vector<PaperEval> evals = {
+      {"table1",
+       {"eval", "table1", "--images", "3"},
+       {"table1.json", "table1.md", "fig11_scan_paths.png"},
+       2},
+      {"table2",
+       {"eval", "table2", "--train", "3", "--test", "5"},
+       {"table2.json", "table2.md", "fig12_training.png", "fig13_preferred_target.png"},
+       3},
+      {"popout",
+       {"eval", "popout", "--scenes", "3", "--fixations", "2"},
+       {"popout.json", "popout.md", "fig14_stereo_saliency.png"},
+       2}};
+  for (const PaperEval& e : evals) {
+    SCOPED_TRACE(e.name);
+    auto with = [&](const std::vector<std::string>& more) {
+      std::vector<std::string> args = e.args;
+      args.insert(args.end(), more.begin(), more.end());
+      return args;
+    };
+    const std::string whole = path(e.name + "-whole");
+    const auto one = test::runSmart(with({"--out", whole}));
+    ASSERT_EQ(one.exit_code, 0) << one.err;
+    std::vector<std::string> merge = {"eval", "merge", path(e.name + "-merged")};
+    for (int k = e.parts - 1; k >= 0; --k) {  // given in any order
+      const std::string dir = path(e.name + "-part" + std::to_string(k));
+      const std::string shard = std::to_string(k) + "/" + std::to_string(e.parts);
+      const auto part = test::runSmart(with({"--out", dir, "--shard", shard}));
+      ASSERT_EQ(part.exit_code, 0) << part.err;
+      EXPECT_FALSE(fs::exists(dir + "/" + e.files.front())) << "a part writes its part only";
+      merge.push_back(dir);
+    }
+    const auto merged = test::runSmart(merge);
+    ASSERT_EQ(merged.exit_code, 0) << merged.err;
+    std::vector<std::string> outs = {e.name + "-merged"};
+    if (e.name == "table1") {  // --jobs is the same code for every evaluation: once, cheaply
+      const auto jobs = test::runSmart(with({"--out", path(e.name + "-jobs"), "--jobs", "2"}));
+      ASSERT_EQ(jobs.exit_code, 0) << jobs.err;
+      EXPECT_EQ(jobs.out, merged.out) << "both print the merged result";
+      outs.push_back(e.name + "-jobs");
+    }
+    for (const std::string& out : outs)
+      for (const std::string& f : e.files) {
+        const fs::path a = fs::path(whole) / f, b = fs::path(path(out)) / f;
+        if (f == "popout.json")
+          EXPECT_EQ(jsonWithoutWallTimes(b), jsonWithoutWallTimes(a)) << out;
+        else if (f == "popout.md")
+          EXPECT_EQ(tableWithoutWallTimes(b), tableWithoutWallTimes(a)) << out;
+        else
+          EXPECT_EQ(test::readFileBytes(b.string()), test::readFileBytes(a.string()))
+              << out << "/" << f << " differs from the single process's";
+      }
+  }
+  // Parts of different evaluations, or of another training, do not merge.
+  const auto mixed =
+      test::runSmart({"eval", "merge", path("mixed"), path("table1-part0"), path("popout-part1")});
+  EXPECT_NE(mixed.err.find("popout-part-1-of-2.json: a part of smart eval popout, not of smart "
+                           "eval table1"),
+            std::string::npos)
+      << mixed.err;
+  const auto other = test::runSmart({"eval", "table2", "--train", "2", "--test", "5", "--shard",
+                                     "1/3", "--out", path("table2-other")});
+  ASSERT_EQ(other.exit_code, 0) << other.err;
+  const auto foreign = test::runSmart({"eval", "merge", path("foreign"), path("table2-part0"),
+                                       path("table2-other"), path("table2-part2")});
+  EXPECT_NE(foreign.err.find("another work than"), std::string::npos) << foreign.err;
+  EXPECT_NE(foreign.err.find("/work/train"), std::string::npos) << foreign.err;
+  // A figure that is not the one the part recorded is refused by name.
+  std::ofstream(path("table1-part0") + "/fig11_scan_paths.png") << "not the figure";
+  const auto figure =
+      test::runSmart({"eval", "merge", path("figure"), path("table1-part0"), path("table1-part1")});
+  EXPECT_NE(figure.err.find("fig11_scan_paths.png: not the figure part 0/2 wrote"),
+            std::string::npos)
+      << figure.err;
+  for (const auto* r : {&mixed, &foreign, &figure}) {
+    EXPECT_NE(r->exit_code, 0);
+    EXPECT_EQ(std::count(r->err.begin(), r->err.end(), '\n'), 1) << r->err;
+  }
+  EXPECT_FALSE(fs::exists(path("figure") + "/table1.json"));
 }
 
 TEST_F(EvalMerge, BadShardsGiveOneLine) {

@@ -1,6 +1,7 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
 # vergence, hil, viewer (a window under Xvfb), paper (the paper's experiments on small inputs).
-# lint_nosan: the sources match .clang-format (SourceFormat, Release tree only).
+# lint_nosan: the sources match .clang-format (SourceFormat, Release tree only). slurm_nosan: a
+# sweep through a real Slurm started on this machine (Release tree only).
 # Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
 include(GoogleTest)
 
@@ -55,6 +56,15 @@ add_test(NAME IncludeGraph
          COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_include_graph.py
                  ${SMART_SOURCE_DIR})
 set_tests_properties(IncludeGraph PROPERTIES LABELS unit)
+
+# A real Slurm (munged, slurmctld, slurmd started by the test, stopped by their pids): a sharded
+# sweep through scripts/slurm with a failed shard resubmitted, merged equal to one process. Once,
+# in the Release tree (label ending in nosan); the issue's bar is 5 minutes.
+add_test(NAME SlurmSweep.ArrayOfSixShardsWithAFailureResubmittedMergesEqual
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_sweep_test.sh $<TARGET_FILE:smart>
+                 ${SMART_SOURCE_DIR})
+set_tests_properties(SlurmSweep.ArrayOfSixShardsWithAFailureResubmittedMergesEqual
+                     PROPERTIES LABELS slurm_nosan TIMEOUT 300 ENVIRONMENT "${SMART_TEST_ENV}")
 
 if(SMART_BUILD_BENCH)
   find_package(benchmark REQUIRED)

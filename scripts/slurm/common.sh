@@ -1,7 +1,7 @@
 # Shared by scripts/slurm/submit, resubmit and status: the sweep folder's record and submission.
 slurm_die() { echo "slurm: $*" >&2; exit 2; }
 
-# Loads OUT/slurm/command: smart, parts, at_once, sbatch_opts, args.
+# Loads OUT/slurm/command: smart, parts, at_once, sbatch_opts, workdir, args.
 slurm_load() {
   [ -f "$1/slurm/command" ] || slurm_die "$1: not a sweep folder (no slurm/command; see scripts/slurm/submit)"
   # shellcheck disable=SC1091
@@ -17,14 +17,14 @@ slurm_submit_shards() {
   local eval=${args[1]:-eval}
   # shellcheck disable=SC2086
   array=$(sbatch --parsable --job-name "smart-$eval" --array "$list%$at_once" --cpus-per-task 1 \
-            --chdir "$out" --output "$out/logs/task-%a-job-%A.log" $sbatch_opts \
+            --chdir "$workdir" --output "$out/logs/task-%a-job-%A.log" $sbatch_opts \
             "$here/task.sbatch" "$out")
   array=${array%%;*}
   # Replaces a merge job of an earlier submission that waits for shards that failed.
   if [ -f "$out/slurm/merge_job" ]; then scancel "$(cat "$out/slurm/merge_job")" 2>/dev/null || true; fi
   # shellcheck disable=SC2086
   merge=$(sbatch --parsable --job-name "smart-$eval-merge" --dependency "afterok:$array" \
-            --cpus-per-task 1 --chdir "$out" --output "$out/logs/merge-job-%j.log" $sbatch_opts \
+            --cpus-per-task 1 --chdir "$workdir" --output "$out/logs/merge-job-%j.log" $sbatch_opts \
             "$here/merge.sbatch" "$out")
   merge=${merge%%;*}
   echo "$array" >> "$out/slurm/array_jobs"

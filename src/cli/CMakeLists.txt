@@ -8,6 +8,7 @@ add_executable(smart
   hw_command.cc
   run_command.cc
   eval_command.cc
+  sweep_command.cc
   stereo_command.cc
   view_command.cc
   backend_options.cc

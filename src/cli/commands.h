@@ -17,5 +17,6 @@ void registerStereoCommand(CLI::App& app);
 void registerViewCommand(CLI::App& app);
 void registerConfigCommand(CLI::App& app);
 void registerCalibrateCommand(CLI::App& app);
+void registerSweepCommand(CLI::App& app);
 
 }  // namespace smart::cli

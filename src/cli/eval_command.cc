@@ -16,6 +16,7 @@
 #include "eval/eval_parts.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
+#include "eval/sweep.h"
 #include "eval/vergence_eval.h"
 #include "eval/vergence_parts.h"
 #include "head/head_defaults.h"
@@ -72,6 +73,7 @@ std::string outputsOf(const std::string& eval) {
     return "summary.json, results.md, vergence_error_cards.png, depth_estimated_vs_true.png, "
            "convergence_time.png";
   if (eval == "table1") return "table1.json, table1.md, fig11_scan_paths.png";
+  if (eval == "sweep") return "sweep.md, sweep.csv, sweep_items.csv, sweep.png";
   if (eval == "table2")
     return "table2.json, table2.md, fig12_training.png, fig13_preferred_target.png";
   return "popout.json, popout.md, fig14_stereo_saliency.png";
@@ -94,9 +96,11 @@ void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::str
     std::cout << mergeTable2Parts(files, out).json().dump() << "\n";
   else if (eval == "popout")
     std::cout << mergePopoutParts(files, out).json().dump() << "\n";
+  else if (eval == "sweep")
+    std::cout << mergeSweepParts(files, out);
   else
     throw SmartError(files.front().string() + ": parts of smart eval " + eval +
-                     " cannot be merged (vergence, table1, table2, popout)");
+                     " cannot be merged (vergence, table1, table2, popout, sweep)");
   std::fprintf(stderr, "wrote %s/%s%s\n", out.c_str(), outputsOf(eval).c_str(), note.c_str());
 }
 

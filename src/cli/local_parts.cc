@@ -58,21 +58,18 @@ std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
   return out;
 }
 
-void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
-                   const std::filesystem::path& parts_dir) {
-  std::filesystem::create_directories(parts_dir);
-  std::map<pid_t, int> running;  // pid -> part
+std::vector<std::string> runChildren(const std::vector<ChildRun>& children, int jobs,
+                                     const std::string& what) {
+  std::map<pid_t, size_t> running;  // pid -> child
   std::vector<std::string> failed;
-  int next = 0, done = 0;
-  auto start = [&](int k) {
-    std::vector<std::string> child = args;
-    const std::string out = (parts_dir / std::to_string(k)).string();
-    child.insert(child.end(),
-                 {"--shard", std::to_string(k) + "/" + std::to_string(parts), "--out", out});
+  size_t next = 0, done = 0;
+  const size_t n = children.size();
+  auto start = [&](size_t i) {
+    std::vector<std::string> args = children[i].args;
     std::vector<char*> argv;
-    for (std::string& a : child) argv.push_back(a.data());
+    for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
-    const std::string log = (parts_dir / (std::to_string(k) + ".log")).string();
+    const std::string log = children[i].log.string();
     posix_spawn_file_actions_t actions;
     posix_spawn_file_actions_init(&actions);
     posix_spawn_file_actions_addopen(&actions, 0, "/dev/null", O_RDONLY, 0);
@@ -82,30 +79,42 @@ void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
     const int rc = posix_spawn(&pid, "/proc/self/exe", &actions, nullptr, argv.data(), environ);
     posix_spawn_file_actions_destroy(&actions);
     if (rc != 0)
-      throw SmartError("eval: cannot start part " + std::to_string(k) + ": " + std::strerror(rc));
-    running[pid] = k;
+      throw SmartError("cannot start " + what + " " + children[i].name + ": " + std::strerror(rc));
+    running[pid] = i;
   };
-  while (done < parts) {
-    while (next < parts && static_cast<int>(running.size()) < jobs) start(next++);
+  while (done < n) {
+    while (next < n && static_cast<int>(running.size()) < jobs) start(next++);
     int status = 0;
     const pid_t pid = ::waitpid(-1, &status, 0);
-    if (pid < 0)
-      throw SmartError(std::string("eval: waiting for the parts: ") + std::strerror(errno));
+    if (pid < 0) throw SmartError("waiting for the " + what + ": " + std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const int k = it->second;
+    const ChildRun& c = children[it->second];
     running.erase(it);
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    std::fprintf(stderr, "[parts %d/%d] part %d/%d %s\n", done, parts, k, parts,
+    std::fprintf(stderr, "[%s %zu/%zu] %s %s\n", what.c_str(), done, n, c.name.c_str(),
                  ok ? "done" : "FAILED");
-    if (!ok)
-      failed.push_back(std::to_string(k) + "/" + std::to_string(parts) + " (" +
-                       lastLine(parts_dir / (std::to_string(k) + ".log")) + ")");
+    if (!ok) failed.push_back(c.name + " (" + lastLine(c.log) + ")");
   }
+  return failed;
+}
+
+void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
+                   const std::filesystem::path& parts_dir) {
+  std::filesystem::create_directories(parts_dir);
+  std::vector<ChildRun> children;
+  for (int k = 0; k < parts; ++k) {
+    ChildRun c{args, parts_dir / (std::to_string(k) + ".log"),
+               "part " + std::to_string(k) + "/" + std::to_string(parts)};
+    c.args.insert(c.args.end(), {"--shard", std::to_string(k) + "/" + std::to_string(parts),
+                                 "--out", (parts_dir / std::to_string(k)).string()});
+    children.push_back(std::move(c));
+  }
+  const std::vector<std::string> failed = runChildren(children, jobs, "parts");
   if (!failed.empty()) {
     std::string list;
-    for (const std::string& f : failed) list += (list.empty() ? "" : "; ") + f;
+    for (const std::string& f : failed) list += (list.empty() ? "" : "; ") + f.substr(5);
     throw SmartError("eval: " + std::to_string(failed.size()) + " of " + std::to_string(parts) +
                      " parts failed, logs in " + parts_dir.string() + ": " + list);
   }

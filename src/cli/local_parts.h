@@ -1,5 +1,6 @@
-// Local parts: `smart eval vergence --jobs N` runs the evaluation as parts in child processes of
-// this same binary (each its own EGL context), at most N at a time, and merges them.
+// Local parts: `smart eval ... --jobs N` runs the evaluation as parts in child processes of this
+// same binary (each its own EGL context), at most N at a time, and merges them; `smart sweep`
+// runs its items so.
 #pragma once
 
 #include <filesystem>
@@ -15,6 +16,19 @@ const std::vector<std::string>& commandLine();
 // `args` without every occurrence of the options named (as "--out X" or "--out=X").
 std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
                                         const std::vector<std::string>& names);
+
+// A child process of this same binary: its arguments (argv[0] included), the file its stdout
+// and stderr go to, its name in progress lines and errors.
+struct ChildRun {
+  std::vector<std::string> args;
+  std::filesystem::path log;
+  std::string name;
+};
+
+// Runs the children, at most `jobs` at a time, a line on stderr as each ends ("[what i/n] name
+// done"). Returns, for each child that failed, "name (last line of its log)".
+std::vector<std::string> runChildren(const std::vector<ChildRun>& children, int jobs,
+                                     const std::string& what);
 
 // Runs `/proc/self/exe args... --shard K/P --out parts_dir/K` for K = 0..P-1, at most `jobs` at a
 // time, each child's stdout and stderr in parts_dir/K.log, a line on stderr as each ends. Throws

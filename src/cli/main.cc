@@ -31,6 +31,7 @@ int main(int argc, char** argv) {
   smart::cli::registerViewCommand(app);
   smart::cli::registerConfigCommand(app);
   smart::cli::registerCalibrateCommand(app);
+  smart::cli::registerSweepCommand(app);
   smart::cli::requireFiniteNumbers(app);
   // A bad argument is one line too, like every other error (CLI11 adds a second one).
   app.failure_message([](const CLI::App*, const CLI::Error& e) {

@@ -250,8 +250,6 @@ SmartConfig configFromJson(const json& j, const std::string& source, const Smart
   return c;
 }
 
-namespace {
-
 json readJsonFile(const std::filesystem::path& path, const char* what) {
   const std::string text = readFileBytes(path, std::string(what) + " file", std::size_t{16} << 20);
   try {
@@ -263,8 +261,6 @@ json readJsonFile(const std::filesystem::path& path, const char* what) {
     throw SmartError(path.string() + ": not a JSON " + what + " (" + e.what() + ")");
   }
 }
-
-}  // namespace
 
 SmartConfig loadConfig(const std::filesystem::path& path) {
   return configFromJson(readJsonFile(path, "configuration"), path.string());

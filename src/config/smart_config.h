@@ -58,6 +58,10 @@ SmartConfig configFromJson(const nlohmann::json& j, const std::string& source,
 // the presets.
 CameraModelParams loadCameraModel(const std::string& preset_or_file);
 
+// A JSON file (// comments allowed) of at most 16 MiB; `what` names it in errors ("grid"): a
+// missing file or bad JSON throws SmartError naming the path and the byte.
+nlohmann::json readJsonFile(const std::filesystem::path& path, const char* what);
+
 // Every key with its value: what eval outputs record, and what loadConfig reads back.
 nlohmann::json configJson(const SmartConfig& config);
 // The same as text for people: JSON with a // comment per key saying what it is and its range.

@@ -5,6 +5,7 @@ add_library(smart_eval
   vergence_eval.cc
   vergence_parts.cc
   eval_parts.cc
+  sweep.cc
   eval_shard.cc
   paper_scenes.cc
   paper_figures.cc
@@ -13,6 +14,6 @@ add_library(smart_eval
   popout_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
-target_link_libraries(smart_eval PUBLIC smart_controllers smart_backends smart_attention smart_sim
+target_link_libraries(smart_eval PUBLIC smart_config smart_controllers smart_backends smart_attention smart_sim
                       smart_saliency opencv_imgproc nlohmann_json::nlohmann_json
                       PRIVATE fmt::fmt)

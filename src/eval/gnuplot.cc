@@ -95,4 +95,31 @@ void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector
   runGnuplot(png, body, {x, y});
 }
 
+void plotBarsWithRange(const std::filesystem::path& png, const std::vector<std::string>& labels,
+                       const std::vector<double>& values, const std::vector<double>& low,
+                       const std::vector<double>& high, const PlotLabels& text) {
+  require(
+      labels.size() == values.size() && low.size() == values.size() && high.size() == values.size(),
+      "plotBarsWithRange: one label, value, low and high per bar");
+  if (std::none_of(values.begin(), values.end(), [](double v) { return std::isfinite(v); })) return;
+  bool nonNegative = true;
+  for (const std::vector<double>* v : {&values, &low})
+    for (double d : *v) nonNegative = nonNegative && !(d < 0);
+  std::vector<double> x;
+  std::string tics = "set xtics (";
+  for (size_t i = 0; i < labels.size(); ++i) {
+    x.push_back(static_cast<double>(i));
+    tics += (i ? ", " : "") + quoted(labels[i]) + " " + std::to_string(i);
+  }
+  tics += ")\n";
+  const std::string body =
+      "set title " + quoted(text.title) + "\nset xlabel " + quoted(text.x) + "\nset ylabel " +
+      quoted(text.y) + "\n" + tics + "set xrange [-0.6:" + std::to_string(labels.size() - 0.4) +
+      "]\n" + (nonNegative ? "set yrange [0:*]\n" : "") +
+      "set offsets 0, 0, graph 0.05, 0\nset style fill solid 0.6\nset boxwidth 0.6\n" +
+      "plot datafile using 1:2 with boxes lc rgb '#4477aa' title 'mean over seeds', "
+      "'' using 1:2:3:4 with yerrorbars pt 0 lc rgb 'black' title 'min to max'\n";
+  runGnuplot(png, body, {x, values, low, high});
+}
+
 }  // namespace smart

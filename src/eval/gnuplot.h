@@ -1,5 +1,6 @@
 // Plots for people through gnuplot (Debian's gnuplot-nox, pngcairo terminal): a histogram, an
-// x-y scatter with the identity line, written as PNG. Data go through a temporary file.
+// x-y scatter with the identity line, bars with ranges, written as PNG. Data go through a temporary
+// file.
 #pragma once
 
 #include <cmath>
@@ -20,5 +21,11 @@ void plotHistogram(const std::filesystem::path& png, const std::vector<double>& 
 // Scatter of (x, y) with the line y = x.
 void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector<double>& x,
                              const std::vector<double>& y, const PlotLabels& labels);
+
+// Bars of values (one per label, in order) with error bars from low to high (a range; NaN: none).
+// Nothing is written when no value is finite.
+void plotBarsWithRange(const std::filesystem::path& png, const std::vector<std::string>& labels,
+                       const std::vector<double>& values, const std::vector<double>& low,
+                       const std::vector<double>& high, const PlotLabels& labels_text);
 
 }  // namespace smart

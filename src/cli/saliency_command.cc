@@ -14,6 +14,7 @@
 #include "attention/preference_modulator.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/json_numbers.h"
 #include "cli/validators.h"
 #include "core/error.h"
 #include "core/image_io.h"
@@ -33,7 +34,6 @@ struct SaliencyArgs {
 };
 
 // Rounded to 1/per units so the JSON shows short numbers (228.68, not 228.68000000000001).
-double rounded(double value, double per) { return std::round(value * per) / per; }
 
 void runSaliency(const CLI::App& cmd, const SaliencyArgs& a) {
   SmartConfig config = loadConfigOption(a.config);

@@ -11,6 +11,7 @@
 #include "calibration/calibration_file.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
+#include "cli/json_numbers.h"
 #include "cli/validators.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
@@ -27,8 +28,6 @@ struct StereoArgs {
   std::string left, right, out, model = "icos-ica", config, calibration;
   FixedPairOptions pair;
 };
-
-double rounded(double value, double per) { return std::round(value * per) / per; }
 
 // Both images side by side, each with its SM blended in and the landmarks numbered.
 cv::Mat overlay(const cv::Mat& left, const cv::Mat& right, const FixedPairResult& r) {

@@ -19,18 +19,43 @@ foreach(dir ${OpenCV_INCLUDE_DIRS})
 endforeach()
 list(APPEND flags "-DSMART_DEFAULT_DATA_DIR=\"${SMART_SOURCE_DIR}\"")
 
+# smart_fuzz_object(SOURCE OUT_VAR): SOURCE compiled by clang with the fuzzers' flags once, for
+# every harness that links it (the core sources went into all five before: 36 compilations for
+# 21 files), its headers tracked through a depfile.
+function(smart_fuzz_object source out_var)
+  file(RELATIVE_PATH rel ${SMART_SOURCE_DIR} ${source})
+  string(REPLACE "/" "_" stem ${rel})
+  set(object ${CMAKE_CURRENT_BINARY_DIR}/objects/${stem}.o)
+  get_property(made GLOBAL PROPERTY smart_fuzz_object_${stem})
+  if(NOT made)
+    set_property(GLOBAL PROPERTY smart_fuzz_object_${stem} TRUE)
+    add_custom_command(
+      OUTPUT ${object}
+      COMMAND ${SMART_CLANGXX} ${flags} -c ${source} -MD -MF ${object}.d -o ${object}
+      DEPENDS ${source}
+      DEPFILE ${object}.d
+      COMMENT "clang (fuzzers): ${rel}"
+      VERBATIM)
+  endif()
+  set(${out_var} ${object} PARENT_SCOPE)
+endfunction()
+
 # smart_add_fuzzer(NAME MAX_LEN RUNS sources... LIBS -lname...): RUNS inputs from seed 1 (a
 # fixed count, not a time: the same inputs on every machine), about 20 s here; an input that
 # takes over 10 s is a failure (a hang).
 function(smart_add_fuzzer name max_len runs)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   set(binary ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz)
-  set(sources ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cc ${ARG_UNPARSED_ARGUMENTS} ${core_sources})
+  set(objects)
+  foreach(source ${CMAKE_CURRENT_SOURCE_DIR}/${name}_fuzz.cc ${ARG_UNPARSED_ARGUMENTS} ${core_sources})
+    smart_fuzz_object(${source} object)
+    list(APPEND objects ${object})
+  endforeach()
   add_custom_command(
     OUTPUT ${binary}
-    COMMAND ${SMART_CLANGXX} ${flags} ${sources} ${ARG_LIBS} -lopencv_imgcodecs -lopencv_core
+    COMMAND ${SMART_CLANGXX} ${flags} ${objects} ${ARG_LIBS} -lopencv_imgcodecs -lopencv_core
             -lfmt -o ${binary}
-    DEPENDS ${sources} ${CMAKE_CURRENT_SOURCE_DIR}/fuzz_file.h
+    DEPENDS ${objects}
     COMMENT "clang libFuzzer: ${name}_fuzz"
     VERBATIM)
   add_custom_target(${name}_fuzzer ALL DEPENDS ${binary})

@@ -274,6 +274,11 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
   const cv::FileStorage& fs = *storage;
   require(fs.isOpened() && fs.root().isMap() && fs.root().size() > 0,
           file + ": not an OpenCV FileStorage YAML/XML file");
+  // FileStorage's [] looks a key up in every YAML document of the file in turn and asserts on one
+  // that is not a map (found by the fuzzer: a file of several "---" documents). A calibration is
+  // one document.
+  require(fs.root(1).empty(),
+          file + ": more than one YAML document (\"---\"); a calibration file is one");
   for (const char* key : kCalibrationKeys)
     require(!fs[key].empty(), file + ": " + key + ": missing key");
 

@@ -220,7 +220,9 @@ TEST_F(CalibrationFileTest, AFileThatIsNotFileStorageIsRefused) {
 
 // What the fuzzer found (tests/fuzz): a matrix declaring 100000000 rows made OpenCV allocate
 // 48 GB before its size was checked; a malformed key line made OpenCV's parser throw
-// std::length_error past the reader's cv::Exception handler (the process aborted).
+// std::length_error past the reader's cv::Exception handler (the process aborted); a file of
+// several YAML documents made OpenCV assert on a document that is not a map while looking up a
+// key (an error without the file's name).
 TEST_F(CalibrationFileTest, WhatTheFuzzerFoundIsRefusedInOneLine) {
   const fs::path huge = editedFile("T",
                                    "T: !!opencv-matrix\n   rows: 100000000\n   cols: 1\n   dt: d\n"
@@ -229,6 +231,10 @@ TEST_F(CalibrationFileTest, WhatTheFuzzerFoundIsRefusedInOneLine) {
   const fs::path found = projectDataDir() / "tests/fuzz/corpus/calibration_file";
   for (const char* name : {"found_length_error.yml", "found_huge_matrix.yml"})
     EXPECT_THAT(readError(found / name), HasSubstr(name));
+  // Kept out of the fuzzer's corpus: its mutations reach OpenCV's parser loop (below) often.
+  const fs::path documents = projectDataDir() / "tests/fuzz/known/calibration_second_document.yml";
+  EXPECT_THAT(readError(documents), AllOf(HasSubstr("calibration_second_document.yml"),
+                                          HasSubstr("more than one YAML document")));
   // An 80-byte file OpenCV 4.6's YAML parser loops on forever: refused after the parse timeout.
   const fs::path loop = projectDataDir() / "tests/fuzz/known/opencv_filestorage_yaml_loop.yml";
   const auto start = std::chrono::steady_clock::now();

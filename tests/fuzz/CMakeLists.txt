@@ -41,8 +41,10 @@ function(smart_fuzz_object source out_var)
 endfunction()
 
 # smart_add_fuzzer(NAME MAX_LEN RUNS sources... LIBS -lname...): RUNS inputs from seed 1 (a
-# fixed count, not a time: the same inputs on every machine), about 20 s here; an input that
-# takes over 10 s is a failure (a hang).
+# fixed count, not a time: the same inputs on every machine), 10-20 s each here; an input that
+# takes over 10 s is a failure (a hang). The working corpus starts empty on every run: one kept
+# from earlier runs would make the run differ from CI's (and grew slow inputs: OpenCV takes 4 s
+# on some YAML files of two documents under the sanitizers).
 function(smart_add_fuzzer name max_len runs)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   set(binary ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz)
@@ -61,7 +63,7 @@ function(smart_add_fuzzer name max_len runs)
   add_custom_target(${name}_fuzzer ALL DEPENDS ${binary})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
   add_test(NAME ${name}_fuzz
-           COMMAND sh -c "mkdir -p '${work}' && exec '${binary}' -runs=${runs} -seed=1 -timeout=10 \
+           COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec '${binary}' -runs=${runs} -seed=1 -timeout=10 \
 -max_len=${max_len} -artifact_prefix='${CMAKE_CURRENT_BINARY_DIR}/${name}-' '${work}' \
 '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}'")
   set_tests_properties(${name}_fuzz PROPERTIES LABELS fuzz_nosan TIMEOUT 180)

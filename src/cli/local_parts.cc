@@ -58,10 +58,10 @@ std::vector<std::string> withoutOptions(const std::vector<std::string>& args,
   return out;
 }
 
-std::vector<std::string> runChildren(const std::vector<ChildRun>& children, int jobs,
-                                     const std::string& what) {
+std::vector<ChildFailure> runChildren(const std::vector<ChildRun>& children, int jobs,
+                                      const std::string& what) {
   std::map<pid_t, size_t> running;  // pid -> child
-  std::vector<std::string> failed;
+  std::vector<ChildFailure> failed;
   size_t next = 0, done = 0;
   const size_t n = children.size();
   auto start = [&](size_t i) {
@@ -89,15 +89,24 @@ std::vector<std::string> runChildren(const std::vector<ChildRun>& children, int 
     if (pid < 0) throw SmartError("waiting for the " + what + ": " + std::strerror(errno));
     const auto it = running.find(pid);
     if (it == running.end()) continue;
-    const ChildRun& c = children[it->second];
+    const size_t index = it->second;
+    const ChildRun& c = children[index];
     running.erase(it);
     ++done;
     const bool ok = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     std::fprintf(stderr, "[%s %zu/%zu] %s %s\n", what.c_str(), done, n, c.name.c_str(),
                  ok ? "done" : "FAILED");
-    if (!ok) failed.push_back(c.name + " (" + lastLine(c.log) + ")");
+    if (!ok) failed.push_back({index, lastLine(c.log)});
   }
   return failed;
+}
+
+std::string describeFailures(const std::vector<ChildRun>& children,
+                             const std::vector<ChildFailure>& failures) {
+  std::string list;
+  for (const ChildFailure& f : failures)
+    list += (list.empty() ? "" : "; ") + children[f.index].name + " (" + f.last_log_line + ")";
+  return list;
 }
 
 void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
@@ -111,13 +120,11 @@ void runLocalParts(const std::vector<std::string>& args, int parts, int jobs,
                                  "--out", (parts_dir / std::to_string(k)).string()});
     children.push_back(std::move(c));
   }
-  const std::vector<std::string> failed = runChildren(children, jobs, "parts");
-  if (!failed.empty()) {
-    std::string list;
-    for (const std::string& f : failed) list += (list.empty() ? "" : "; ") + f.substr(5);
+  const std::vector<ChildFailure> failed = runChildren(children, jobs, "parts");
+  if (!failed.empty())
     throw SmartError("eval: " + std::to_string(failed.size()) + " of " + std::to_string(parts) +
-                     " parts failed, logs in " + parts_dir.string() + ": " + list);
-  }
+                     " parts failed, logs in " + parts_dir.string() + ": " +
+                     describeFailures(children, failed));
 }
 
 }  // namespace smart::cli

@@ -25,10 +25,20 @@ struct ChildRun {
   std::string name;
 };
 
+// A child that failed: its index in the list run, and the last line of its log (its error).
+struct ChildFailure {
+  size_t index = 0;
+  std::string last_log_line;
+};
+
 // Runs the children, at most `jobs` at a time, a line on stderr as each ends ("[what i/n] name
-// done"). Returns, for each child that failed, "name (last line of its log)".
-std::vector<std::string> runChildren(const std::vector<ChildRun>& children, int jobs,
-                                     const std::string& what);
+// done"). Returns the children that failed, in the order they ended.
+std::vector<ChildFailure> runChildren(const std::vector<ChildRun>& children, int jobs,
+                                      const std::string& what);
+
+// "name (last line of its log); ..." of the failures, for an error message.
+std::string describeFailures(const std::vector<ChildRun>& children,
+                             const std::vector<ChildFailure>& failures);
 
 // Runs `/proc/self/exe args... --shard K/P --out parts_dir/K` for K = 0..P-1, at most `jobs` at a
 // time, each child's stdout and stderr in parts_dir/K.log, a line on stderr as each ends. Throws

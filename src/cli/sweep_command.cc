@@ -87,7 +87,7 @@ void registerSweepCommand(CLI::App& app) {
     const fs::path items_dir = fs::path(*out) / "items";
     const std::string result = sweepResultFile(grid.eval);
     std::vector<ChildRun> runs;
-    std::vector<const SweepItem*> owned, to_run;
+    std::vector<const SweepItem*> owned;
     std::vector<nlohmann::json> records;
     for (size_t i = 0; i < grid.items.size(); ++i) {
       if (!part.owns(static_cast<int>(i))) continue;
@@ -104,23 +104,20 @@ void registerSweepCommand(CLI::App& app) {
       fs::remove(dir / "item.json");
       writeTextAtomically(dir / "config.json", item.config.dump(2) + "\n");
       runs.push_back({args, dir / "log.txt", item.id});
-      to_run.push_back(&item);
       records.push_back(record);
     }
     std::fprintf(stderr, "sweep: %zu items (%zu to run, %d at a time)\n", owned.size(), runs.size(),
                  *jobs);
-    const std::vector<std::string> failed = runChildren(runs, *jobs, "items");
+    const std::vector<ChildFailure> failed = runChildren(runs, *jobs, "items");
+    std::vector<bool> ran_well(runs.size(), true);
+    for (const ChildFailure& f : failed) ran_well[f.index] = false;
     for (size_t r = 0; r < runs.size(); ++r)
-      if (std::find_if(failed.begin(), failed.end(), [&](const std::string& f) {
-            return f.starts_with(to_run[r]->id + " (");
-          }) == failed.end())
+      if (ran_well[r])
         writeTextAtomically(runs[r].log.parent_path() / "item.json", records[r].dump(2) + "\n");
-    if (!failed.empty()) {
-      std::string names;
-      for (const std::string& f : failed) names += (names.empty() ? "" : "; ") + f;
+    if (!failed.empty())
       throw SmartError(fmt::format("sweep: {} of {} items failed, logs in {}/ID/log.txt: {}",
-                                   failed.size(), owned.size(), items_dir.string(), names));
-    }
+                                   failed.size(), owned.size(), items_dir.string(),
+                                   describeFailures(runs, failed)));
     std::vector<SweepRow> rows;
     for (const SweepItem* item : owned) rows.push_back(sweepRow(grid, *item, items_dir / item->id));
     if (!part.whole()) {

@@ -44,6 +44,35 @@ void addMisses(const nlohmann::json& j, Table1Misses& m) {
   m.pillar_again += j.at("pillar_again").get<int>();
 }
 
+void addMisses(const Table1Misses& from, Table1Misses& to) {
+  for (const auto& [surface, n] : from.surface) to.surface[surface] += n;
+  to.beside_object += from.beside_object;
+  to.pillar_again += from.pillar_again;
+}
+
+// Adds one part's counts (read by addTable1Counts below, the same models in the same order) to
+// the sums.
+void addPartCounts(const Table1Result& part, Table1Result& sums) {
+  require(part.models.size() == sums.models.size(),
+          "counts of " + std::to_string(part.models.size()) + " models, the work has " +
+              std::to_string(sums.models.size()));
+  for (size_t m = 0; m < sums.models.size(); ++m) {
+    const ModelObjectCounts& from = part.models[m];
+    ModelObjectCounts& to = sums.models[m];
+    require(from.model == to.model, "model " + from.model + " where the work has " + to.model);
+    for (int k = 0; k < kTable1Ranks; ++k) {
+      to.per_rank[k] += from.per_rank[k];
+      to.per_rank_tolerant[k] += from.per_rank_tolerant[k];
+    }
+    addMisses(from.misses, to.misses);
+  }
+  for (size_t f = 0; f < kConspicuityMaps.size(); ++f) {
+    sums.single_map_on_objects[f] += part.single_map_on_objects[f];
+    addMisses(part.single_map_misses[f], sums.single_map_misses[f]);
+  }
+  sums.single_map_done = sums.single_map_done || part.single_map_done;
+}
+
 // A part's raw counts (no totals or shares: those follow from the sums).
 nlohmann::json table1Counts(const Table1Result& r) {
   nlohmann::json models = nlohmann::json::array();
@@ -264,7 +293,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
 
 Table1Result mergeTable1Parts(const std::vector<std::filesystem::path>& files,
                               const std::filesystem::path& out_dir) {
-  // Each part's counts are read on their own first; summed once the parts are known to be one
+  // Each part's counts are read once, on their own; summed once the parts are known to be one
   // work's.
   std::map<std::filesystem::path, Table1Result> counts_of;
   const std::vector<EvalPart> parts = readEvalParts(files, "table1", {}, [&](const EvalPart& p) {
@@ -283,7 +312,7 @@ Table1Result mergeTable1Parts(const std::vector<std::filesystem::path>& files,
   result.settings = parts.front().json.at("config");
   for (const ModelObjectCounts& m : counts_of.at(parts.front().file).models)
     result.models.push_back({m.model});
-  for (const EvalPart& p : parts) addTable1Counts(p.json.at("counts"), result);
+  for (const EvalPart& p : parts) addPartCounts(counts_of.at(p.file), result);
   finishTable1Counts(result);
   std::filesystem::create_directories(out_dir);
   writeFilesAtomically({{out_dir / kFig11, partFigure(parts.front(), kFig11)},

@@ -5,6 +5,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <map>
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <sstream>
@@ -303,21 +304,31 @@ Table2Result evaluatePreference(const Table2Options& o,
 
 Table2Result mergeTable2Parts(const std::vector<std::filesystem::path>& files,
                               const std::filesystem::path& out_dir) {
+  // Each part's counts are read once, on their own; summed once the parts are known to be one
+  // work's (the training figures are the same in every part: readEvalParts compares them).
+  struct PartCounts {
+    int target_visible = 0, bottom_up = 0, top_down = 0, top_down_near = 0;
+    int fig13_image = 0;
+    bool fig13_turned = false;
+  };
+  std::map<std::filesystem::path, PartCounts> counts_of;
   const std::vector<EvalPart> parts =
-      readEvalParts(files, "table2", {"training"}, [](const EvalPart& p) {
+      readEvalParts(files, "table2", {"training"}, [&](const EvalPart& p) {
         const nlohmann::json& c = p.json.at("counts");
         const int share = p.shard.share(p.json.at("work").at("test").get<int>());
         require(c.at("test").get<int>() == share,
                 "part " + p.shard.label() + " counts " + c.at("test").dump() +
                     " test images, its share of the work is " + std::to_string(share));
-        for (const char* key : {"target_visible", "bottom_up", "top_down", "top_down_near"})
-          c.at(key).get<int>();
-        p.json.at("fig13").at("image").get<int>();
-        p.json.at("fig13").at("turned").get<bool>();
         const nlohmann::json& t = p.json.at("training");
         for (const char* key :
              {"target_in_path", "target_first", "preferred_categories", "refused_categories"})
           t.at(key).get<int>();
+        counts_of[p.file] = {c.at("target_visible").get<int>(),
+                             c.at("bottom_up").get<int>(),
+                             c.at("top_down").get<int>(),
+                             c.at("top_down_near").get<int>(),
+                             p.json.at("fig13").at("image").get<int>(),
+                             p.json.at("fig13").at("turned").get<bool>()};
       });
   const nlohmann::json& first = parts.front().json;
   Table2Result result;
@@ -335,15 +346,13 @@ Table2Result mergeTable2Parts(const std::vector<std::filesystem::path>& files,
   const EvalPart* fig13 = &parts.front();
   int fig13_turned_image = -1;
   for (const EvalPart& p : parts) {
-    const nlohmann::json& c = p.json.at("counts");
-    result.test_target_visible += c.at("target_visible").get<int>();
-    bottom_up += c.at("bottom_up").get<int>();
-    top_down += c.at("top_down").get<int>();
-    top_down_near += c.at("top_down_near").get<int>();
-    const int image = p.json.at("fig13").at("image").get<int>();
-    if (p.json.at("fig13").at("turned").get<bool>() &&
-        (fig13_turned_image < 0 || image < fig13_turned_image)) {
-      fig13_turned_image = image;
+    const PartCounts& c = counts_of.at(p.file);
+    result.test_target_visible += c.target_visible;
+    bottom_up += c.bottom_up;
+    top_down += c.top_down;
+    top_down_near += c.top_down_near;
+    if (c.fig13_turned && (fig13_turned_image < 0 || c.fig13_image < fig13_turned_image)) {
+      fig13_turned_image = c.fig13_image;
       fig13 = &p;
     }
   }

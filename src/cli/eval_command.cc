@@ -13,6 +13,7 @@
 #include "cli/validators.h"
 #include "core/error.h"
 #include "eval/attention_eval.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
@@ -67,18 +68,6 @@ EvalShard shardOf(const PartFlags& f) {
   return shard;
 }
 
-// The files each evaluation writes into --out, for the last line of its run and of its merge.
-std::string outputsOf(const std::string& eval) {
-  if (eval == "vergence")
-    return "summary.json, results.md, vergence_error_cards.png, depth_estimated_vs_true.png, "
-           "convergence_time.png";
-  if (eval == "table1") return "table1.json, table1.md, fig11_scan_paths.png";
-  if (eval == "sweep") return "sweep.md, sweep.csv, sweep_items.csv, sweep.png";
-  if (eval == "table2")
-    return "table2.json, table2.md, fig12_training.png, fig13_preferred_target.png";
-  return "popout.json, popout.md, fig14_stereo_saliency.png";
-}
-
 // `smart eval merge`'s work for the parts of any evaluation: the merged result on stdout as the
 // evaluation itself prints it (the Markdown table of vergence, the JSON of the others).
 void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::string& out,
@@ -87,7 +76,7 @@ void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::str
   const std::string eval = partEvaluation(files.front());
   if (eval == "vergence") {
     std::cout << mergeVergenceParts(files, out).markdown();
-    std::cout << "\nwrote " << out << "/" << outputsOf(eval) << note << "\n";
+    std::cout << "\nwrote " << out << "/" << evalOutputList(eval) << note << "\n";
     return;
   }
   if (eval == "table1")
@@ -101,7 +90,7 @@ void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::str
   else
     throw SmartError(files.front().string() + ": parts of smart eval " + eval +
                      " cannot be merged (vergence, table1, table2, popout, sweep)");
-  std::fprintf(stderr, "wrote %s/%s%s\n", out.c_str(), outputsOf(eval).c_str(), note.c_str());
+  std::fprintf(stderr, "wrote %s/%s%s\n", out.c_str(), evalOutputList(eval).c_str(), note.c_str());
 }
 
 // With --jobs N > 1 and more than one item: the evaluation as 2N parts (fewer with fewer items)
@@ -149,7 +138,7 @@ void registerTable1(CLI::App* eval) {
                   "winner's proto-object, Walther & Koch 2006)")
       ->check(CLI::IsMember({"disc", "proto-object"}))
       ->default_str("disc");
-  cmd->add_option("--out", *out, "Output folder: table1.json, table1.md, fig11_scan_paths.png")
+  cmd->add_option("--out", *out, "Output folder: " + evalOutputList("table1"))
       ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
@@ -212,7 +201,7 @@ void registerTable2(CLI::App* eval) {
       ->default_val(o->preference_margin);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val(o->model);
-  cmd->add_option("--out", *out, "Output folder: table2.json, table2.md, fig12/fig13 PNGs")
+  cmd->add_option("--out", *out, "Output folder: " + evalOutputList("table2"))
       ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
@@ -275,7 +264,7 @@ void registerPopout(CLI::App* eval) {
       ->default_val(o->master_regions);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
-  cmd->add_option("--out", *out, "Output folder: popout.json, popout.md, fig14_stereo_saliency.png")
+  cmd->add_option("--out", *out, "Output folder: " + evalOutputList("popout"))
       ->check(outputFolder())
       ->required();
   auto config_path = std::make_shared<std::string>();
@@ -360,7 +349,9 @@ void registerEvalCommand(CLI::App& app) {
                   "the scenes rendered at the angles it reports");
   cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
   addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
-  cmd->add_option("--out", *out, "Output folder")->check(outputFolder())->required();
+  cmd->add_option("--out", *out, "Output folder: " + evalOutputList("vergence"))
+      ->check(outputFolder())
+      ->required();
   auto config_path = std::make_shared<std::string>();
   addConfigOption(*cmd, *config_path);
   auto camera = std::make_shared<CameraModelFlags>();
@@ -399,7 +390,7 @@ void registerEvalCommand(CLI::App& app) {
                 << o->shard.count << " parts with smart eval merge OUT PART...\n";
       return;
     }
-    std::cout << "\nwrote " << *out << "/" << outputsOf("vergence") << "\n";
+    std::cout << "\nwrote " << *out << "/" << evalOutputList("vergence") << "\n";
   });
   registerMerge(eval);
   registerTable1(eval);

@@ -14,6 +14,7 @@
 #include "core/atomic_file.h"
 #include "core/code_identity.h"
 #include "core/error.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/sweep.h"
 
@@ -49,9 +50,7 @@ void registerSweepCommand(CLI::App& app) {
   auto jobs = std::make_shared<int>(1);
   auto list = std::make_shared<bool>(false);
   cmd->add_option("--grid", *grid_file, "Grid file (JSON; docs/SWEEPS.md)")->required();
-  cmd->add_option("--out", *out,
-                  "Output folder: items/ID per item, sweep.md, sweep.csv, sweep_items.csv, "
-                  "sweep.png")
+  cmd->add_option("--out", *out, "Output folder: items/ID per item, " + evalOutputList("sweep"))
       ->check(outputFolder());
   cmd->add_option("--shard", *shard,
                   "Run only part K of N of the items (K/N): --out gets sweep-part-K-of-N.json "
@@ -129,7 +128,7 @@ void registerSweepCommand(CLI::App& app) {
       return;
     }
     std::cout << writeSweepTable(grid.work(), rows, *out);
-    std::cout << "\nwrote " << *out << "/sweep.md, sweep.csv, sweep_items.csv, sweep.png\n";
+    std::cout << "\nwrote " << *out << "/" << evalOutputList("sweep") << "\n";
   });
 }
 

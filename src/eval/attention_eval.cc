@@ -9,6 +9,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "eval/paper_scenes.h"
@@ -129,8 +130,6 @@ void finishTable1Counts(Table1Result& r) {
     m.percent_tolerant = r.images > 0 ? 100.0 * m.total_tolerant / (kTable1Ranks * r.images) : 0;
   }
 }
-
-constexpr const char* kFig11 = "fig11_scan_paths.png";
 
 }  // namespace
 
@@ -272,12 +271,12 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
   result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   if (o.out_dir.empty()) return result;
   if (o.shard.owns(0))
-    writeFigure(o.out_dir / kFig11,
+    writeFigure(o.out_dir / Table1Outputs::fig11,
                 "Fig. 11: first five salient areas of the three bottom-up models",
                 {fig_paths, fig_maps}, {320, 240});
   if (o.shard.whole()) {
-    writeTextAtomically(o.out_dir / "table1.json", result.json().dump(2) + "\n");
-    writeTextAtomically(o.out_dir / "table1.md", result.markdown());
+    writeTextAtomically(o.out_dir / Table1Outputs::json, result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / Table1Outputs::markdown, result.markdown());
     return result;
   }
   const nlohmann::json work = {{"images", o.images},        {"seed", o.seed},
@@ -286,7 +285,7 @@ Table1Result evaluateObjectPreference(const Table1Options& o,
                                {"camera", o.camera.preset}, {"calibration", o.calibration}};
   nlohmann::json part = partEnvelope("table1", o.shard, work, result.settings);
   part["counts"] = table1Counts(result);
-  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig11);
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / Table1Outputs::fig11);
   writeTextAtomically(o.out_dir / partFileName("table1", o.shard), part.dump() + "\n");
   return result;
 }
@@ -315,9 +314,10 @@ Table1Result mergeTable1Parts(const std::vector<std::filesystem::path>& files,
   for (const EvalPart& p : parts) addPartCounts(counts_of.at(p.file), result);
   finishTable1Counts(result);
   std::filesystem::create_directories(out_dir);
-  writeFilesAtomically({{out_dir / kFig11, partFigure(parts.front(), kFig11)},
-                        {out_dir / "table1.json", result.json().dump(2) + "\n"},
-                        {out_dir / "table1.md", result.markdown()}});
+  writeFilesAtomically(
+      {{out_dir / Table1Outputs::fig11, partFigure(parts.front(), Table1Outputs::fig11)},
+       {out_dir / Table1Outputs::json, result.json().dump(2) + "\n"},
+       {out_dir / Table1Outputs::markdown, result.markdown()}});
   return result;
 }
 

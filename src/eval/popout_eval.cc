@@ -13,6 +13,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "eval/paper_scenes.h"
@@ -69,8 +70,6 @@ cv::Mat drawFixations(const RenderedView& view, const std::vector<ScoredFixation
   }
   return out;
 }
-
-constexpr const char* kFig14 = "fig14_stereo_saliency.png";
 
 // A result of `scenes` scenes with no scene yet: the two conditions named, tau set.
 PopoutResult popoutOf(const nlohmann::json& config, int scenes, int master_regions, double tau_m) {
@@ -154,7 +153,7 @@ void writeFig14(const PopoutOptions& o, const StereoCalibration* calibration,
   char tau[48];
   std::snprintf(tau, sizeof tau, "stereo SM  S*exp(-z/%.1f m)", o.tau_m);
   writeFigure(
-      o.out_dir / kFig14,
+      o.out_dir / PopoutOutputs::fig14,
       "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
           ", nearest: " + (nearest.empty() ? "none" : nearest) + ")",
       {{{view.frame.left.color, "left eye"},
@@ -278,8 +277,8 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
     writeFig14(o, calibration ? &*calibration : nullptr, first_scene,
                result.per_scene.front().nearest, first_fixed);
   if (o.shard.whole()) {
-    writeTextAtomically(o.out_dir / "popout.json", result.json().dump(2) + "\n");
-    writeTextAtomically(o.out_dir / "popout.md", result.markdown());
+    writeTextAtomically(o.out_dir / PopoutOutputs::json, result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / PopoutOutputs::markdown, result.markdown());
     return result;
   }
   const nlohmann::json work = {{"scenes", o.scenes},           {"seed", o.seed},
@@ -293,7 +292,7 @@ PopoutResult evaluatePopout(const PopoutOptions& o,
   nlohmann::json scenes = nlohmann::json::array();
   for (const PopoutScene& s : result.per_scene) scenes.push_back(sceneJson(s));
   part["per_scene"] = scenes;
-  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig14);
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / PopoutOutputs::fig14);
   writeTextAtomically(o.out_dir / partFileName("popout", o.shard), part.dump() + "\n");
   return result;
 }
@@ -320,9 +319,10 @@ PopoutResult mergePopoutParts(const std::vector<std::filesystem::path>& files,
     result.per_scene.push_back(scenes_of.at(parts[i % n].file).at(i / n));
   summarizePopout(result);
   std::filesystem::create_directories(out_dir);
-  writeFilesAtomically({{out_dir / kFig14, partFigure(parts.front(), kFig14)},
-                        {out_dir / "popout.json", result.json().dump(2) + "\n"},
-                        {out_dir / "popout.md", result.markdown()}});
+  writeFilesAtomically(
+      {{out_dir / PopoutOutputs::fig14, partFigure(parts.front(), PopoutOutputs::fig14)},
+       {out_dir / PopoutOutputs::json, result.json().dump(2) + "\n"},
+       {out_dir / PopoutOutputs::markdown, result.markdown()}});
   return result;
 }
 

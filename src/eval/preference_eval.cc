@@ -14,6 +14,7 @@
 #include "attention/scan_path_training.h"
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/paper_figures.h"
 #include "saliency/saliency_map_builder.h"
@@ -29,9 +30,6 @@ constexpr int kFigureRegions = 5;
 constexpr int kPaperTrain = 96, kPaperTest = 90, kPaperBottomUp = 35, kPaperTopDown = 88;
 
 HitCount hitCount(int hits, int images) { return {hits, images > 0 ? 100.0 * hits / images : 0}; }
-
-constexpr const char* kFig12 = "fig12_training.png";
-constexpr const char* kFig13 = "fig13_preferred_target.png";
 
 // The scan path with each region's supervision marked: P (preferred) green, R (refused) red.
 cv::Mat drawSupervisedPath(const cv::Mat& image, const std::vector<SupervisedRegion>& decisions) {
@@ -243,15 +241,15 @@ Table2Result evaluatePreference(const Table2Options& o,
 
   if (o.out_dir.empty()) return result;
   if (o.shard.whole()) {
-    writeTextAtomically(o.out_dir / "table2.json", result.json().dump(2) + "\n");
-    writeTextAtomically(o.out_dir / "table2.md", result.markdown());
+    writeTextAtomically(o.out_dir / Table2Outputs::json, result.json().dump(2) + "\n");
+    writeTextAtomically(o.out_dir / Table2Outputs::markdown, result.markdown());
   }
   const cv::Size size = fig12_view->frame.left.color.size();
   if (o.shard.owns(0)) {
     // Fig. 12: training scene 1 before training (its judged regions) and after all training.
     builder.compute(fig12_view->frame.left.color, maps);
     const TopDownPath after = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
-    writeFigure(o.out_dir / kFig12,
+    writeFigure(o.out_dir / Table2Outputs::fig12,
                 "Fig. 12: (a) training (P prefer, R refuse), (b) after training",
                 {{{drawSupervisedPath(fig12_view->frame.left.color, fig12_decisions),
                    "(a) bottom-up scan path, supervised"},
@@ -267,7 +265,7 @@ Table2Result evaluatePreference(const Table2Options& o,
     const auto bu_path = computeScanPath(maps, kFigureRegions, params.scan_path);
     const TopDownPath td_path = topDownPath(maps, params.scan_path, modulator, kFigureRegions);
     writeFigure(
-        o.out_dir / kFig13,
+        o.out_dir / Table2Outputs::fig13,
         std::string("Fig. 13: \"") + kTargetClass + "\"-preferable attention on a test scene",
         {{{drawScanPath(fig13_view->frame.left.color, bu_path), "(a) without top-down"},
           {drawScanPath(fig13_view->frame.left.color, td_path.regions),
@@ -296,8 +294,8 @@ Table2Result evaluatePreference(const Table2Options& o,
                     {"top_down", top_down},
                     {"top_down_near", top_down_near}};
   part["fig13"] = {{"image", fig13_image}, {"turned", fig13_turned}};
-  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / kFig12);
-  if (fig13_view) addPartFigure(part, o.out_dir / kFig13);
+  if (o.shard.owns(0)) addPartFigure(part, o.out_dir / Table2Outputs::fig12);
+  if (fig13_view) addPartFigure(part, o.out_dir / Table2Outputs::fig13);
   writeTextAtomically(o.out_dir / partFileName("table2", o.shard), part.dump() + "\n");
   return result;
 }
@@ -360,10 +358,11 @@ Table2Result mergeTable2Parts(const std::vector<std::filesystem::path>& files,
   result.top_down = hitCount(top_down, result.test);
   result.top_down_near = hitCount(top_down_near, result.test);
   std::filesystem::create_directories(out_dir);
-  writeFilesAtomically({{out_dir / kFig12, partFigure(parts.front(), kFig12)},
-                        {out_dir / kFig13, partFigure(*fig13, kFig13)},
-                        {out_dir / "table2.json", result.json().dump(2) + "\n"},
-                        {out_dir / "table2.md", result.markdown()}});
+  writeFilesAtomically(
+      {{out_dir / Table2Outputs::fig12, partFigure(parts.front(), Table2Outputs::fig12)},
+       {out_dir / Table2Outputs::fig13, partFigure(*fig13, Table2Outputs::fig13)},
+       {out_dir / Table2Outputs::json, result.json().dump(2) + "\n"},
+       {out_dir / Table2Outputs::markdown, result.markdown()}});
   return result;
 }
 

@@ -12,6 +12,7 @@
 #include "core/code_identity.h"
 #include "core/error.h"
 #include "core/file_read.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/gnuplot.h"
 
@@ -82,7 +83,7 @@ std::string cell(double v) {
 }  // namespace
 
 std::string sweepResultFile(const std::string& eval) {
-  return eval == "vergence" ? "summary.json" : eval + ".json";
+  return eval == "vergence" ? VergenceOutputs::summary : eval + ".json";
 }
 
 json SweepGrid::work() const {
@@ -350,12 +351,12 @@ std::string writeSweepTable(const json& work, const std::vector<SweepRow>& rows,
   // The plot first: written beside its name and renamed, like the tables after it.
   std::vector<std::string> labels;
   for (size_t i = 0; i < order.size(); ++i) labels.push_back(std::to_string(i + 1));
-  plotBarsWithRange(out_dir / "sweep.png", labels, plot_mean, plot_lo, plot_hi,
+  plotBarsWithRange(out_dir / SweepOutputs::plot, labels, plot_mean, plot_lo, plot_hi,
                     {"Sweep: " + columns.front() + " per configuration (rows of sweep.md)",
                      "configuration", columns.front()});
-  writeFilesAtomically({{out_dir / "sweep.md", md.str()},
-                        {out_dir / "sweep.csv", csv.str()},
-                        {out_dir / "sweep_items.csv", items_csv.str()}});
+  writeFilesAtomically({{out_dir / SweepOutputs::markdown, md.str()},
+                        {out_dir / SweepOutputs::csv, csv.str()},
+                        {out_dir / SweepOutputs::items_csv, items_csv.str()}});
   return md.str();
 }
 

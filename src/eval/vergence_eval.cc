@@ -15,6 +15,7 @@
 #include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/gnuplot.h"
 #include "eval/paper_scenes.h"
@@ -221,8 +222,8 @@ VergenceEvalResult finishVergenceEval(const std::vector<std::string>& names,
                                  quantile(track, 0.5), quantile(cmd, 0.5), quantile(total, 0.5)};
 
   if (!out_dir.empty()) {
-    writeTextAtomically(out_dir / "summary.json", result.json().dump(2) + "\n");
-    writeTextAtomically(out_dir / "results.md", result.markdown());
+    writeTextAtomically(out_dir / VergenceOutputs::summary, result.json().dump(2) + "\n");
+    writeTextAtomically(out_dir / VergenceOutputs::results, result.markdown());
     if (plots) {
       std::vector<double> verg, est, truth, conv;
       for (const ScoredFixation& f : result.fixations) {
@@ -236,12 +237,12 @@ VergenceEvalResult finishVergenceEval(const std::vector<std::string>& names,
         }
       }
       plotHistogram(
-          out_dir / "vergence_error_cards.png", verg, 30,
+          out_dir / VergenceOutputs::error_cards, verg, 30,
           {"Vergence error on cards", "residual disparity at the image centre (deg)", "fixations"},
           0.1);
-      plotScatterWithIdentity(out_dir / "depth_estimated_vs_true.png", truth, est,
+      plotScatterWithIdentity(out_dir / VergenceOutputs::depth_scatter, truth, est,
                               {"Depth by triangulation", "true depth (m)", "estimated depth (m)"});
-      plotHistogram(out_dir / "convergence_time.png", conv, 25,
+      plotHistogram(out_dir / VergenceOutputs::convergence, conv, 25,
                     {"Convergence after a new landmark", "simulated time (ms)", "fixations"}, 200);
     }
   }

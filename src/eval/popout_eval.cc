@@ -77,8 +77,8 @@ PopoutResult popoutOf(const nlohmann::json& config, int scenes, int master_regio
   r.config = config;
   r.scenes = scenes;
   r.master_regions = master_regions;
-  r.with_depth = {"with_depth_term", tau_m};
-  r.without_depth = {"without_depth_term", INFINITY};
+  r.with_depth = {kWithDepthTerm, tau_m};
+  r.without_depth = {kWithoutDepthTerm, INFINITY};
   return r;
 }
 
@@ -124,13 +124,13 @@ PopoutSceneRun runFrom(const nlohmann::json& j) {
 nlohmann::json sceneJson(const PopoutScene& s) {
   return {{"nearest", s.nearest},
           {"by_depth", s.by_depth},
-          {"with_depth_term", runJson(s.with_depth)},
-          {"without_depth_term", runJson(s.without_depth)}};
+          {kWithDepthTerm, runJson(s.with_depth)},
+          {kWithoutDepthTerm, runJson(s.without_depth)}};
 }
 
 PopoutScene sceneFrom(const nlohmann::json& j) {
   return {j.at("nearest").get<std::string>(), j.at("by_depth").get<std::vector<std::string>>(),
-          runFrom(j.at("with_depth_term")), runFrom(j.at("without_depth_term"))};
+          runFrom(j.at(kWithDepthTerm)), runFrom(j.at(kWithoutDepthTerm))};
 }
 
 // Fig. 14: scene 1 at the rest pose: both eyes, the static and the stereo SM (the depth term
@@ -152,17 +152,16 @@ void writeFig14(const PopoutOptions& o, const StereoCalibration* calibration,
   const cv::Size size = view.frame.left.color.size();
   char tau[48];
   std::snprintf(tau, sizeof tau, "stereo SM  S*exp(-z/%.1f m)", o.tau_m);
-  writeFigure(
-      o.out_dir / PopoutOutputs::fig14,
-      "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
-          ", nearest: " + (nearest.empty() ? "none" : nearest) + ")",
-      {{{view.frame.left.color, "left eye"},
-        {view.frame.right.color, "right eye"},
-        {mapPanelImage(maps.saliency, size), "static SM (left)"}},
-       {{mapPanelImage(stereo_sm, size), tau},
-        {drawFixations(view, fixations.at("with_depth_term")), "fixations, with depth term"},
-        {drawFixations(view, fixations.at("without_depth_term")), "fixations, without"}}},
-      size);
+  writeFigure(o.out_dir / PopoutOutputs::fig14,
+              "Fig. 14: stereo saliency and vergence (scene seed " + std::to_string(o.seed) +
+                  ", nearest: " + (nearest.empty() ? "none" : nearest) + ")",
+              {{{view.frame.left.color, "left eye"},
+                {view.frame.right.color, "right eye"},
+                {mapPanelImage(maps.saliency, size), "static SM (left)"}},
+               {{mapPanelImage(stereo_sm, size), tau},
+                {drawFixations(view, fixations.at(kWithDepthTerm)), "fixations, with depth term"},
+                {drawFixations(view, fixations.at(kWithoutDepthTerm)), "fixations, without"}}},
+              size);
 }
 
 }  // namespace
@@ -346,12 +345,12 @@ nlohmann::json PopoutResult::json() const {
   for (const PopoutScene& s : per_scene)
     list.push_back({{"nearest", s.nearest},
                     {"visible_by_depth", s.by_depth},
-                    {"with_depth_term", s.with_depth.fixated},
-                    {"without_depth_term", s.without_depth.fixated}});
+                    {kWithDepthTerm, s.with_depth.fixated},
+                    {kWithoutDepthTerm, s.without_depth.fixated}});
   nlohmann::json j = {{"scenes", scenes},
                       {"master_regions", master_regions},
-                      {"with_depth_term", cond(with_depth)},
-                      {"without_depth_term", cond(without_depth)},
+                      {kWithDepthTerm, cond(with_depth)},
+                      {kWithoutDepthTerm, cond(without_depth)},
                       {"per_scene", list}};
   if (!config.is_null()) j["config"] = config;
   return j;

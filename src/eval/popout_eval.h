@@ -45,8 +45,12 @@ struct PopoutOptions {
   EvalShard shard;
 };
 
+// The two conditions, as named in popout.json, its parts and Fig. 14.
+inline constexpr const char* kWithDepthTerm = "with_depth_term";
+inline constexpr const char* kWithoutDepthTerm = "without_depth_term";
+
 struct PopoutCondition {
-  std::string name;  // "with_depth_term" / "without_depth_term"
+  std::string name;  // kWithDepthTerm or kWithoutDepthTerm
   double tau_m = 0;  // infinity: exp(-z/tau) = 1
   int fixations = 0;
   int scenes_with_fixation = 0;

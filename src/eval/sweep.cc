@@ -15,6 +15,7 @@
 #include "eval/eval_outputs.h"
 #include "eval/eval_parts.h"
 #include "eval/gnuplot.h"
+#include "eval/popout_eval.h"
 
 namespace smart {
 namespace {
@@ -33,8 +34,10 @@ std::vector<std::string> defaultColumns(const std::string& eval) {
   if (eval == "table1")
     return {"/models/ico/percent", "/models/icos/percent", "/models/icos-ica/percent"};
   if (eval == "table2") return {"/bottom_up/percent", "/top_down/percent"};
-  return {"/with_depth_term/first_on_nearest_share", "/without_depth_term/first_on_nearest_share",
-          "/with_depth_term/rank_correlation_order_depth"};
+  const std::string with = std::string("/") + kWithDepthTerm;
+  const std::string without = std::string("/") + kWithoutDepthTerm;
+  return {with + "/first_on_nearest_share", without + "/first_on_nearest_share",
+          with + "/rank_correlation_order_depth"};
 }
 
 // A short readable name for a value in an id: letters, digits, '.', '-' and '_' only.

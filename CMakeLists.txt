@@ -34,6 +34,10 @@ find_package(OpenGL REQUIRED COMPONENTS EGL OpenGL)
 find_package(Threads REQUIRED)
 find_package(glfw3 3.3 REQUIRED)
 
+# Position-independent code everywhere: the stages' static libraries link into the Python module
+# (src/python) as well as into smart.
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
 set(SMART_SOURCE_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 add_subdirectory(src)
 add_subdirectory(controllers)
@@ -43,6 +47,9 @@ add_subdirectory(src/eval)
 add_subdirectory(hw)  # the real head: protocol, firmware, simavr bench, serial backend
 add_subdirectory(src/backends)  # the one place a head backend is made (sim or serial)
 add_subdirectory(src/cli)  # last: the smart binary links every stage
+if(NOT SMART_SANITIZE)
+  add_subdirectory(src/python)  # the Python module smart over the same stages
+endif()
 
 if(SMART_BUILD_TESTS)
   enable_testing()

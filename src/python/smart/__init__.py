@@ -1,0 +1,57 @@
+"""SMART: active stereo vision with a stereo saliency map, from Python (docs/PYTHON.md).
+
+The C++ core is in smart._smart: Head (the simulated head), saliency_map (the bottom-up maps and
+scan path of an image) and SmartError. smart.envs holds the Gymnasium-style environments.
+Images are NumPy arrays that share the C++ buffers: colour (H, W, 3) uint8 in BGR order, top row
+first (``image[..., ::-1]`` is RGB, a view without a copy), depth (H, W) float32 metres along the
+optical axis, segmentation (H, W) uint16 object ids (0: no object).
+"""
+import json as _json
+import os as _os
+
+from ._smart import Head as _Head
+from ._smart import SmartError, joint_names, project_dir, read_image
+from ._smart import saliency_map as _saliency_map
+
+__all__ = ["Head", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
+           "saliency_map"]
+
+
+def default_scene():
+    """The scene `smart run` uses by default: scenes/table_top.xml of the project."""
+    return _os.path.join(project_dir(), "scenes", "table_top.xml")
+
+
+def _config_args(config):
+    """A configuration (issue 9's keys) as a dict or a file path, for the C++ side."""
+    if config is None:
+        return "", ""
+    if isinstance(config, (str, _os.PathLike)):
+        return "", _os.fspath(config)
+    if isinstance(config, dict):
+        return _json.dumps(config), ""
+    raise TypeError("config: expected a dict or a file path, got " + type(config).__name__)
+
+
+def Head(scene=None, width=0, height=0, baseline=0.0, camera="",
+         channels=("color", "depth", "segmentation"), config=None):
+    """The simulated head on `scene` (an MJCF file that includes models/smart_head.xml).
+
+    width, height, baseline: 0 takes the configuration's (320, 240, 0.12 m by default);
+    camera: ideal, typical, harsh or a JSON file of camera.model's keys; channels: what render()
+    draws (segmentation costs one more pass); config: a dict or file of issue 9's keys.
+    """
+    config_json, config_file = _config_args(config)
+    return _Head(_os.fspath(scene or default_scene()), width, height, baseline, camera,
+                 list(channels), config_json, config_file)
+
+
+def saliency_map(image, model="", regions=5, filters="", config=None):
+    """The bottom-up saliency maps and scan path of `image` (uint8, (H, W, 3) BGR or (H, W)).
+
+    Returns a dict: I, C, O, S, SM (float32 maps at 1/4 of the image), model, and regions (the
+    first `regions` attended regions: rank, x, y in image pixels, radius, saliency), the same
+    as `smart saliency IMAGE --model MODEL --regions N` prints.
+    """
+    config_json, config_file = _config_args(config)
+    return _saliency_map(image, model, regions, _os.fspath(filters), config_json, config_file)

@@ -1,0 +1,310 @@
+// The Python module smart._smart (pybind11): the simulated head (MuJoCo physics, EGL rendering)
+// and the bottom-up saliency map, images as NumPy arrays that share the C++ buffers.
+//
+// Arrays out: a cv::Mat is handed to NumPy without a copy, kept alive by a capsule that holds a
+// reference to it; the head renders each frame into fresh buffers, so an array from an earlier
+// frame never changes under the caller. Arrays in: a C-contiguous uint8 array is wrapped as a
+// cv::Mat header for the call, no copy. SmartError becomes smart.SmartError (a RuntimeError) with
+// the same one-line message; a wrong dtype, shape or size is a ValueError.
+#include <pybind11/eigen.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "config/smart_config.h"
+#include "core/error.h"
+#include "core/image_io.h"
+#include "head/head_joints.h"
+#include "saliency/saliency_map_builder.h"
+#include "saliency/scan_path.h"
+#include "sim/mujoco_head.h"
+#include "sim/sim_head.h"
+#include "sim/stereo_renderer.h"
+
+namespace py = pybind11;
+
+namespace smart::python {
+namespace {
+
+// A NumPy array over m's pixels (no copy): rows first, then columns, then channels.
+py::array arrayOf(const cv::Mat& m) {
+  if (m.empty()) return py::array();
+  require(m.isContinuous(), "internal: a non-continuous image cannot be shared with NumPy");
+  auto* owner = new cv::Mat(m);  // a reference: the pixels live until the capsule goes
+  py::capsule keep(owner, [](void* p) { delete static_cast<cv::Mat*>(p); });
+  std::vector<py::ssize_t> shape = {m.rows, m.cols};
+  if (m.channels() > 1) shape.push_back(m.channels());
+  const py::ssize_t item = static_cast<py::ssize_t>(m.elemSize1());
+  std::vector<py::ssize_t> strides = {static_cast<py::ssize_t>(m.step[0]),
+                                      static_cast<py::ssize_t>(m.elemSize())};
+  if (m.channels() > 1) strides.push_back(item);
+  py::dtype dtype;
+  switch (m.depth()) {
+    case CV_8U:
+      dtype = py::dtype::of<uint8_t>();
+      break;
+    case CV_16U:
+      dtype = py::dtype::of<uint16_t>();
+      break;
+    case CV_32F:
+      dtype = py::dtype::of<float>();
+      break;
+    case CV_64F:
+      dtype = py::dtype::of<double>();
+      break;
+    default:
+      throw SmartError("internal: no NumPy dtype for OpenCV depth " + std::to_string(m.depth()));
+  }
+  return py::array(dtype, shape, strides, m.data, keep);
+}
+
+// A cv::Mat header over a uint8 image array (H x W x 3 BGR, or H x W grey), no copy. `what` names
+// the argument in errors.
+cv::Mat imageOf(const py::array& a, const char* what) {
+  if (!py::isinstance<py::array_t<uint8_t>>(a) || a.dtype().kind() != 'u' || a.itemsize() != 1)
+    throw py::value_error(std::string(what) + ": expected a uint8 array, got dtype " +
+                          std::string(py::str(a.dtype())));
+  if (a.ndim() != 2 && !(a.ndim() == 3 && a.shape(2) == 3))
+    throw py::value_error(std::string(what) + ": expected shape (H, W, 3) or (H, W), got " +
+                          std::string(py::str(py::tuple(py::cast(
+                              std::vector<py::ssize_t>(a.shape(), a.shape() + a.ndim()))))));
+  if (!(a.flags() & py::array::c_style))
+    throw py::value_error(std::string(what) +
+                          ": expected a C-contiguous array (numpy.ascontiguousarray)");
+  const int rows = static_cast<int>(a.shape(0)), cols = static_cast<int>(a.shape(1));
+  return cv::Mat(rows, cols, a.ndim() == 3 ? CV_8UC3 : CV_8UC1, const_cast<void*>(a.data()));
+}
+
+JointVector jointsOf(const std::vector<double>& v, const char* what) {
+  if (v.size() != static_cast<size_t>(kHeadJointCount))
+    throw py::value_error(std::string(what) + ": expected 4 values (neck_pan, neck_tilt, " +
+                          "left_eye_pan, right_eye_pan), got " + std::to_string(v.size()));
+  for (double x : v)
+    if (!std::isfinite(x)) throw py::value_error(std::string(what) + ": values must be finite");
+  return JointVector(v[0], v[1], v[2], v[3]);
+}
+
+// The configuration of issue 9 from a dict (as JSON text) or a file; empty: the defaults.
+SmartConfig configOf(const std::string& json_text, const std::string& file) {
+  if (!file.empty()) return loadConfig(file);
+  if (json_text.empty()) return SmartConfig{};
+  nlohmann::json j;
+  try {
+    j = nlohmann::json::parse(json_text);
+  } catch (const nlohmann::json::exception& e) {
+    throw SmartError(std::string("config: ") + e.what());
+  }
+  return configFromJson(j, "config");
+}
+
+py::dict cameraDict(const EyeImage& eye) {
+  py::dict d;
+  d["width"] = eye.camera.width;
+  d["height"] = eye.camera.height;
+  d["fx"] = eye.camera.fx;
+  d["fy"] = eye.camera.fy;
+  d["cx"] = eye.camera.cx;
+  d["cy"] = eye.camera.cy;
+  Eigen::Matrix4d pose = eye.world_T_camera.matrix();
+  d["world_T_camera"] = pose;
+  return d;
+}
+
+// The simulated head: smart.Head (docs/PYTHON.md).
+class PyHead {
+ public:
+  PyHead(const std::string& scene, int width, int height, double baseline,
+         const std::string& camera, const std::vector<std::string>& channels,
+         const std::string& config_json, const std::string& config_file)
+      : config_(configOf(config_json, config_file)) {
+    SimHeadOptions o;
+    o.scene = scene;
+    o.width = width > 0 ? width : config_.camera.width;
+    o.height = height > 0 ? height : config_.camera.height;
+    o.baseline_m = baseline > 0 ? baseline : config_.head.baseline_m;
+    o.camera = camera.empty() ? config_.camera.model : loadCameraModel(camera);
+    o.channels = 0;
+    for (const std::string& c : channels) {
+      if (c == "color")
+        o.channels |= kRenderColor;
+      else if (c == "depth")
+        o.channels |= kRenderDepth;
+      else if (c == "segmentation")
+        o.channels |= kRenderSegmentation;
+      else
+        throw py::value_error("channels: expected 'color', 'depth' or 'segmentation', got '" + c +
+                              "'");
+    }
+    if (!(o.channels & kRenderColor))
+      throw py::value_error("channels: 'color' is required (the eyes' images)");
+    head_ = std::make_unique<SimHead>(o);
+  }
+
+  py::dict state() {
+    const HeadState s = head_->read();
+    py::dict d;
+    d["angles"] = std::vector<double>(s.angles.data(), s.angles.data() + kHeadJointCount);
+    d["velocities"] =
+        std::vector<double>(s.velocities.data(), s.velocities.data() + kHeadJointCount);
+    d["counts"] = std::vector<long>(s.counts.data(), s.counts.data() + kHeadJointCount);
+    d["time"] = head_->mujoco().time();
+    return d;
+  }
+
+  void command(const std::vector<double>& targets) { head_->write(jointsOf(targets, "targets")); }
+  void place(const std::vector<double>& angles) { head_->setPose(jointsOf(angles, "angles")); }
+  void step(double seconds) {
+    if (!(seconds >= 0) || !std::isfinite(seconds))
+      throw py::value_error("seconds: expected a finite value >= 0, got " +
+                            std::to_string(seconds));
+    py::gil_scoped_release release;
+    head_->wait(seconds);
+  }
+
+  // Both eyes: {"left": {"color", "depth", "segmentation", "camera"}, "right": ..., "time"}.
+  py::dict render() {
+    // Fresh buffers each frame: arrays handed out before keep their pixels.
+    frame_ = StereoFrame{};
+    {
+      py::gil_scoped_release release;
+      head_->grab(frame_);
+    }
+    py::dict out;
+    for (Eye e : {Eye::Left, Eye::Right}) {
+      const EyeImage& eye = frame_.eye(e);
+      py::dict d;
+      d["color"] = arrayOf(eye.color);
+      d["depth"] = arrayOf(eye.depth);
+      d["segmentation"] = arrayOf(eye.segmentation);
+      d["camera"] = cameraDict(eye);
+      out[py::str(std::string(kEyeNames[static_cast<int>(e)]))] = d;
+    }
+    out["time"] = frame_.time;
+    return out;
+  }
+
+  std::vector<std::string> objects() const {
+    std::vector<std::string> names;
+    for (const SceneObject& o : head_->mujoco().objects()) names.push_back(o.name);
+    return names;
+  }
+  int width() const { return head_->cameras().width(); }
+  int height() const { return head_->cameras().height(); }
+  double baseline() const { return head_->baseline(); }
+  std::vector<double> lowerLimits() const {
+    const JointLimits l = head_->limits();
+    return {l.lower.data(), l.lower.data() + kHeadJointCount};
+  }
+  std::vector<double> velocityLimits() const {
+    const JointLimits l = head_->limits();
+    return {l.velocity.data(), l.velocity.data() + kHeadJointCount};
+  }
+  std::vector<double> upperLimits() const {
+    const JointLimits l = head_->limits();
+    return {l.upper.data(), l.upper.data() + kHeadJointCount};
+  }
+
+ private:
+  SmartConfig config_;
+  std::unique_ptr<SimHead> head_;
+  StereoFrame frame_;
+};
+
+// smart.saliency_map: the maps and scan path of one image, as `smart saliency` computes them.
+py::dict saliencyMap(const py::array& image, const std::string& model, int regions,
+                     const std::string& filters, const std::string& config_json,
+                     const std::string& config_file) {
+  const cv::Mat img = imageOf(image, "image");
+  if (img.rows < kMinSaliencyImageSide || img.cols < kMinSaliencyImageSide)
+    throw py::value_error("image: expected at least " + std::to_string(kMinSaliencyImageSide) +
+                          " pixels a side, got " + std::to_string(img.cols) + "x" +
+                          std::to_string(img.rows));
+  if (regions < 0 || regions > 1000)
+    throw py::value_error("regions: expected 0..1000, got " + std::to_string(regions));
+  SmartConfig config = configOf(config_json, config_file);
+  if (!model.empty()) config.saliency.model = parseSaliencyModel(model);
+  if (!filters.empty()) config.saliency.ica_filter_file = filters;
+  SaliencyMaps maps;
+  std::vector<AttendedRegion> path;
+  {
+    py::gil_scoped_release release;
+    SaliencyMapBuilder builder(config.saliency);
+    builder.compute(img, maps);
+    path = computeScanPath(maps, regions, config.saliency.scan_path);
+  }
+  py::list region_list;
+  for (const AttendedRegion& r : path) {
+    py::dict d;
+    d["rank"] = r.rank;
+    d["x"] = r.x;
+    d["y"] = r.y;
+    d["radius"] = r.radius;
+    d["saliency"] = r.saliency;
+    region_list.append(d);
+  }
+  py::dict out;
+  out["I"] = arrayOf(maps.intensity);
+  out["C"] = arrayOf(maps.color);
+  out["O"] = arrayOf(maps.orientation);
+  out["S"] = arrayOf(maps.symmetry);
+  out["SM"] = arrayOf(maps.saliency);
+  out["model"] = std::string(saliencyModelName(config.saliency.model));
+  out["regions"] = region_list;
+  return out;
+}
+
+// smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.
+py::array readImage(const std::string& path) {
+  return arrayOf(readColorImage(path, kMinSaliencyImageSide, kMaxSaliencyImagePixels));
+}
+
+}  // namespace
+}  // namespace smart::python
+
+PYBIND11_MODULE(_smart, m) {
+  using namespace smart::python;
+  m.doc() = "SMART: active stereo vision with a stereo saliency map (C++ core, docs/PYTHON.md)";
+  py::register_exception<smart::SmartError>(m, "SmartError", PyExc_RuntimeError);
+
+  py::class_<PyHead>(m, "Head",
+                     "The simulated SMART head: MuJoCo physics, both eyes rendered by EGL")
+      .def(py::init<const std::string&, int, int, double, const std::string&,
+                    const std::vector<std::string>&, const std::string&, const std::string&>(),
+           py::arg("scene"), py::arg("width") = 0, py::arg("height") = 0, py::arg("baseline") = 0.0,
+           py::arg("camera") = "",
+           py::arg("channels") = std::vector<std::string>{"color", "depth", "segmentation"},
+           py::arg("config_json") = "", py::arg("config_file") = "")
+      .def("state", &PyHead::state, "Joint angles, velocities (rad, rad/s), encoder counts, time")
+      .def("command", &PyHead::command, py::arg("targets"),
+           "Joint position targets (rad), slewed at the velocity limits as the firmware does")
+      .def("place", &PyHead::place, py::arg("angles"), "Puts the joints at angles, at rest")
+      .def("step", &PyHead::step, py::arg("seconds"), "Advances the physics by seconds")
+      .def("render", &PyHead::render,
+           "Both eyes: colour (H, W, 3) uint8 BGR, depth (H, W) float32 metres along the optical "
+           "axis, segmentation (H, W) uint16 object ids; top row first")
+      .def_property_readonly("objects", &PyHead::objects)
+      .def_property_readonly("width", &PyHead::width)
+      .def_property_readonly("height", &PyHead::height)
+      .def_property_readonly("baseline", &PyHead::baseline)
+      .def_property_readonly("lower_limits", &PyHead::lowerLimits)
+      .def_property_readonly("upper_limits", &PyHead::upperLimits)
+      .def_property_readonly("velocity_limits", &PyHead::velocityLimits);
+
+  m.def("saliency_map", &saliencyMap, py::arg("image"), py::arg("model") = "",
+        py::arg("regions") = 5, py::arg("filters") = "", py::arg("config_json") = "",
+        py::arg("config_file") = "",
+        "The bottom-up saliency maps I, C, O, S, SM (float32, 1/4 of the image) and the scan path");
+  m.def("read_image", &readImage, py::arg("path"),
+        "An image file as (H, W, 3) uint8 BGR, top row first (SmartError naming a bad file)");
+  m.def(
+      "project_dir", [] { return smart::projectDataDir().string(); },
+      "Where the project's models and scenes are: $SMART_HOME, else the source tree it was built "
+      "from");
+  m.attr("joint_names") =
+      std::vector<std::string>{"neck_pan", "neck_tilt", "left_eye_pan", "right_eye_pan"};
+}

@@ -1,5 +1,6 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
 # vergence, hil, viewer (a window under Xvfb), paper (the paper's experiments on small inputs).
+# python_nosan: the Python module's pytest suites (tests/python, Release tree only).
 # lint_nosan: the sources match .clang-format (SourceFormat, Release tree only). slurm_nosan: a
 # sweep through a real Slurm started on this machine (Release tree only).
 # Benchmarks live in one Google Benchmark binary, smart_bench (tests/bench).
@@ -35,7 +36,7 @@ function(smart_add_test name label)
                                   RUN_SERIAL ${serial})
 endfunction()
 
-foreach(area core head sim camera saliency attention stereo calibration controllers config backends eval hw cli viewer fuzz)
+foreach(area core head sim camera saliency attention stereo calibration controllers config backends eval hw cli viewer fuzz python)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     add_subdirectory(${area})
   endif()

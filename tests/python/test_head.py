@@ -1,0 +1,82 @@
+"""smart.Head: the simulated head from Python, against `smart render` on the same scene."""
+import numpy as np
+import pytest
+
+import smart
+
+POSE = [0.1, 0.05, 0.02, -0.03]
+
+
+@pytest.fixture(scope="module")
+def head(table_top):
+    return smart.Head(table_top)
+
+
+def test_render_gives_both_eyes_as_arrays_of_the_documented_layout(head):
+    head.place(POSE)
+    frame = head.render()
+    for eye in ("left", "right"):
+        color, depth, seg = (frame[eye][k] for k in ("color", "depth", "segmentation"))
+        assert color.shape == (240, 320, 3) and color.dtype == np.uint8
+        assert depth.shape == (240, 320) and depth.dtype == np.float32
+        assert seg.shape == (240, 320) and seg.dtype == np.uint16
+        assert color.std() > 10  # a scene, not a blank
+        assert np.all(depth > 0) and np.all(np.isfinite(depth))
+        assert len(set(np.unique(seg)) - {0}) >= 3  # several objects in view
+        camera = frame[eye]["camera"]
+        assert camera["width"] == 320 and camera["fx"] > 0
+        assert np.asarray(camera["world_T_camera"]).shape == (4, 4)
+    # The eyes are a baseline apart.
+    tl = np.asarray(frame["left"]["camera"]["world_T_camera"])[:3, 3]
+    tr = np.asarray(frame["right"]["camera"]["world_T_camera"])[:3, 3]
+    assert abs(np.linalg.norm(tl - tr) - head.baseline) < 0.01
+
+
+def test_images_equal_what_smart_render_writes(head, run_smart, table_top, tmp_path):
+    head.place(POSE)
+    frame = head.render()
+    run_smart("render", "--scene", table_top, "--out", tmp_path,
+              "--joints", ",".join(map(str, POSE)))
+    for eye in ("left", "right"):
+        written = smart.read_image(str(tmp_path / (eye + ".png")))
+        assert np.array_equal(written, frame[eye]["color"]), eye
+
+
+def test_arrays_share_the_render_buffers_and_keep_their_frame(head):
+    head.place(POSE)
+    first = head.render()["left"]["color"]
+    assert not first.flags["OWNDATA"]  # a view of the C++ buffer, no copy
+    kept = first.copy()
+    head.place([0.4, -0.1, 0.1, 0.1])
+    second = head.render()["left"]["color"]
+    assert not np.array_equal(second, kept)  # the view changed
+    assert np.array_equal(first, kept)  # the earlier frame's array did not
+
+
+def test_command_and_step_move_the_joints_towards_the_targets(head):
+    head.place([0, 0, 0, 0])
+    target = [0.2, 0.0, 0.05, -0.05]
+    head.command(target)
+    t0 = head.state()["time"]
+    head.step(0.5)
+    state = head.state()
+    assert state["time"] == pytest.approx(t0 + 0.5, abs=0.01)
+    assert np.allclose(state["angles"], target, atol=0.01)
+    assert len(state["counts"]) == 4
+
+
+def test_bad_input_raises_clear_exceptions(head, table_top, tmp_path):
+    with pytest.raises(ValueError, match="expected 4 values"):
+        head.command([0.1, 0.2, 0.3])
+    with pytest.raises(ValueError, match="finite"):
+        head.place([0, float("nan"), 0, 0])
+    with pytest.raises(ValueError, match="seconds"):
+        head.step(-1)
+    with pytest.raises(ValueError, match="channels"):
+        smart.Head(table_top, channels=["colour"])
+    with pytest.raises(smart.SmartError, match="nothing_here.xml"):
+        smart.Head(str(tmp_path / "nothing_here.xml"))
+    with pytest.raises(smart.SmartError, match="no_such.png"):
+        smart.read_image(str(tmp_path / "no_such.png"))
+    with pytest.raises(TypeError, match="config"):
+        smart.Head(table_top, config=42)

@@ -1,6 +1,7 @@
 #include "backends/backend_factory.h"
 
 #include <cmath>
+#include <random>
 
 #include "backends/calibrated_head.h"
 #include "calibration/calibration_file.h"
@@ -87,6 +88,14 @@ Backend makeBackend(const BackendOptions& o) {
     requireImageSize(readCalibration(o.calibration), o.width, o.height, o.calibration);
   Backend b = o.backend == "sim" ? makeSimBackend(o) : makeSerialBackend(o);
   return o.calibration.empty() ? std::move(b) : withCalibration(std::move(b), o);
+}
+
+JointVector seededStartPose(uint64_t seed) {
+  std::mt19937_64 rng(seed);
+  auto jitter = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5) * 0.1; };
+  // The order the four draws are made in is the compiler's (function arguments): GCC's, as every
+  // recorded seeded run was made with. Kept so that those runs repeat.
+  return JointVector(jitter(), 0.5 * jitter(), jitter(), jitter());
 }
 
 }  // namespace smart

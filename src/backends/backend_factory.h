@@ -49,4 +49,9 @@ struct Backend {
 // malformed or for another image size.
 Backend makeBackend(const BackendOptions& options);
 
+// `smart run --seed S`'s start pose: each joint a few degrees off zero (neck tilt half as far), so
+// runs with different seeds differ and one seed repeats. Seed 0 is not special here (the
+// command line takes 0 for "all joints at zero").
+JointVector seededStartPose(uint64_t seed);
+
 }  // namespace smart

@@ -3,7 +3,6 @@
 #include <cstdio>
 #include <iostream>
 #include <optional>
-#include <random>
 
 #include "attention/memory_file.h"
 #include "attention/preference_modulator.h"
@@ -61,9 +60,7 @@ void runClosedLoop(const CLI::App& cmd, RunArgs a) {
   Backend backend = makeBackend(a.backend);
   if (a.seed != 0) {
     // A seeded start pose: the eyes and neck a few degrees off, so runs differ but repeat.
-    std::mt19937_64 rng(a.seed);
-    auto jitter = [&] { return (static_cast<double>(rng() >> 11) * 0x1.0p-53 - 0.5) * 0.1; };
-    backend.head->placeAt(JointVector(jitter(), 0.5 * jitter(), jitter(), jitter()));
+    backend.head->placeAt(seededStartPose(a.seed));
   }
   const SaliencyParams& saliency = config.saliency;
   std::optional<PreferenceMemory> memory;

@@ -31,6 +31,7 @@ RunLog::RunLog(const std::filesystem::path& path, const GroundTruth* truth, std:
 RunLog::~RunLog() = default;
 
 void RunLog::writeLine(const nlohmann::json& j) {
+  if (sink_) sink_(j);
   if (!out_.is_open()) return;
   out_ << j.dump() << '\n';
   out_.flush();

@@ -6,6 +6,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <functional>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
@@ -36,6 +37,9 @@ class RunLog : public VergenceObserver {
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
   const std::vector<FixationRecord>& fixations() const { return fixations_; }
+  // Every line is also handed to sink as it is written (the Python module's events), the same
+  // JSON the file gets.
+  void setLineSink(std::function<void(const nlohmann::json&)> sink) { sink_ = std::move(sink); }
   int linkOutages() const { return outages_; }
 
   static nlohmann::json fixationJson(const FixationRecord& r);
@@ -50,6 +54,7 @@ class RunLog : public VergenceObserver {
   std::string scene_;
   std::vector<FixationRecord> fixations_;
   int outages_ = 0;
+  std::function<void(const nlohmann::json&)> sink_;
 };
 
 }  // namespace smart

@@ -16,9 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "backends/backend_factory.h"
 #include "config/smart_config.h"
+#include "controllers/vergence_controller.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "eval/run_log.h"
 #include "head/head_joints.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path.h"
@@ -258,6 +261,85 @@ py::dict saliencyMap(const py::array& image, const std::string& model, int regio
   return out;
 }
 
+// Lines of the run log (JSON text) as Python dicts.
+py::list dictsOf(const std::vector<std::string>& lines) {
+  const py::object loads = py::module_::import("json").attr("loads");
+  py::list out;
+  for (const std::string& line : lines) out.append(loads(line));
+  return out;
+}
+
+// The closed loop on the simulated head: smart.ClosedLoop (docs/PYTHON.md). Its events are the
+// lines `smart run --log` writes (RunLog), as dicts.
+class PyClosedLoop {
+ public:
+  PyClosedLoop(const std::string& scene, int width, int height, const std::string& camera,
+               const std::string& model, uint64_t seed, const std::string& config_json,
+               const std::string& config_file)
+      : config_(configOf(config_json, config_file)) {
+    BackendOptions o;
+    o.scene = scene;
+    o.width = width > 0 ? width : config_.camera.width;
+    o.height = height > 0 ? height : config_.camera.height;
+    o.baseline = config_.head.baseline_m;
+    o.camera = camera.empty() ? config_.camera.model : loadCameraModel(camera);
+    if (!model.empty()) config_.saliency.model = parseSaliencyModel(model);
+    backend_ = makeBackend(o);
+    if (seed != 0) backend_.head->placeAt(seededStartPose(seed));
+    log_ = std::make_unique<RunLog>("", backend_.truth.get(), scene);
+    log_->setLineSink([this](const nlohmann::json& j) { pending_.push_back(j.dump()); });
+    controller_ = std::make_unique<VergenceController>(*backend_.head, backend_.kinematics,
+                                                       config_.vergence, config_.saliency);
+  }
+
+  // One control frame; the events it made (fixations, rejections), oldest first.
+  py::list step() {
+    {
+      py::gil_scoped_release release;
+      controller_->step(log_.get());
+    }
+    return takeEvents();
+  }
+
+  // Until `fixations` fixations or max_frames frames (0: 40 per fixation, as smart run):
+  // {"events": [...], "summary": {...}}.
+  py::dict run(int fixations, int max_frames) {
+    if (fixations < 1) throw py::value_error("fixations: expected at least 1");
+    if (max_frames < 0) throw py::value_error("max_frames: expected 0 or more");
+    RunSummary s;
+    {
+      py::gil_scoped_release release;
+      s = controller_->run(fixations, max_frames > 0 ? max_frames : 40 * fixations, log_.get());
+    }
+    py::dict out;
+    out["events"] = takeEvents();
+    out["summary"] = dictsOf({RunLog::summaryJson(s).dump()})[0];
+    return out;
+  }
+
+  py::dict summary() const {
+    return dictsOf({RunLog::summaryJson(controller_->summary()).dump()})[0];
+  }
+  void reset() { controller_->reset(); }
+  std::vector<double> angles() {
+    const JointVector q = backend_.head->read().angles;
+    return {q.data(), q.data() + kHeadJointCount};
+  }
+
+ private:
+  py::list takeEvents() {
+    py::list events = dictsOf(pending_);
+    pending_.clear();
+    return events;
+  }
+
+  SmartConfig config_;
+  Backend backend_;
+  std::unique_ptr<RunLog> log_;
+  std::unique_ptr<VergenceController> controller_;
+  std::vector<std::string> pending_;  // lines since the last step, as JSON text
+};
+
 // smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.
 py::array readImage(const std::string& path) {
   return arrayOf(readColorImage(path, kMinSaliencyImageSide, kMaxSaliencyImagePixels));
@@ -294,6 +376,20 @@ PYBIND11_MODULE(_smart, m) {
       .def_property_readonly("lower_limits", &PyHead::lowerLimits)
       .def_property_readonly("upper_limits", &PyHead::upperLimits)
       .def_property_readonly("velocity_limits", &PyHead::velocityLimits);
+
+  py::class_<PyClosedLoop>(m, "ClosedLoop",
+                           "The closed loop of sections 2.4 and 3 on the simulated head, frame by "
+                           "frame; events as smart run --log writes them")
+      .def(py::init<const std::string&, int, int, const std::string&, const std::string&, uint64_t,
+                    const std::string&, const std::string&>(),
+           py::arg("scene"), py::arg("width") = 0, py::arg("height") = 0, py::arg("camera") = "",
+           py::arg("model") = "", py::arg("seed") = 0, py::arg("config_json") = "",
+           py::arg("config_file") = "")
+      .def("step", &PyClosedLoop::step, "One control frame; returns its events")
+      .def("run", &PyClosedLoop::run, py::arg("fixations") = 5, py::arg("max_frames") = 0)
+      .def("summary", &PyClosedLoop::summary)
+      .def("reset", &PyClosedLoop::reset)
+      .def_property_readonly("angles", &PyClosedLoop::angles);
 
   m.def("saliency_map", &saliencyMap, py::arg("image"), py::arg("model") = "",
         py::arg("regions") = 5, py::arg("filters") = "", py::arg("config_json") = "",

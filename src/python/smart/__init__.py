@@ -9,11 +9,12 @@ optical axis, segmentation (H, W) uint16 object ids (0: no object).
 import json as _json
 import os as _os
 
+from ._smart import ClosedLoop as _ClosedLoop
 from ._smart import Head as _Head
 from ._smart import SmartError, joint_names, project_dir, read_image
 from ._smart import saliency_map as _saliency_map
 
-__all__ = ["Head", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
+__all__ = ["ClosedLoop", "Head", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
            "saliency_map"]
 
 
@@ -55,3 +56,16 @@ def saliency_map(image, model="", regions=5, filters="", config=None):
     """
     config_json, config_file = _config_args(config)
     return _saliency_map(image, model, regions, _os.fspath(filters), config_json, config_file)
+
+
+def ClosedLoop(scene=None, width=0, height=0, camera="", model="", seed=0, config=None):
+    """The closed loop (attention, stereo, vergence) on the simulated head, as `smart run` runs it.
+
+    step() runs one control frame and returns its events; run(fixations, max_frames=0) runs
+    until `fixations` fixations and returns {"events", "summary"}. Events are the dicts of the
+    lines `smart run --log` writes (event "fixation" with its ground truth under "gt", or
+    "rejected"); seed: `smart run --seed`'s start pose (0: all joints at zero).
+    """
+    config_json, config_file = _config_args(config)
+    return _ClosedLoop(_os.fspath(scene or default_scene()), width, height, camera, model, seed,
+                       config_json, config_file)

@@ -22,6 +22,7 @@
 #include "core/error.h"
 #include "core/image_io.h"
 #include "eval/run_log.h"
+#include "eval/vergence_eval.h"
 #include "head/head_joints.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path.h"
@@ -340,6 +341,51 @@ class PyClosedLoop {
   std::vector<std::string> pending_;  // lines since the last step, as JSON text
 };
 
+// smart.eval_vergence: `smart eval vergence` as a function; its summary.json as a dict.
+py::dict evalVergence(int scenes, uint64_t seed, int fixations, int max_frames,
+                      const std::vector<std::string>& scene_files, const std::string& model,
+                      const std::string& camera, const std::string& config_json,
+                      const std::string& config_file, const std::string& out,
+                      const py::object& progress) {
+  if (scenes < 0) throw py::value_error("scenes: expected 0 or more");
+  if (fixations < 1) throw py::value_error("fixations: expected at least 1");
+  if (max_frames < 1) throw py::value_error("max_frames: expected at least 1");
+  SmartConfig config = configOf(config_json, config_file);
+  VergenceEvalOptions o;
+  o.generated_scenes = scenes;
+  o.seed = seed;
+  o.fixations_per_scene = fixations;
+  o.max_frames_per_scene = max_frames;
+  for (const std::string& f : scene_files) o.extra_scenes.emplace_back(f);
+  if (!o.extra_scenes.empty()) {  // as --scene: only these
+    o.include_hand_made = false;
+    o.generated_scenes = 0;
+  }
+  o.width = config.camera.width;
+  o.height = config.camera.height;
+  o.baseline_m = config.head.baseline_m;
+  o.camera = camera.empty() ? config.camera.model : loadCameraModel(camera);
+  config.camera.model = o.camera;
+  if (!model.empty()) config.saliency.model = parseSaliencyModel(model);
+  o.model = std::string(saliencyModelName(config.saliency.model));
+  o.params = config.vergence;
+  o.saliency = config.saliency;
+  o.config = configJson(config);
+  o.out_dir = out;
+  std::string summary;
+  {
+    py::gil_scoped_release release;
+    const VergenceEvalResult result =
+        evaluateVergence(o, [&](int i, int n, const std::string& scene, const VergenceMetrics&) {
+          if (progress.is_none()) return;
+          py::gil_scoped_acquire acquire;
+          progress(i, n, scene);
+        });
+    summary = result.json().dump();
+  }
+  return dictsOf({summary})[0];
+}
+
 // smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.
 py::array readImage(const std::string& path) {
   return arrayOf(readColorImage(path, kMinSaliencyImageSide, kMaxSaliencyImagePixels));
@@ -391,6 +437,12 @@ PYBIND11_MODULE(_smart, m) {
       .def("reset", &PyClosedLoop::reset)
       .def_property_readonly("angles", &PyClosedLoop::angles);
 
+  m.def("eval_vergence", &evalVergence, py::arg("scenes") = 20, py::arg("seed") = 1,
+        py::arg("fixations") = 5, py::arg("max_frames") = 500,
+        py::arg("scene_files") = std::vector<std::string>{}, py::arg("model") = "",
+        py::arg("camera") = "", py::arg("config_json") = "", py::arg("config_file") = "",
+        py::arg("out") = "", py::arg("progress") = py::none(),
+        "smart eval vergence: the closed loop's accuracy over scenes with ground truth");
   m.def("saliency_map", &saliencyMap, py::arg("image"), py::arg("model") = "",
         py::arg("regions") = 5, py::arg("filters") = "", py::arg("config_json") = "",
         py::arg("config_file") = "",

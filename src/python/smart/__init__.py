@@ -11,10 +11,11 @@ import os as _os
 
 from ._smart import ClosedLoop as _ClosedLoop
 from ._smart import Head as _Head
+from ._smart import eval_vergence as _eval_vergence
 from ._smart import SmartError, joint_names, project_dir, read_image
 from ._smart import saliency_map as _saliency_map
 
-__all__ = ["ClosedLoop", "Head", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
+__all__ = ["ClosedLoop", "Head", "eval_vergence", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
            "saliency_map"]
 
 
@@ -69,3 +70,17 @@ def ClosedLoop(scene=None, width=0, height=0, camera="", model="", seed=0, confi
     config_json, config_file = _config_args(config)
     return _ClosedLoop(_os.fspath(scene or default_scene()), width, height, camera, model, seed,
                        config_json, config_file)
+
+
+def eval_vergence(scenes=20, seed=1, fixations=5, max_frames=500, scene_files=(), model="",
+                  camera="", config=None, out=None, progress=None):
+    """`smart eval vergence` as a function: its summary.json as a dict.
+
+    scenes generated from `seed` besides the hand-made ones, or only `scene_files`; out: a folder
+    for summary.json, results.md and the plots (None: nothing written); progress(i, n, scene)
+    after each scene.
+    """
+    config_json, config_file = _config_args(config)
+    return _eval_vergence(scenes, seed, fixations, max_frames, [_os.fspath(f) for f in scene_files],
+                          model, camera, config_json, config_file,
+                          _os.fspath(out) if out is not None else "", progress)

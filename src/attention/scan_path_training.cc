@@ -42,8 +42,8 @@ std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps,
   return decisions;
 }
 
-Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
-                        Supervision decision, PreferenceMemory& memory) {
+void preferenceInputAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
+                       PreferenceInput& out) {
   const ScanPath path(maps, params);
   AttendedRegion region;
   region.x = at.x;
@@ -55,8 +55,13 @@ Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, 
   region.roi = cv::Rect(corner, cv::Size(side, side)) & cv::Rect(cv::Point(0, 0), maps.image_size);
   FeaturePatch patch;
   path.patch(region, patch);
+  preferenceInput(region, patch, out);
+}
+
+Resonance trainRegionAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
+                        Supervision decision, PreferenceMemory& memory) {
   PreferenceInput input;
-  preferenceInput(region, patch, input);
+  preferenceInputAt(maps, params, at, input);
   return memory.train(asVector(input), decision);
 }
 

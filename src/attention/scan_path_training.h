@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "attention/preference_memory.h"
+#include "attention/preference_modulator.h"
 #include "saliency/scan_path.h"
 
 namespace smart {
@@ -39,6 +40,11 @@ std::vector<SupervisedRegion> trainOnScanPath(const SaliencyMaps& maps,
                                               const ScanPathParams& params, int regions,
                                               const RegionSupervisor& supervise,
                                               PreferenceMemory& memory);
+
+// The memory's input for the disc of the scan path's IOR radius around `at` (image pixels) in
+// maps' image: what trainRegionAt learns and what a memory is asked about a place.
+void preferenceInputAt(const SaliencyMaps& maps, const ScanPathParams& params, cv::Point2d at,
+                       PreferenceInput& out);
 
 // Training on one region a person points at (the viewer's attended region: Fig. 12 (a) while the
 // loop runs): the disc of the scan path's IOR radius around `at` (image pixels) in maps' image.

@@ -13,9 +13,13 @@
 
 #include <memory>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "attention/memory_file.h"
+#include "attention/preference_modulator.h"
+#include "attention/scan_path_training.h"
 #include "backends/backend_factory.h"
 #include "config/smart_config.h"
 #include "controllers/vergence_controller.h"
@@ -219,10 +223,80 @@ class PyHead {
   StereoFrame frame_;
 };
 
-// smart.saliency_map: the maps and scan path of one image, as `smart saliency` computes them.
+py::dict resonanceDict(const Resonance& r) {
+  py::dict d;
+  d["category"] = r.category;  // -1: no resonance
+  d["choice"] = r.choice;      // Eq. 2
+  d["match"] = r.match;        // Eq. 3
+  d["recruited"] = r.recruited;
+  return d;
+}
+
+Supervision supervisionOf(const std::string& decision) {
+  if (decision == "prefer") return Supervision::Prefer;
+  if (decision == "refuse") return Supervision::Refuse;
+  throw py::value_error("decision: expected 'prefer' or 'refuse', got '" + decision + "'");
+}
+
+// The top-down memory of preferred and refused regions (fuzzy ART, section 2.3): smart.Memory.
+class PyMemory {
+ public:
+  PyMemory(const std::string& path, const std::string& config_json, const std::string& config_file)
+      : config_(configOf(config_json, config_file)),
+        memory_(path.empty() ? PreferenceMemory(saliencyFeatureLayout(), config_.memory.art,
+                                                config_.memory.gain)
+                             : loadPreferenceMemory(path, saliencyFeatureLayout())) {
+    memory_.setGainParams(config_.memory.gain);
+  }
+
+  // Learns the region of the scan path's IOR radius around (x, y) of image as preferred or
+  // refused, as `smart view`'s training keys do; the resonance (Eqs. 2-4).
+  py::dict trainAt(const py::array& image, double x, double y, const std::string& decision) {
+    const Supervision s = supervisionOf(decision);
+    const PreferenceInput& input = inputAt(image, x, y);
+    return resonanceDict(memory_.train(asVector(input), s));
+  }
+
+  // What both memories answer for the region around (x, y), and the gain it gets on the SM.
+  py::dict judgeAt(const py::array& image, double x, double y) {
+    const PreferenceInput& input = inputAt(image, x, y);
+    HierarchicalArt::QueryBuffers buffers = memory_.makeBuffers();
+    const PreferenceVerdict v = memory_.judge(asVector(input), buffers);
+    py::dict d;
+    d["preferred"] = resonanceDict(v.preferred);
+    d["refused"] = resonanceDict(v.refused);
+    d["gain"] = memory_.gain(v);
+    return d;
+  }
+
+  void save(const std::string& path) const { savePreferenceMemory(path, memory_); }
+  int preferredCategories() const { return memory_.preferred().categoryCount(); }
+  int refusedCategories() const { return memory_.refused().categoryCount(); }
+  const PreferenceMemory& memory() const { return memory_; }
+  const SmartConfig& config() const { return config_; }
+
+ private:
+  const PreferenceInput& inputAt(const py::array& image, double x, double y) {
+    const cv::Mat img = imageOf(image, "image");
+    if (!(x >= 0 && y >= 0 && x < img.cols && y < img.rows))
+      throw py::value_error("x, y: expected a point inside the " + std::to_string(img.cols) + "x" +
+                            std::to_string(img.rows) + " image");
+    SaliencyMaps maps;
+    SaliencyMapBuilder(config_.saliency).compute(img, maps);
+    preferenceInputAt(maps, config_.saliency.scan_path, {x, y}, input_);
+    return input_;
+  }
+
+  SmartConfig config_;
+  PreferenceMemory memory_;
+  PreferenceInput input_{};
+};
+
+// smart.saliency_map: the maps and scan path of one image, as `smart saliency` computes them;
+// with a memory, the scan path it modulates (`smart saliency --memory`).
 py::dict saliencyMap(const py::array& image, const std::string& model, int regions,
                      const std::string& filters, const std::string& config_json,
-                     const std::string& config_file) {
+                     const std::string& config_file, const PyMemory* memory) {
   const cv::Mat img = imageOf(image, "image");
   if (img.rows < kMinSaliencyImageSide || img.cols < kMinSaliencyImageSide)
     throw py::value_error("image: expected at least " + std::to_string(kMinSaliencyImageSide) +
@@ -239,7 +313,10 @@ py::dict saliencyMap(const py::array& image, const std::string& model, int regio
     py::gil_scoped_release release;
     SaliencyMapBuilder builder(config.saliency);
     builder.compute(img, maps);
-    path = computeScanPath(maps, regions, config.saliency.scan_path);
+    std::optional<PreferenceModulator> modulator;
+    if (memory) modulator.emplace(memory->memory());
+    path = computeScanPath(maps, regions, config.saliency.scan_path,
+                           modulator ? &*modulator : nullptr);
   }
   py::list region_list;
   for (const AttendedRegion& r : path) {
@@ -443,9 +520,20 @@ PYBIND11_MODULE(_smart, m) {
         py::arg("camera") = "", py::arg("config_json") = "", py::arg("config_file") = "",
         py::arg("out") = "", py::arg("progress") = py::none(),
         "smart eval vergence: the closed loop's accuracy over scenes with ground truth");
+  py::class_<PyMemory>(m, "Memory",
+                       "The top-down memory of preferred and refused regions (fuzzy ART)")
+      .def(py::init<const std::string&, const std::string&, const std::string&>(),
+           py::arg("path") = "", py::arg("config_json") = "", py::arg("config_file") = "")
+      .def("train_at", &PyMemory::trainAt, py::arg("image"), py::arg("x"), py::arg("y"),
+           py::arg("decision"))
+      .def("judge_at", &PyMemory::judgeAt, py::arg("image"), py::arg("x"), py::arg("y"))
+      .def("save", &PyMemory::save, py::arg("path"))
+      .def_property_readonly("preferred_categories", &PyMemory::preferredCategories)
+      .def_property_readonly("refused_categories", &PyMemory::refusedCategories);
+
   m.def("saliency_map", &saliencyMap, py::arg("image"), py::arg("model") = "",
         py::arg("regions") = 5, py::arg("filters") = "", py::arg("config_json") = "",
-        py::arg("config_file") = "",
+        py::arg("config_file") = "", py::arg("memory") = nullptr,
         "The bottom-up saliency maps I, C, O, S, SM (float32, 1/4 of the image) and the scan path");
   m.def("read_image", &readImage, py::arg("path"),
         "An image file as (H, W, 3) uint8 BGR, top row first (SmartError naming a bad file)");

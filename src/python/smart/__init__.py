@@ -11,11 +11,12 @@ import os as _os
 
 from ._smart import ClosedLoop as _ClosedLoop
 from ._smart import Head as _Head
+from ._smart import Memory as _Memory
 from ._smart import eval_vergence as _eval_vergence
 from ._smart import SmartError, joint_names, project_dir, read_image
 from ._smart import saliency_map as _saliency_map
 
-__all__ = ["ClosedLoop", "Head", "eval_vergence", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
+__all__ = ["ClosedLoop", "Head", "Memory", "eval_vergence", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
            "saliency_map"]
 
 
@@ -48,15 +49,31 @@ def Head(scene=None, width=0, height=0, baseline=0.0, camera="",
                  list(channels), config_json, config_file)
 
 
-def saliency_map(image, model="", regions=5, filters="", config=None):
+def Memory(path=None, config=None):
+    """The top-down memory of preferred and refused regions (fuzzy ART, paper section 2.3).
+
+    path: a memory file (`smart train`, `smart view`) to load; None: an empty one with the
+    configuration's fuzzy-ART settings. train_at(image, x, y, "prefer" | "refuse") learns the
+    region of the scan path's IOR radius around (x, y) and returns the resonance (category,
+    choice of Eq. 2, match of Eq. 3, recruited); judge_at(image, x, y) gives both memories'
+    resonance and the gain the region gets; save(path) writes a file `smart` reads. Pass it to
+    saliency_map(..., memory=m) for the scan path it modulates.
+    """
+    config_json, config_file = _config_args(config)
+    return _Memory(_os.fspath(path) if path is not None else "", config_json, config_file)
+
+
+def saliency_map(image, model="", regions=5, filters="", config=None, memory=None):
     """The bottom-up saliency maps and scan path of `image` (uint8, (H, W, 3) BGR or (H, W)).
 
     Returns a dict: I, C, O, S, SM (float32 maps at 1/4 of the image), model, and regions (the
     first `regions` attended regions: rank, x, y in image pixels, radius, saliency), the same
-    as `smart saliency IMAGE --model MODEL --regions N` prints.
+    as `smart saliency IMAGE --model MODEL --regions N` prints; with memory (a smart.Memory), the
+    scan path it modulates, as `--memory FILE` does.
     """
     config_json, config_file = _config_args(config)
-    return _saliency_map(image, model, regions, _os.fspath(filters), config_json, config_file)
+    return _saliency_map(image, model, regions, _os.fspath(filters), config_json, config_file,
+                         memory)
 
 
 def ClosedLoop(scene=None, width=0, height=0, camera="", model="", seed=0, config=None):

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <ctime>
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "core/error.h"
 
@@ -152,6 +153,18 @@ StereoCalibration calibrationOfTruth(const CameraPairTruth& t, double baseline_m
     c.pitch_offset_deg[e] = t.eye[e].pitch_offset_rad * 180 / M_PI;
   }
   return c;
+}
+
+RectifiedPair rectifyPhotographPair(const StereoCalibration& c, cv::Mat& left, cv::Mat& right) {
+  cv::Mat r1, r2, p1, p2, q;
+  cv::stereoRectify(c.K_left, c.D_left, c.K_right, c.D_right, left.size(), c.R, c.T, r1, r2, p1, p2,
+                    q, cv::CALIB_ZERO_DISPARITY, 0);
+  cv::Mat m1, m2;
+  cv::initUndistortRectifyMap(c.K_left, c.D_left, r1, p1, left.size(), CV_16SC2, m1, m2);
+  cv::remap(cv::Mat(left), left, m1, m2, cv::INTER_LINEAR);
+  cv::initUndistortRectifyMap(c.K_right, c.D_right, r2, p2, left.size(), CV_16SC2, m1, m2);
+  cv::remap(cv::Mat(right), right, m1, m2, cv::INTER_LINEAR);
+  return {c.baseline(), 2 * std::atan(0.5 * left.cols / p1.at<double>(0, 0)) * 180 / M_PI};
 }
 
 }  // namespace smart

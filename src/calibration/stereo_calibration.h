@@ -82,4 +82,15 @@ std::string utcTimestamp();
 // a calibration without making one.
 StereoCalibration calibrationOfTruth(const CameraPairTruth& truth, double baseline_m);
 
+// A pair of photographs rectified by their calibration (cv::stereoRectify, zero disparity at
+// infinity): undistorted, rows made epipolar lines, one focal length; in place. Returns the
+// baseline (|T|, m) and the horizontal field of view (degrees) the rectified pair has, as
+// `smart stereo --calibration` and the Python module's stereo_landmarks use them. The images must
+// be of the calibration's size (requireImageSize).
+struct RectifiedPair {
+  double baseline_m = 0;
+  double hfov_deg = 0;
+};
+RectifiedPair rectifyPhotographPair(const StereoCalibration& c, cv::Mat& left, cv::Mat& right);
+
 }  // namespace smart

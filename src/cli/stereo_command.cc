@@ -5,10 +5,10 @@
 #include <filesystem>
 #include <iostream>
 #include <nlohmann/json.hpp>
-#include <opencv2/calib3d.hpp>
 #include <opencv2/imgproc.hpp>
 
 #include "calibration/calibration_file.h"
+#include "calibration/stereo_calibration.h"
 #include "cli/commands.h"
 #include "cli/config_option.h"
 #include "cli/json_numbers.h"
@@ -71,16 +71,9 @@ void runStereo(const CLI::App& cmd, StereoArgs a) {
     // one focal length; the baseline is the calibration's |T|.
     const StereoCalibration c = readCalibration(a.calibration);
     requireImageSize(c, left.cols, left.rows, a.calibration);
-    cv::Mat r1, r2, p1, p2, q;
-    cv::stereoRectify(c.K_left, c.D_left, c.K_right, c.D_right, left.size(), c.R, c.T, r1, r2, p1,
-                      p2, q, cv::CALIB_ZERO_DISPARITY, 0);
-    cv::Mat m1, m2;
-    cv::initUndistortRectifyMap(c.K_left, c.D_left, r1, p1, left.size(), CV_16SC2, m1, m2);
-    cv::remap(cv::Mat(left), left, m1, m2, cv::INTER_LINEAR);
-    cv::initUndistortRectifyMap(c.K_right, c.D_right, r2, p2, left.size(), CV_16SC2, m1, m2);
-    cv::remap(cv::Mat(right), right, m1, m2, cv::INTER_LINEAR);
-    a.pair.baseline_m = c.baseline();
-    a.pair.hfov_deg = 2 * std::atan(0.5 * left.cols / p1.at<double>(0, 0)) * 180 / M_PI;
+    const RectifiedPair rectified = rectifyPhotographPair(c, left, right);
+    a.pair.baseline_m = rectified.baseline_m;
+    a.pair.hfov_deg = rectified.hfov_deg;
   }
   const FixedPairResult r = findFixedPairLandmarks(left, right, a.pair, config.saliency);
 

@@ -15,7 +15,8 @@ set(SMART_PYTHON_DIR ${CMAKE_BINARY_DIR}/python/smart)
 pybind11_add_module(smart_python MODULE NO_EXTRAS smart_module.cc)
 set_target_properties(smart_python PROPERTIES OUTPUT_NAME _smart
                                               LIBRARY_OUTPUT_DIRECTORY ${SMART_PYTHON_DIR})
-target_link_libraries(smart_python PRIVATE smart_backends smart_eval smart_controllers smart_attention smart_sim smart_saliency
+target_link_libraries(smart_python PRIVATE smart_backends smart_eval smart_controllers smart_attention smart_stereo smart_calibration
+                                           smart_sim smart_saliency
                                            smart_config nlohmann_json::nlohmann_json)
 
 # The package's .py files, copied at build time so that an edit reaches the build tree.

@@ -21,6 +21,8 @@
 #include "attention/preference_modulator.h"
 #include "attention/scan_path_training.h"
 #include "backends/backend_factory.h"
+#include "calibration/calibration_file.h"
+#include "calibration/stereo_calibration.h"
 #include "config/smart_config.h"
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
@@ -33,6 +35,7 @@
 #include "sim/mujoco_head.h"
 #include "sim/sim_head.h"
 #include "sim/stereo_renderer.h"
+#include "stereo/fixed_pair.h"
 
 namespace py = pybind11;
 
@@ -463,6 +466,67 @@ py::dict evalVergence(int scenes, uint64_t seed, int fixations, int max_frames,
   return dictsOf({summary})[0];
 }
 
+// smart.stereo_landmarks: `smart stereo`'s landmarks of a fixed pair of photographs.
+py::dict stereoLandmarks(const py::array& left_image, const py::array& right_image, double baseline,
+                         double hfov, int landmarks, const std::string& calibration,
+                         const std::string& model, const std::string& config_json,
+                         const std::string& config_file) {
+  cv::Mat left = imageOf(left_image, "left").clone(), right = imageOf(right_image, "right").clone();
+  if (left.type() != CV_8UC3 || right.type() != CV_8UC3)
+    throw py::value_error("left, right: expected (H, W, 3) BGR images");
+  if (left.size() != right.size())
+    throw py::value_error("left, right: a stereo pair has one size, got " +
+                          std::to_string(left.cols) + "x" + std::to_string(left.rows) + " and " +
+                          std::to_string(right.cols) + "x" + std::to_string(right.rows));
+  if (landmarks < 1) throw py::value_error("landmarks: expected at least 1");
+  SmartConfig config = configOf(config_json, config_file);
+  if (!model.empty()) config.saliency.model = parseSaliencyModel(model);
+  FixedPairOptions o;  // the configuration's keys, as smart stereo takes them
+  o.baseline_m = baseline > 0 ? baseline : config.head.baseline_m;
+  o.hfov_deg = hfov;
+  o.landmarks = landmarks;
+  o.landmark = config.vergence.landmark;
+  o.search_regions = config.vergence.search.regions;
+  o.object_window_ior_radii = config.vergence.aim.object_window_ior_radii;
+  FixedPairResult r;
+  {
+    py::gil_scoped_release release;
+    if (!calibration.empty()) {
+      const StereoCalibration c = readCalibration(calibration);
+      requireImageSize(c, left.cols, left.rows, calibration);
+      const RectifiedPair rectified = rectifyPhotographPair(c, left, right);
+      o.baseline_m = rectified.baseline_m;
+      o.hfov_deg = rectified.hfov_deg;
+    }
+    r = findFixedPairLandmarks(left, right, o, config.saliency);
+  }
+  py::list list;
+  for (size_t i = 0; i < r.landmarks.size(); ++i) {
+    const StereoLandmark& l = r.landmarks[i].landmark;
+    py::dict d;
+    d["index"] = i;
+    d["master"] = std::string(kEyeNames[static_cast<int>(l.master)]);
+    d["left"] = std::vector<double>{l.position[0].x, l.position[0].y};
+    d["right"] = std::vector<double>{l.position[1].x, l.position[1].y};
+    d["disparity_px"] = r.landmarks[i].disparity_px;
+    d["depth_m"] = l.point.depth_m;
+    d["z_m"] = r.landmarks[i].z_m;
+    d["ncc"] = l.ncc;
+    d["saliency"] = l.saliency;
+    d["stereo_saliency"] = l.stereo_saliency;
+    list.append(d);
+  }
+  py::dict out;
+  out["width"] = left.cols;
+  out["height"] = left.rows;
+  out["baseline_m"] = o.baseline_m;
+  out["hfov_deg"] = o.hfov_deg;
+  out["focal_px"] = r.camera.fx;
+  out["landmarks"] = list;
+  out["rejected_candidates"] = r.rejected.size();
+  return out;
+}
+
 // smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.
 py::array readImage(const std::string& path) {
   return arrayOf(readColorImage(path, kMinSaliencyImageSide, kMaxSaliencyImagePixels));
@@ -531,6 +595,11 @@ PYBIND11_MODULE(_smart, m) {
       .def_property_readonly("preferred_categories", &PyMemory::preferredCategories)
       .def_property_readonly("refused_categories", &PyMemory::refusedCategories);
 
+  m.def("stereo_landmarks", &stereoLandmarks, py::arg("left"), py::arg("right"),
+        py::arg("baseline") = 0.0, py::arg("hfov") = 50.0, py::arg("landmarks") = 5,
+        py::arg("calibration") = "", py::arg("model") = "", py::arg("config_json") = "",
+        py::arg("config_file") = "",
+        "smart stereo: verified landmarks, disparity and depth of a fixed pair of photographs");
   m.def("saliency_map", &saliencyMap, py::arg("image"), py::arg("model") = "",
         py::arg("regions") = 5, py::arg("filters") = "", py::arg("config_json") = "",
         py::arg("config_file") = "", py::arg("memory") = nullptr,

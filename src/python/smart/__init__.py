@@ -15,9 +15,10 @@ from ._smart import Memory as _Memory
 from ._smart import eval_vergence as _eval_vergence
 from ._smart import SmartError, joint_names, project_dir, read_image
 from ._smart import saliency_map as _saliency_map
+from ._smart import stereo_landmarks as _stereo_landmarks
 
-__all__ = ["ClosedLoop", "Head", "Memory", "eval_vergence", "SmartError", "default_scene", "joint_names", "project_dir", "read_image",
-           "saliency_map"]
+__all__ = ["ClosedLoop", "Head", "Memory", "SmartError", "default_scene", "eval_vergence",
+           "joint_names", "project_dir", "read_image", "saliency_map", "stereo_landmarks"]
 
 
 def default_scene():
@@ -101,3 +102,18 @@ def eval_vergence(scenes=20, seed=1, fixations=5, max_frames=500, scene_files=()
     return _eval_vergence(scenes, seed, fixations, max_frames, [_os.fspath(f) for f in scene_files],
                           model, camera, config_json, config_file,
                           _os.fspath(out) if out is not None else "", progress)
+
+
+def stereo_landmarks(left, right, baseline=0.0, hfov=50.0, landmarks=5, calibration="", model="",
+                     config=None):
+    """`smart stereo`: the verified landmarks of a fixed pair of photographs (section 3.1).
+
+    left, right: (H, W, 3) uint8 BGR of one size, parallel cameras `baseline` m apart (0: the
+    configuration's) with a horizontal field of view of `hfov` degrees, or any pair rectified by
+    its `calibration` file (whose focal length and baseline are then used). Returns a dict: the
+    landmarks (master eye, left and right pixel, disparity, depth, NCC, saliency, stereo
+    saliency), focal_px, baseline_m, hfov_deg and how many candidates were rejected.
+    """
+    config_json, config_file = _config_args(config)
+    return _stereo_landmarks(left, right, baseline, hfov, landmarks, _os.fspath(calibration),
+                             model, config_json, config_file)

@@ -204,6 +204,12 @@ class PyHead {
     for (const SceneObject& o : head_->mujoco().objects()) names.push_back(o.name);
     return names;
   }
+  // (segmentation id, name) of every object of the scene.
+  std::vector<std::pair<int, std::string>> objectIds() const {
+    std::vector<std::pair<int, std::string>> ids;
+    for (const SceneObject& o : head_->mujoco().objects()) ids.emplace_back(o.id, o.name);
+    return ids;
+  }
   int width() const { return head_->cameras().width(); }
   int height() const { return head_->cameras().height(); }
   double baseline() const { return head_->baseline(); }
@@ -557,6 +563,8 @@ PYBIND11_MODULE(_smart, m) {
            "Both eyes: colour (H, W, 3) uint8 BGR, depth (H, W) float32 metres along the optical "
            "axis, segmentation (H, W) uint16 object ids; top row first")
       .def_property_readonly("objects", &PyHead::objects)
+      .def_property_readonly("object_ids", &PyHead::objectIds,
+                             "(segmentation id, name) of every object")
       .def_property_readonly("width", &PyHead::width)
       .def_property_readonly("height", &PyHead::height)
       .def_property_readonly("baseline", &PyHead::baseline)

@@ -2,7 +2,8 @@
 import numpy as np
 import pytest
 
-from smart.envs import VergenceEnv, check_env
+import smart
+from smart.envs import AttentionEnv, VergenceEnv, check_env
 
 
 @pytest.fixture(scope="module")
@@ -67,3 +68,24 @@ def test_position_actions_and_bad_arguments(table_top, env):
         env.step(np.zeros(2))
     with pytest.raises(ValueError, match="finite"):
         env.step(np.array([0, 0, np.inf, 0]))
+
+
+def test_attention_env_rewards_a_fixation_on_a_new_object_once(table_top):
+    # Where the closed loop fixated its first object: both eyes on it, converged.
+    fixation = next(e for e in smart.ClosedLoop(table_top).run(1)["events"]
+                    if e["event"] == "fixation")
+    joints = np.array([fixation["joints"][name] for name in smart.joint_names], np.float32)
+    env = AttentionEnv(table_top, action_mode="position", max_steps=40)
+    check_env(env, seed=2, steps=3)
+    obs, info = env.reset(seed=0)
+    assert info["fixated"] == []
+    rewards, objects = [], []
+    for _ in range(30):  # slew there (at most 8 rad/s for the eyes, 3 for the neck), then stay
+        obs, reward, terminated, truncated, info = env.step(joints)
+        rewards.append(reward)
+        objects.append(info["object"])
+    assert sum(rewards) == 1.0  # rewarded once, on arriving
+    assert info["fixated"] == [fixation["gt"]["object"]] == [objects[-1]]
+    assert not terminated
+    with pytest.raises(ValueError, match="fixation_disparity_deg"):
+        AttentionEnv(table_top, fixation_disparity_deg=0)

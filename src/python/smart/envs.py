@@ -1,11 +1,14 @@
 """Gymnasium-style environments over the simulated SMART head (docs/PYTHON.md).
 
-VergenceEnv: both eyes' images and the joint state in, joint velocity or position targets out,
-the reward minus the absolute horizontal disparity at the fovea (pixels), as active-efficient-
-coding vergence learners use. The API is Gymnasium's (reset(seed=...) -> (obs, info),
-step(action) -> (obs, reward, terminated, truncated, info), observation_space, action_space,
-render()); it is registered with Gymnasium as "smart/Vergence-v0" when Gymnasium is installed,
-and works without it (smart.spaces stands in for gymnasium.spaces).
+Both take both eyes' images and the joint state as the observation and joint velocity or position
+targets as the action:
+- VergenceEnv: the reward is minus the absolute horizontal disparity at the fovea (pixels), as
+  active-efficient-coding vergence learners use.
+- AttentionEnv: the reward is 1 for a fixation on an object not fixated before in the episode.
+The API is Gymnasium's (reset(seed=...) -> (obs, info), step(action) -> (obs, reward,
+terminated, truncated, info), observation_space, action_space, render()); they are registered
+with Gymnasium as "smart/Vergence-v0" and "smart/Attention-v0" when Gymnasium is installed, and
+work without it (smart.spaces stands in for gymnasium.spaces).
 """
 import numpy as np
 
@@ -18,29 +21,27 @@ except ImportError:  # Debian 12: no Gymnasium package
     from . import spaces as _spaces
     _EnvBase = object
 
-__all__ = ["VergenceEnv", "check_env"]
+__all__ = ["AttentionEnv", "VergenceEnv", "check_env"]
 
 CONTROL_PERIOD_S = 0.02  # one control frame of the C++ loop (vergence.control_period_s)
 # Depth at or beyond this is the far plane (models/smart_head.xml: 60 m): nothing was met.
 FAR_DEPTH_M = 50.0
 
 
-class VergenceEnv(_EnvBase):
-    """Vergence on the simulated head: turn the eyes so that both look at the same point.
+class _HeadEnv(_EnvBase):
+    """What both environments share: the head, the spaces, the actions, the start pose, render().
 
     action_mode "velocity": the action is the four joints' velocities (rad/s: neck pan, neck tilt,
     left eye pan, right eye pan), each within the model's velocity limit; the targets are the
     current angles plus velocity x control period, clipped to the joint limits. "position": the
     action is the four joints' angle targets (rad) within the joint limits. Either way the head
     slews towards the targets at its velocity limits, as the firmware does, for one control period.
-
     Observation: {"left", "right"}: (H, W, 3) uint8 BGR images, top row first; "joints": float32
-    [4 angles (rad), 4 velocities (rad/s)]. Reward: -|u_right - cx_right| in pixels, where u_right
-    is where the point the left eye's optical axis meets (from the rendered depth at the left
-    image's principal point) projects in the right image; -width where nothing is met. An episode
-    is truncated after max_steps steps; it never terminates by itself.
+    [4 angles (rad), 4 velocities (rad/s)]. An episode is truncated after max_steps steps.
     reset(seed=S) draws the start pose from S: the same seed gives the same episode.
     """
+
+    _channels = ("color", "depth")
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": int(round(1 / CONTROL_PERIOD_S))}
 
@@ -53,7 +54,7 @@ class VergenceEnv(_EnvBase):
         if render_mode not in (None, "rgb_array"):
             raise ValueError("render_mode: expected 'rgb_array' or None, got %r" % (render_mode,))
         self.head = Head(scene or default_scene(), width, height, camera=camera,
-                         channels=("color", "depth"), config=config)
+                         channels=self._channels, config=config)
         self.action_mode = action_mode
         self.max_steps = int(max_steps)
         self.render_mode = render_mode
@@ -110,10 +111,9 @@ class VergenceEnv(_EnvBase):
         self.head.step(CONTROL_PERIOD_S)
         self._steps += 1
         obs, info = self._observe()
-        reward = -abs(info["disparity_px"]) if np.isfinite(info["disparity_px"]) else -float(
-            self.head.width)
-        truncated = self._steps >= self.max_steps
-        return obs, float(reward), False, truncated, info
+        reward, terminated = self._reward(info)
+        truncated = self._steps >= self.max_steps and not terminated
+        return obs, float(reward), bool(terminated), truncated, info
 
     def render(self):
         """Both eyes side by side, RGB (H, 2W, 3) uint8: what render_mode "rgb_array" returns."""
@@ -135,6 +135,83 @@ class VergenceEnv(_EnvBase):
         info = {"disparity_px": disparity, "fixation_depth_m": depth, "time": frame["time"],
                 "step": self._steps}
         return obs, info
+
+
+class VergenceEnv(_HeadEnv):
+    """Vergence on the simulated head: turn the eyes so that both look at the same point.
+
+    Reward: -|u_right - cx_right| in pixels, where u_right is where the point the left eye's
+    optical axis meets (from the rendered depth at the left image's principal point) projects in
+    the right image; -width where nothing is met. The episode never terminates by itself.
+    Actions, observations and episodes: _HeadEnv.
+    """
+
+    def _reward(self, info):
+        if np.isfinite(info["disparity_px"]):
+            return -abs(info["disparity_px"]), False
+        return -float(self.head.width), False
+
+
+class AttentionEnv(_HeadEnv):
+    """Attention on the simulated head: fixate one object after another.
+
+    A fixation is both eyes' optical axes on the same object (the segmentation at each eye's
+    principal point) with the disparity at the fovea within fixation_disparity_deg (as an angle
+    of the right eye: atan(disparity / fx), 1 degree by default, the order of the closed loop's
+    vergence errors on round objects). The reward is
+    1 for a fixation on an object not fixated before in the episode, else 0; info["fixated"]
+    lists the objects fixated so far, info["object"] the one under the left eye's axis ("" for
+    none). The episode terminates when every object of the scene has been fixated.
+    Actions, observations and episodes: _HeadEnv.
+    """
+
+    _channels = ("color", "depth", "segmentation")
+
+    def __init__(self, *args, fixation_disparity_deg=1.0, **kwargs):
+        super().__init__(*args, **kwargs)
+        if not float(fixation_disparity_deg) > 0:
+            raise ValueError("fixation_disparity_deg: expected a positive angle, got %r"
+                             % (fixation_disparity_deg,))
+        self.fixation_disparity_deg = float(fixation_disparity_deg)
+        self._names = dict(self.head.object_ids)  # segmentation id -> object name
+        self._fixated = []
+
+    def reset(self, *, seed=None, options=None):
+        self._fixated = []
+        obs, info = super().reset(seed=seed, options=options)
+        frame = self._frame
+        info["object"] = self._object_name(_axis_value(frame["left"]["segmentation"],
+                                                       frame["left"]["camera"]))
+        info["fixated"] = []
+        return obs, info
+
+    def _reward(self, info):
+        frame = self._frame
+        ids = [_axis_value(frame[eye]["segmentation"], frame[eye]["camera"])
+               for eye in ("left", "right")]
+        name = self._object_name(ids[0])
+        info["object"] = name
+        reward = 0.0
+        on_one = ids[0] != 0 and ids[0] == ids[1]
+        fx = frame["right"]["camera"]["fx"]
+        converged = (np.isfinite(info["disparity_px"]) and np.degrees(
+            np.arctan(abs(info["disparity_px"]) / fx)) <= self.fixation_disparity_deg)
+        if on_one and converged and name not in self._fixated:
+            self._fixated.append(name)
+            reward = 1.0
+        info["fixated"] = list(self._fixated)
+        return reward, len(self._fixated) == len(self.head.objects)
+
+    def _object_name(self, segment_id):
+        return self._names.get(segment_id, "")
+
+
+def _axis_value(image, camera):
+    """The value of image at the camera's principal point (its optical axis)."""
+    h, w = image.shape[:2]
+    u = min(max(int(round(camera["cx"])), 0), w - 1)
+    v = min(max(int(round(camera["cy"])), 0), h - 1)
+    return int(image[v, u])
 
 
 def fovea_disparity(frame):
@@ -217,5 +294,6 @@ try:
     import gymnasium as _gymnasium
 
     _gymnasium.register(id="smart/Vergence-v0", entry_point="smart.envs:VergenceEnv")
+    _gymnasium.register(id="smart/Attention-v0", entry_point="smart.envs:AttentionEnv")
 except Exception:  # no Gymnasium, or registered already
     pass

@@ -27,6 +27,9 @@
 #include "controllers/vergence_controller.h"
 #include "core/error.h"
 #include "core/image_io.h"
+#include "eval/attention_eval.h"
+#include "eval/popout_eval.h"
+#include "eval/preference_eval.h"
 #include "eval/run_log.h"
 #include "eval/vergence_eval.h"
 #include "head/head_joints.h"
@@ -533,6 +536,129 @@ py::dict stereoLandmarks(const py::array& left_image, const py::array& right_ima
   return out;
 }
 
+// What the three paper evaluations share: the camera model (a preset or file over the
+// configuration's), the calibration recorded in the configuration, the output folder.
+template <class Options>
+void commonEvalOptions(Options& o, SmartConfig& config, const std::string& camera,
+                       const std::string& calibration, const std::string& out) {
+  if (!camera.empty()) config.camera.model = loadCameraModel(camera);
+  o.camera = config.camera.model;
+  o.calibration = calibration;
+  o.out_dir = out;
+}
+
+// A Python progress callback for the C++ evaluations (called with the GIL taken).
+template <class... Args>
+std::function<void(Args...)> progressOf(const py::object& progress) {
+  return [progress](Args... args) {
+    if (progress.is_none()) return;
+    py::gil_scoped_acquire acquire;
+    progress(args...);
+  };
+}
+
+nlohmann::json withCalibration(nlohmann::json config, const std::string& calibration) {
+  // What the images were rectified through, with the configuration they were made under.
+  if (!calibration.empty()) config["calibration_file"] = calibration;
+  return config;
+}
+
+// smart.eval_table1: `smart eval table1` (Table 1, object-preferable attention) as a function.
+py::dict evalTable1(int images, uint64_t seed, int objects, const std::vector<std::string>& models,
+                    bool busy_background, const std::string& camera, const std::string& calibration,
+                    const std::string& config_json, const std::string& config_file,
+                    const std::string& out, const py::object& progress) {
+  SmartConfig config = configOf(config_json, config_file);
+  Table1Options o;
+  o.images = images;
+  o.seed = seed;
+  o.objects = objects;
+  if (!models.empty()) o.models = models;
+  o.busy_background = busy_background;
+  commonEvalOptions(o, config, camera, calibration, out);
+  o.ica_filters = config.saliency.ica_filter_file;
+  o.figure_gate = config.saliency.symmetry_figure_gate;
+  o.ior_shape = config.saliency.scan_path.ior_shape;
+  o.saliency = config.saliency;
+  o.config = withCalibration(configJson(config), calibration);
+  o.validate();
+  std::string result;
+  {
+    py::gil_scoped_release release;
+    result = evaluateObjectPreference(o, progressOf<int, int>(progress)).json().dump();
+  }
+  return dictsOf({result})[0];
+}
+
+// smart.eval_table2: `smart eval table2` (Table 2, the preferred target first) as a function.
+py::dict evalTable2(int train, int test, uint64_t seed, int objects, int train_regions,
+                    double preference_margin, const std::string& model, const std::string& camera,
+                    const std::string& calibration, const std::string& config_json,
+                    const std::string& config_file, const std::string& out,
+                    const py::object& progress) {
+  SmartConfig config = configOf(config_json, config_file);
+  Table2Options o;
+  o.train = train;
+  o.test = test;
+  o.seed = seed;
+  o.objects = objects;
+  o.train_regions = train_regions;
+  commonEvalOptions(o, config, camera, calibration, out);
+  const ScanPathParams& sp = config.saliency.scan_path;
+  o.modulation_retries = sp.max_modulation_retries;
+  o.modulation_candidates = sp.modulation_candidates;
+  o.recognition_vigilance = config.memory.gain.recognition_vigilance;
+  // As --preference-margin, which smart eval table2 always sets (0 by default).
+  o.preference_margin = preference_margin;
+  config.memory.gain.preference_margin = preference_margin;
+  // As --model, which smart eval table2 always sets (Table2Options' default when not given).
+  config.saliency.model = parseSaliencyModel(model.empty() ? o.model : model);
+  o.model = std::string(saliencyModelName(config.saliency.model));
+  o.saliency = config.saliency;
+  o.art = config.memory.art;
+  o.gain = config.memory.gain;
+  o.config = withCalibration(configJson(config), calibration);
+  o.validate();
+  std::string result;
+  {
+    py::gil_scoped_release release;
+    result =
+        evaluatePreference(o, progressOf<const std::string&, int, int>(progress)).json().dump();
+  }
+  return dictsOf({result})[0];
+}
+
+// smart.eval_popout: `smart eval popout` (Fig. 14, near objects pop out) as a function.
+py::dict evalPopout(int scenes, uint64_t seed, int objects, int fixations, const std::string& model,
+                    const std::string& camera, const std::string& calibration,
+                    const std::string& config_json, const std::string& config_file,
+                    const std::string& out, const py::object& progress) {
+  SmartConfig config = configOf(config_json, config_file);
+  PopoutOptions o;
+  o.scenes = scenes;
+  o.seed = seed;
+  o.objects = objects;
+  o.fixations = fixations;
+  commonEvalOptions(o, config, camera, calibration, out);
+  o.width = config.camera.width;
+  o.height = config.camera.height;
+  o.baseline_m = config.head.baseline_m;
+  if (!model.empty()) config.saliency.model = parseSaliencyModel(model);
+  o.tau_m = config.vergence.landmark.tau_m;
+  o.master_regions = config.vergence.landmark.master_regions;
+  o.model = std::string(saliencyModelName(config.saliency.model));
+  o.params = config.vergence;
+  o.saliency = config.saliency;
+  o.config = withCalibration(configJson(config), calibration);
+  o.validate();
+  std::string result;
+  {
+    py::gil_scoped_release release;
+    result = evaluatePopout(o, progressOf<const std::string&, int, int>(progress)).json().dump();
+  }
+  return dictsOf({result})[0];
+}
+
 // smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.
 py::array readImage(const std::string& path) {
   return arrayOf(readColorImage(path, kMinSaliencyImageSide, kMaxSaliencyImagePixels));
@@ -603,6 +729,21 @@ PYBIND11_MODULE(_smart, m) {
       .def_property_readonly("preferred_categories", &PyMemory::preferredCategories)
       .def_property_readonly("refused_categories", &PyMemory::refusedCategories);
 
+  m.def("eval_table1", &evalTable1, py::arg("images") = 300, py::arg("seed") = 1,
+        py::arg("objects") = 8, py::arg("models") = std::vector<std::string>{},
+        py::arg("busy_background") = true, py::arg("camera") = "", py::arg("calibration") = "",
+        py::arg("config_json") = "", py::arg("config_file") = "", py::arg("out") = "",
+        py::arg("progress") = py::none(), "smart eval table1: Table 1");
+  m.def("eval_table2", &evalTable2, py::arg("train") = 96, py::arg("test") = 90,
+        py::arg("seed") = 1, py::arg("objects") = 8, py::arg("train_regions") = 8,
+        py::arg("preference_margin") = 0.0, py::arg("model") = "", py::arg("camera") = "",
+        py::arg("calibration") = "", py::arg("config_json") = "", py::arg("config_file") = "",
+        py::arg("out") = "", py::arg("progress") = py::none(), "smart eval table2: Table 2");
+  m.def("eval_popout", &evalPopout, py::arg("scenes") = 20, py::arg("seed") = 1,
+        py::arg("objects") = 8, py::arg("fixations") = 5, py::arg("model") = "",
+        py::arg("camera") = "", py::arg("calibration") = "", py::arg("config_json") = "",
+        py::arg("config_file") = "", py::arg("out") = "", py::arg("progress") = py::none(),
+        "smart eval popout: Fig. 14");
   m.def("stereo_landmarks", &stereoLandmarks, py::arg("left"), py::arg("right"),
         py::arg("baseline") = 0.0, py::arg("hfov") = 50.0, py::arg("landmarks") = 5,
         py::arg("calibration") = "", py::arg("model") = "", py::arg("config_json") = "",

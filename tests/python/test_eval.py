@@ -36,3 +36,38 @@ def test_bad_arguments():
         smart.eval_vergence(fixations=0)
     with pytest.raises(smart.SmartError, match="nowhere.xml"):
         smart.eval_vergence(scene_files=["nowhere.xml"])
+
+
+def cli_json(run_smart, *args):
+    """The JSON line `smart eval ...` prints."""
+    return json.loads(run_smart(*args).strip().splitlines()[-1])
+
+
+def test_table1_equals_the_command_lines(run_smart, tmp_path):
+    cli = cli_json(run_smart, "eval", "table1", "--images", 2, "--out", tmp_path / "cli")
+    calls = []
+    ours = smart.eval_table1(images=2, out=tmp_path / "py", progress=lambda i, n: calls.append(n))
+    assert without_wall_times(ours) == without_wall_times(cli)
+    assert calls and set(calls) == {2}
+    assert (tmp_path / "py" / "table1.md").exists()
+
+
+def test_table2_equals_the_command_lines(run_smart, tmp_path):
+    cli = cli_json(run_smart, "eval", "table2", "--train", 4, "--test", 2, "--out", tmp_path)
+    ours = smart.eval_table2(train=4, test=2)
+    assert without_wall_times(ours) == without_wall_times(cli)
+
+
+def test_popout_equals_the_command_lines(run_smart, tmp_path):
+    cli = cli_json(run_smart, "eval", "popout", "--scenes", 1, "--fixations", 2, "--out", tmp_path)
+    ours = smart.eval_popout(scenes=1, fixations=2)
+    assert without_wall_times(ours) == without_wall_times(cli)
+
+
+def test_bad_evaluation_arguments():
+    with pytest.raises(smart.SmartError):
+        smart.eval_table1(images=0)
+    with pytest.raises(smart.SmartError, match="model"):
+        smart.eval_table1(images=1, models=["itti"])
+    with pytest.raises(smart.SmartError):
+        smart.eval_popout(scenes=1, fixations=0)

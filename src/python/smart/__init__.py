@@ -12,12 +12,16 @@ import os as _os
 from ._smart import ClosedLoop as _ClosedLoop
 from ._smart import Head as _Head
 from ._smart import Memory as _Memory
+from ._smart import eval_popout as _eval_popout
+from ._smart import eval_table1 as _eval_table1
+from ._smart import eval_table2 as _eval_table2
 from ._smart import eval_vergence as _eval_vergence
 from ._smart import SmartError, joint_names, project_dir, read_image
 from ._smart import saliency_map as _saliency_map
 from ._smart import stereo_landmarks as _stereo_landmarks
 
-__all__ = ["ClosedLoop", "Head", "Memory", "SmartError", "default_scene", "eval_vergence",
+__all__ = ["ClosedLoop", "Head", "Memory", "SmartError", "default_scene", "eval_popout", "eval_table1",
+           "eval_table2", "eval_vergence",
            "joint_names", "project_dir", "read_image", "saliency_map", "stereo_landmarks"]
 
 
@@ -117,3 +121,45 @@ def stereo_landmarks(left, right, baseline=0.0, hfov=50.0, landmarks=5, calibrat
     config_json, config_file = _config_args(config)
     return _stereo_landmarks(left, right, baseline, hfov, landmarks, _os.fspath(calibration),
                              model, config_json, config_file)
+
+
+def _out(out):
+    return _os.fspath(out) if out is not None else ""
+
+
+def eval_table1(images=300, seed=1, objects=8, models=(), busy_background=True, camera="",
+                calibration="", config=None, out=None, progress=None):
+    """`smart eval table1` (Table 1: object-preferable attention) as a function: its JSON.
+
+    models: among ico, icos, icos-ica (() for all three); the other saliency settings (ICA
+    filters, figure gate, IOR shape) are the configuration's; progress(i, n) per image.
+    """
+    config_json, config_file = _config_args(config)
+    return _eval_table1(images, seed, objects, list(models), busy_background, camera,
+                        _os.fspath(calibration), config_json, config_file, _out(out), progress)
+
+
+def eval_table2(train=96, test=90, seed=1, objects=8, train_regions=8, preference_margin=0.0,
+                model="", camera="", calibration="", config=None, out=None, progress=None):
+    """`smart eval table2` (Table 2: the preferred target first) as a function: its JSON.
+
+    The top-down settings (retries, candidates, recognition vigilance) are the configuration's;
+    preference_margin and model are `--preference-margin`'s and `--model`'s (0 and icos by
+    default, whatever the configuration says, as on the command line); progress(phase, i, n).
+    """
+    config_json, config_file = _config_args(config)
+    return _eval_table2(train, test, seed, objects, train_regions, preference_margin, model,
+                        camera, _os.fspath(calibration), config_json, config_file, _out(out),
+                        progress)
+
+
+def eval_popout(scenes=20, seed=1, objects=8, fixations=5, model="", camera="", calibration="",
+                config=None, out=None, progress=None):
+    """`smart eval popout` (Fig. 14: near objects pop out) as a function: its JSON.
+
+    tau and the master regions are the configuration's (vergence.landmark); progress(condition,
+    i, n).
+    """
+    config_json, config_file = _config_args(config)
+    return _eval_popout(scenes, seed, objects, fixations, model, camera, _os.fspath(calibration),
+                        config_json, config_file, _out(out), progress)

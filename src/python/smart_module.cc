@@ -15,6 +15,7 @@
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "attention/memory_file.h"
@@ -116,6 +117,23 @@ SmartConfig configOf(const std::string& json_text, const std::string& file) {
   return configFromJson(j, "config");
 }
 
+// The head renders through an EGL context, which is current on the thread that made it only: a
+// render from another Python thread would read a framebuffer nothing was drawn into, and the
+// physics would race with a render that released the GIL. So a head (and a closed loop) belongs
+// to the thread that made it.
+class RenderThread {
+ public:
+  void check(const char* what) const {
+    if (std::this_thread::get_id() != owner_)
+      throw SmartError(std::string(what) +
+                       ": called from another thread than the one that made it; its EGL "
+                       "context renders on that thread only (make one per thread)");
+  }
+
+ private:
+  std::thread::id owner_ = std::this_thread::get_id();
+};
+
 py::dict cameraDict(const EyeImage& eye) {
   py::dict d;
   d["width"] = eye.camera.width;
@@ -160,6 +178,7 @@ class PyHead {
   }
 
   py::dict state() {
+    thread_.check("Head.state");
     const HeadState s = head_->read();
     py::dict d;
     d["angles"] = std::vector<double>(s.angles.data(), s.angles.data() + kHeadJointCount);
@@ -170,9 +189,16 @@ class PyHead {
     return d;
   }
 
-  void command(const std::vector<double>& targets) { head_->write(jointsOf(targets, "targets")); }
-  void place(const std::vector<double>& angles) { head_->setPose(jointsOf(angles, "angles")); }
+  void command(const std::vector<double>& targets) {
+    thread_.check("Head.command");
+    head_->write(jointsOf(targets, "targets"));
+  }
+  void place(const std::vector<double>& angles) {
+    thread_.check("Head.place");
+    head_->setPose(jointsOf(angles, "angles"));
+  }
   void step(double seconds) {
+    thread_.check("Head.step");
     if (!(seconds >= 0) || !std::isfinite(seconds))
       throw py::value_error("seconds: expected a finite value >= 0, got " +
                             std::to_string(seconds));
@@ -182,6 +208,7 @@ class PyHead {
 
   // Both eyes: {"left": {"color", "depth", "segmentation", "camera"}, "right": ..., "time"}.
   py::dict render() {
+    thread_.check("Head.render");
     // Fresh buffers each frame: arrays handed out before keep their pixels.
     frame_ = StereoFrame{};
     {
@@ -233,6 +260,7 @@ class PyHead {
   SmartConfig config_;
   std::unique_ptr<SimHead> head_;
   StereoFrame frame_;
+  RenderThread thread_;
 };
 
 py::dict resonanceDict(const Resonance& r) {
@@ -384,6 +412,7 @@ class PyClosedLoop {
 
   // One control frame; the events it made (fixations, rejections), oldest first.
   py::list step() {
+    thread_.check("ClosedLoop.step");
     {
       py::gil_scoped_release release;
       controller_->step(log_.get());
@@ -396,6 +425,7 @@ class PyClosedLoop {
   py::dict run(int fixations, int max_frames) {
     if (fixations < 1) throw py::value_error("fixations: expected at least 1");
     if (max_frames < 0) throw py::value_error("max_frames: expected 0 or more");
+    thread_.check("ClosedLoop.run");
     RunSummary s;
     {
       py::gil_scoped_release release;
@@ -428,6 +458,7 @@ class PyClosedLoop {
   std::unique_ptr<RunLog> log_;
   std::unique_ptr<VergenceController> controller_;
   std::vector<std::string> pending_;  // lines since the last step, as JSON text
+  RenderThread thread_;
 };
 
 // smart.eval_vergence: `smart eval vergence` as a function; its summary.json as a dict.

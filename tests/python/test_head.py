@@ -80,3 +80,19 @@ def test_bad_input_raises_clear_exceptions(head, table_top, tmp_path):
         smart.read_image(str(tmp_path / "no_such.png"))
     with pytest.raises(TypeError, match="config"):
         smart.Head(table_top, config=42)
+
+
+def test_rendering_from_another_thread_is_refused_not_black(head):
+    import threading
+    caught = {}
+
+    def render():
+        try:
+            head.render()
+        except smart.SmartError as e:
+            caught["error"] = str(e)
+    thread = threading.Thread(target=render)
+    thread.start()
+    thread.join()
+    assert "another thread" in caught.get("error", "")
+    assert head.render()["left"]["color"].std() > 10  # its own thread still renders

@@ -12,6 +12,7 @@
 
 #include "core/atomic_file.h"
 #include "core/error.h"
+#include "core/file_read.h"
 
 namespace smart {
 namespace {
@@ -256,6 +257,17 @@ StereoCalibration readCalibration(const std::filesystem::path& path) {
   std::error_code ec;
   require(std::filesystem::is_regular_file(path, ec),
           "cannot read calibration " + file + ": no such file");
+  // Several YAML documents are refused before OpenCV parses them: its parser takes seconds on a
+  // few kilobytes of them (the fuzzer found 1.5 kB taking 2 s), and a calibration is one
+  // document. A document starts with a line "---"; OpenCV writes one, after "%YAML:1.0".
+  const std::string text = readFileBytes(path, "calibration file", kMaxCalibrationFileBytes);
+  int documents = 0;
+  for (size_t at = 0; at < text.size(); at = text.find('\n', at) + 1) {
+    if (text.compare(at, 3, "---") == 0) ++documents;
+    if (text.find('\n', at) == std::string::npos) break;
+  }
+  require(documents <= 1,
+          file + ": more than one YAML document (\"---\"); a calibration file is one");
   std::shared_ptr<cv::FileStorage> storage;
   try {
     storage = openFileStorageWithin(file, kFileStorageParseTimeout);

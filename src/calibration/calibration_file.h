@@ -28,6 +28,8 @@ StereoCalibration readCalibration(const std::filesystem::path& path);
 // tests/fuzz/known/). A parse that has not finished by then is left running (it ends with the
 // process) and SmartError names the file. OpenCV's own exceptions come through as they are.
 inline constexpr std::chrono::milliseconds kFileStorageParseTimeout{2000};
+// A calibration file is about 2 kB; anything above this is refused before it is parsed.
+inline constexpr std::size_t kMaxCalibrationFileBytes = std::size_t{1} << 20;
 std::shared_ptr<cv::FileStorage> openFileStorageWithin(const std::string& file,
                                                        std::chrono::milliseconds timeout);
 

@@ -235,6 +235,18 @@ TEST_F(CalibrationFileTest, WhatTheFuzzerFoundIsRefusedInOneLine) {
   const fs::path documents = projectDataDir() / "tests/fuzz/known/calibration_second_document.yml";
   EXPECT_THAT(readError(documents), AllOf(HasSubstr("calibration_second_document.yml"),
                                           HasSubstr("more than one YAML document")));
+  // 1.5 kB of several documents that OpenCV's parser took 2 s on (under the sanitizers): refused
+  // from its "---" lines before OpenCV parses it.
+  const fs::path slow = projectDataDir() / "tests/fuzz/known/calibration_slow_documents.yml";
+  const auto slow_start = std::chrono::steady_clock::now();
+  EXPECT_THAT(readError(slow), AllOf(HasSubstr("calibration_slow_documents.yml"),
+                                     HasSubstr("more than one YAML document")));
+  EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - slow_start).count(),
+            0.5);
+  // A file far larger than a calibration is refused before it is parsed.
+  const fs::path large = dir_ / "large.yml";
+  std::ofstream(large) << "%YAML:1.0\n---\n# " << std::string(kMaxCalibrationFileBytes, 'x');
+  EXPECT_THAT(readError(large), HasSubstr("large.yml"));
   // An 80-byte file OpenCV 4.6's YAML parser loops on forever: refused after the parse timeout.
   const fs::path loop = projectDataDir() / "tests/fuzz/known/opencv_filestorage_yaml_loop.yml";
   const auto start = std::chrono::steady_clock::now();

@@ -350,7 +350,9 @@ py::dict saliencyMap(const py::array& image, const std::string& model, int regio
   SaliencyMaps maps;
   std::vector<AttendedRegion> path;
   {
-    py::gil_scoped_release release;
+    // Without the GIL, unless a memory is read: another thread could train it meanwhile.
+    std::optional<py::gil_scoped_release> release;
+    if (!memory) release.emplace();
     SaliencyMapBuilder builder(config.saliency);
     builder.compute(img, maps);
     std::optional<PreferenceModulator> modulator;
@@ -461,6 +463,28 @@ class PyClosedLoop {
   RenderThread thread_;
 };
 
+// A Python progress callback for the C++ evaluations (called with the GIL taken). Make it while
+// holding the GIL: it keeps a reference to progress.
+template <class... Args>
+std::function<void(Args...)> progressOf(const py::object& progress) {
+  return [progress](Args... args) {
+    if (progress.is_none()) return;
+    py::gil_scoped_acquire acquire;
+    progress(args...);
+  };
+}
+
+// An evaluation run without the GIL (its progress callback takes it back); its JSON as a dict.
+template <class Run>
+py::dict jsonResultOf(Run&& run) {
+  std::string result;
+  {
+    py::gil_scoped_release release;
+    result = run().dump();
+  }
+  return dictsOf({result})[0];
+}
+
 // smart.eval_vergence: `smart eval vergence` as a function; its summary.json as a dict.
 py::dict evalVergence(int scenes, uint64_t seed, int fixations, int max_frames,
                       const std::vector<std::string>& scene_files, const std::string& model,
@@ -492,18 +516,12 @@ py::dict evalVergence(int scenes, uint64_t seed, int fixations, int max_frames,
   o.saliency = config.saliency;
   o.config = configJson(config);
   o.out_dir = out;
-  std::string summary;
-  {
-    py::gil_scoped_release release;
-    const VergenceEvalResult result =
-        evaluateVergence(o, [&](int i, int n, const std::string& scene, const VergenceMetrics&) {
-          if (progress.is_none()) return;
-          py::gil_scoped_acquire acquire;
-          progress(i, n, scene);
-        });
-    summary = result.json().dump();
-  }
-  return dictsOf({summary})[0];
+  const auto report = progressOf<int, int, const std::string&>(progress);
+  return jsonResultOf([&] {
+    return evaluateVergence(o, [&](int i, int n, const std::string& scene,
+                                   const VergenceMetrics&) { report(i, n, scene); })
+        .json();
+  });
 }
 
 // smart.stereo_landmarks: `smart stereo`'s landmarks of a fixed pair of photographs.
@@ -578,16 +596,6 @@ void commonEvalOptions(Options& o, SmartConfig& config, const std::string& camer
   o.out_dir = out;
 }
 
-// A Python progress callback for the C++ evaluations (called with the GIL taken).
-template <class... Args>
-std::function<void(Args...)> progressOf(const py::object& progress) {
-  return [progress](Args... args) {
-    if (progress.is_none()) return;
-    py::gil_scoped_acquire acquire;
-    progress(args...);
-  };
-}
-
 nlohmann::json withCalibration(nlohmann::json config, const std::string& calibration) {
   // What the images were rectified through, with the configuration they were made under.
   if (!calibration.empty()) config["calibration_file"] = calibration;
@@ -613,12 +621,8 @@ py::dict evalTable1(int images, uint64_t seed, int objects, const std::vector<st
   o.saliency = config.saliency;
   o.config = withCalibration(configJson(config), calibration);
   o.validate();
-  std::string result;
-  {
-    py::gil_scoped_release release;
-    result = evaluateObjectPreference(o, progressOf<int, int>(progress)).json().dump();
-  }
-  return dictsOf({result})[0];
+  const auto report = progressOf<int, int>(progress);  // made with the GIL: it holds progress
+  return jsonResultOf([&] { return evaluateObjectPreference(o, report).json(); });
 }
 
 // smart.eval_table2: `smart eval table2` (Table 2, the preferred target first) as a function.
@@ -650,13 +654,8 @@ py::dict evalTable2(int train, int test, uint64_t seed, int objects, int train_r
   o.gain = config.memory.gain;
   o.config = withCalibration(configJson(config), calibration);
   o.validate();
-  std::string result;
-  {
-    py::gil_scoped_release release;
-    result =
-        evaluatePreference(o, progressOf<const std::string&, int, int>(progress)).json().dump();
-  }
-  return dictsOf({result})[0];
+  const auto report = progressOf<const std::string&, int, int>(progress);
+  return jsonResultOf([&] { return evaluatePreference(o, report).json(); });
 }
 
 // smart.eval_popout: `smart eval popout` (Fig. 14, near objects pop out) as a function.
@@ -682,12 +681,8 @@ py::dict evalPopout(int scenes, uint64_t seed, int objects, int fixations, const
   o.saliency = config.saliency;
   o.config = withCalibration(configJson(config), calibration);
   o.validate();
-  std::string result;
-  {
-    py::gil_scoped_release release;
-    result = evaluatePopout(o, progressOf<const std::string&, int, int>(progress)).json().dump();
-  }
-  return dictsOf({result})[0];
+  const auto report = progressOf<const std::string&, int, int>(progress);
+  return jsonResultOf([&] { return evaluatePopout(o, report).json(); });
 }
 
 // smart.read_image: an image file as smart reads it (BGR, 8 bits), e.g. `smart render`'s PNGs.

@@ -38,6 +38,7 @@
 #include "saliency/scan_path.h"
 #include "sim/mujoco_head.h"
 #include "sim/sim_head.h"
+#include "sim/simulator_ground_truth.h"
 #include "sim/stereo_renderer.h"
 #include "stereo/fixed_pair.h"
 
@@ -175,6 +176,37 @@ class PyHead {
     if (!(o.channels & kRenderColor))
       throw py::value_error("channels: 'color' is required (the eyes' images)");
     head_ = std::make_unique<SimHead>(o);
+    truth_ = std::make_unique<SimulatorGroundTruth>(head_->mujoco(), head_->cameras());
+  }
+
+  // Ground truth at the current pose (what the evaluations score with; a controller never sees
+  // it): the fixation (object under the left axis, its depth, vergence and pointing errors).
+  py::dict fixationTruth() {
+    thread_.check("Head.fixation_truth");
+    const FixationTruth t = truth_->fixation();
+    py::dict d;
+    d["object"] = t.object;
+    d["class"] = t.object_class;
+    d["depth_m"] = t.depth_m;
+    d["vergence_error_deg"] = t.vergence_error_deg;
+    d["pointing_error_deg"] = std::vector<double>{t.pointing_error_deg[0], t.pointing_error_deg[1]};
+    return d;
+  }
+  std::string objectOnAxis(const std::string& eye) {
+    thread_.check("Head.object_on_axis");
+    return truth_->objectOnAxis(eyeOf(eye));
+  }
+  std::string objectAt(const std::string& eye, double x, double y) {
+    thread_.check("Head.object_at");
+    const Eye e = eyeOf(eye);
+    if (!(x >= 0 && y >= 0 && x < width() && y < height()))
+      throw py::value_error("x, y: expected a pixel inside the " + std::to_string(width()) + "x" +
+                            std::to_string(height()) + " image");
+    return truth_->objectAt(e, x, y);
+  }
+  bool objectInView(const std::string& eye, const std::string& object) {
+    thread_.check("Head.object_in_view");
+    return truth_->objectInView(eyeOf(eye), object);
   }
 
   py::dict state() {
@@ -257,8 +289,15 @@ class PyHead {
   }
 
  private:
+  static Eye eyeOf(const std::string& eye) {
+    if (eye == "left") return Eye::Left;
+    if (eye == "right") return Eye::Right;
+    throw py::value_error("eye: expected 'left' or 'right', got '" + eye + "'");
+  }
+
   SmartConfig config_;
   std::unique_ptr<SimHead> head_;
+  std::unique_ptr<SimulatorGroundTruth> truth_;
   StereoFrame frame_;
   RenderThread thread_;
 };
@@ -714,6 +753,12 @@ PYBIND11_MODULE(_smart, m) {
       .def("render", &PyHead::render,
            "Both eyes: colour (H, W, 3) uint8 BGR, depth (H, W) float32 metres along the optical "
            "axis, segmentation (H, W) uint16 object ids; top row first")
+      .def("fixation_truth", &PyHead::fixationTruth,
+           "Ground truth at the current pose: object under the left axis, its depth, the "
+           "vergence and pointing errors (degrees)")
+      .def("object_on_axis", &PyHead::objectOnAxis, py::arg("eye"))
+      .def("object_at", &PyHead::objectAt, py::arg("eye"), py::arg("x"), py::arg("y"))
+      .def("object_in_view", &PyHead::objectInView, py::arg("eye"), py::arg("object"))
       .def_property_readonly("objects", &PyHead::objects)
       .def_property_readonly("object_ids", &PyHead::objectIds,
                              "(segmentation id, name) of every object")

@@ -96,3 +96,25 @@ def test_rendering_from_another_thread_is_refused_not_black(head):
     thread.join()
     assert "another thread" in caught.get("error", "")
     assert head.render()["left"]["color"].std() > 10  # its own thread still renders
+
+
+def test_ground_truth_queries_agree_with_the_closed_loop_and_the_segmentation(head, table_top):
+    fixation = next(e for e in smart.ClosedLoop(table_top).run(1)["events"]
+                    if e["event"] == "fixation")
+    head.place([fixation["joints"][name] for name in smart.joint_names])
+    truth = head.fixation_truth()
+    assert truth["object"] == fixation["gt"]["object"] == head.object_on_axis("left")
+    # The event's joints are encoder readings (100000 counts a turn: 0.0036 degrees a count).
+    assert truth["vergence_error_deg"] == pytest.approx(fixation["gt"]["vergence_error_deg"],
+                                                        abs=0.01)
+    assert truth["depth_m"] == pytest.approx(fixation["gt"]["depth_m"], abs=0.001)
+    assert head.object_in_view("right", truth["object"])
+    assert not head.object_in_view("right", "no_such_object")
+    seg = head.render()["left"]["segmentation"]
+    names = dict(head.object_ids)
+    ys, xs = np.nonzero(seg == seg[120, 160])
+    assert head.object_at("left", float(xs[0]), float(ys[0])) == names.get(int(seg[120, 160]), "")
+    with pytest.raises(ValueError, match="eye"):
+        head.object_on_axis("middle")
+    with pytest.raises(ValueError, match="inside"):
+        head.object_at("left", 320, 0)

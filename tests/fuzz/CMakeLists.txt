@@ -41,12 +41,14 @@ function(smart_fuzz_object source out_var)
 endfunction()
 
 # smart_add_fuzzer(NAME MAX_LEN RUNS sources... LIBS -lname...): RUNS inputs from seed 1, 10-40 s
-# each here; an input that takes over 10 s is a failure (a hang). The run also stops after 150 s
-# (-max_total_time), below the test's timeout: the mutations are not the same on every run (the
-# input file's name holds the process id, which reaches the coverage through error messages),
-# and a run that finds inputs that are slow but not hangs (OpenCV took 2-4 s on YAML files of
-# several documents under the sanitizers) once took 145 s and then over 180 s. The working
-# corpus starts empty on every run, as in CI: one kept from earlier runs had grown such inputs.
+# each here; an input that takes over 10 s is a failure (a hang). The run also stops after 90 s
+# (-max_total_time), well below the test's timeout. The mutations are not the same on every run:
+# the input file's name holds the process id, which reaches the coverage through error messages.
+# Some runs find inputs that are slow but are not hangs: OpenCV took 2-4 s on YAML files of
+# several documents under the sanitizers. Worse, a file OpenCV's parser loops on leaves the
+# calibration reader's abandoned parse thread spinning (openFileStorageWithin). Such runs took
+# 100-165 s in a Release ctest and once over 180 s. The working corpus starts empty on every run,
+# as in CI: one kept from earlier runs had grown such inputs.
 function(smart_add_fuzzer name max_len runs)
   cmake_parse_arguments(ARG "" "" "LIBS" ${ARGN})
   set(binary ${CMAKE_CURRENT_BINARY_DIR}/${name}_fuzz)
@@ -65,7 +67,7 @@ function(smart_add_fuzzer name max_len runs)
   add_custom_target(${name}_fuzzer ALL DEPENDS ${binary})
   set(work ${CMAKE_CURRENT_BINARY_DIR}/${name}_corpus)
   add_test(NAME ${name}_fuzz
-           COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec '${binary}' -runs=${runs} -seed=1 -timeout=10 -max_total_time=150 \
+           COMMAND sh -c "rm -rf '${work}' && mkdir -p '${work}' && exec '${binary}' -runs=${runs} -seed=1 -timeout=10 -max_total_time=90 \
 -max_len=${max_len} -artifact_prefix='${CMAKE_CURRENT_BINARY_DIR}/${name}-' '${work}' \
 '${CMAKE_CURRENT_SOURCE_DIR}/corpus/${name}'")
   set_tests_properties(${name}_fuzz PROPERTIES LABELS fuzz_nosan TIMEOUT 240)

@@ -21,6 +21,11 @@ class NeckPolicy {
   void start(const HeadState& state) { pan_target_ = state.angles[0]; }
   // Where the neck pan is to go; held while the eyes verge on one landmark.
   double panTarget() const { return pan_target_; }
+  // A pursuit moves the neck's target with the gaze; the stall count restarts.
+  void follow(double pan_target) {
+    pan_target_ = pan_target;
+    frames_since_fixation_ = 0;
+  }
   // Counts a control frame towards a stall.
   void countFrame() { ++frames_since_fixation_; }
 

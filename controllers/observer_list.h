@@ -1,5 +1,5 @@
-// ObserverList: a VergenceObserver that forwards every event (fixation, rejection, frame) to
-// several observers in the order they were added, e.g. a log, a recorder and a progress printer.
+// ObserverList: a VergenceObserver that forwards every event (fixation, rejection, frame, pursuit)
+// to several observers in the order they were added, e.g. a log, a recorder and a progress printer.
 #pragma once
 
 #include <vector>
@@ -25,6 +25,9 @@ class ObserverList : public VergenceObserver {
   }
   void onLinkOutage(const LinkOutage& l) override {
     for (auto* o : observers_) o->onLinkOutage(l);
+  }
+  void onPursuit(const PursuitEvent& p) override {
+    for (auto* o : observers_) o->onPursuit(p);
   }
 
  private:

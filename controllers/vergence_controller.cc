@@ -14,6 +14,7 @@
 #include "controllers/landmark_search.h"
 #include "controllers/neck_policy.h"
 #include "controllers/object_aim.h"
+#include "controllers/target_filter.h"
 #include "controllers/vergence_command.h"
 #include "core/running_median.h"
 #include "stereo/triangulation.h"
@@ -32,7 +33,7 @@ double msSince(Clock::time_point t0) {
 }  // namespace
 
 struct VergenceController::Impl {
-  enum class Phase { Search, Verge };
+  enum class Phase { Search, Verge, Pursue };
 
   HeadBackend& head;
   HeadKinematics kinematics;
@@ -61,6 +62,21 @@ struct VergenceController::Impl {
   double saliency = 0, stereo_saliency = 0;
   double depth_estimate = NAN;
 
+  // The landmark's state (position, velocity): a moving one is acquired and pursued.
+  TargetFilter filter;
+  bool rebase_filter = false;  // the aim moved: the next point is another spot of the target
+  int acquire_count = 0;       // frames in a row within acquire_deg of a moving landmark
+  // While pursuing: since when the target was lost or still (NaN: it is not), whether the
+  // master's error is a catch-up saccade's, what was measured and aimed at this frame.
+  double lost_since = NAN, still_since = NAN;
+  bool catching_up = false, target_seen = false;
+  Eigen::Vector3d target_measured = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_predicted = Eigen::Vector3d::Zero();
+  // The frame's read (the angles the commands start from) and its images' exposure time (late
+  // images: StereoFrame::frames_late).
+  JointVector angles_now = JointVector::Zero(), velocities_now = JointVector::Zero();
+  double time_now = 0, image_time = 0;
+
   int fixation_index = 0;
   double first_frame_time = 0;
   RunSummary summary;
@@ -83,7 +99,8 @@ struct VergenceController::Impl {
         tracker(p.tracker),
         aim_finder(p.aim, p.object_centre),
         convergence(p.convergence, p.control_period_s),
-        acceptance(p.acceptance, p.aim, p.object_centre) {}
+        acceptance(p.acceptance, p.aim, p.object_centre),
+        filter(p.pursuit.filter) {}
 
   const PinholeCamera& camera() const { return frame.left.camera; }
   double iorRadiusPx() const { return search.iorRadiusPx(camera()); }
@@ -98,6 +115,59 @@ struct VergenceController::Impl {
   void send(const JointVector& targets) { head.write(limits.clamp(targets)); }
   void verge(const HeadState& state) {
     send(vergenceTargets(camera(), state.angles, aim.position, aim.master, neck.panTarget()));
+  }
+
+  // Pursuit's command: both eyes onto the target's point predicted lead_s after this frame's
+  // read (and the images' age), from the angles read now; the neck takes over the gaze when it
+  // is farther than neck_share_deg from it, the eyes counter-rotating by the neck's expected turn
+  // over the next frame. The eyes' targets are the exact pinhole angles (vergenceTargets).
+  void pursuitCommand() {
+    const Eigen::Vector3d point = filter.positionAt(time_now + params.pursuit.lead_s);
+    target_predicted = point;
+    JointVector target = angles_now;
+    std::optional<cv::Point2d> px[2];
+    for (int e = 0; e < 2; ++e)
+      px[e] = projectToEye(kinematics, camera(), static_cast<Eye>(e), angles_now, point);
+    for (int e = 0; e < 2; ++e)
+      if (px[e])
+        target[2 + e] = angles_now[2 + e] - camera().horizontalAngle(toContinuousPixel(*px[e]).x());
+    const int m = aim.masterIndex();
+    if (px[m]) target[1] = angles_now[1] + camera().verticalAngle(toContinuousPixel(*px[m]).y());
+    const double gaze = angles_now[0] + 0.5 * (target[2] + target[3]);
+    if (std::abs(gaze - neck.panTarget()) * 180 / M_PI > params.pursuit.neck_share_deg)
+      neck.follow(limits.clamp(JointVector(gaze, 0, 0, 0))[0]);
+    target[0] = neck.panTarget();
+    const double neck_turn = velocities_now[0] * params.control_period_s;
+    target[2] -= neck_turn;
+    target[3] -= neck_turn;
+    send(target);
+  }
+  // The filter takes the aimed point p of this frame (another spot after the aim moved).
+  void measureTarget(const StereoPoint& p, const JointVector& velocities) {
+    if (!params.pursuit.enabled || !p.valid) return;
+    if (rebase_filter) {
+      filter.rebase(p.base_point, image_time);
+      rebase_filter = false;
+    } else {
+      filter.update(p.base_point, image_time);
+    }
+    if (gazeSpeedRadS(velocities) > params.pursuit.measure_max_gaze_speed_rad_s)
+      filter.restartMotionTest();
+    target_measured = p.base_point;
+  }
+  bool targetMoves() const { return params.pursuit.enabled && filter.moving(); }
+  void pursuitEvent(VergenceObserver* obs, PursuitEvent::Kind kind, double t,
+                    std::string reason = "", double error_deg = 0) {
+    if (!obs) return;
+    PursuitEvent e;
+    e.kind = kind;
+    e.t = t;
+    e.master = aim.master;
+    e.base_point = filter.positionAt(t);
+    e.velocity = filter.velocity();
+    e.error_deg = error_deg;
+    e.reason = std::move(reason);
+    obs->onPursuit(e);
   }
 
   void reject(VergenceObserver* obs, const HeadState& state, Eye eye, const AttendedRegion& region,
@@ -169,6 +239,9 @@ struct VergenceController::Impl {
     start_time = state.time;
     frames = 0;
     coasted = 0;
+    filter.restart(l.point.base_point, image_time);
+    rebase_filter = false;
+    acquire_count = 0;
     verge(state);
   }
 
@@ -212,13 +285,16 @@ struct VergenceController::Impl {
         triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
                             toContinuousPixel(aim.position[1]));
     if (p.valid) depth_estimate = p.depth_m;
+    measureTarget(p, state.velocities);
     const ConvergenceReading r =
         convergence.update(camera(), aim.position, aim.master, state.velocities);
     spdlog::debug(
         "track t={:.3f} frame {} err L {:.3f} R {:.3f} V {:.3f} deg, ncc {:.2f}/{:.2f}, |v| "
-        "{:.3f}, depth {:.3f}",
+        "{:.3f}, depth {:.3f}; target {:.1f} deg/s {:.2f} m/s{}",
         state.time, frames, r.horizontal_deg[0], r.horizontal_deg[1], r.vertical_deg, ncc[0],
-        ncc[1], state.velocities.cwiseAbs().maxCoeff(), depth_estimate);
+        ncc[1], state.velocities.cwiseAbs().maxCoeff(), depth_estimate,
+        filter.fittedAngularSpeedDegS(), filter.fittedRadialSpeedMS(),
+        filter.moving() ? " moving" : "");
     // The images' smear by the gaze's turn during their exposure (the frame's velocities are
     // those at its exposure).
     const double smear_px = gazeSpeedRadS(state.velocities) * frame.exposure_s * camera().fx;
@@ -228,12 +304,26 @@ struct VergenceController::Impl {
       // tracker's search window: the landmark would be lost at once).
       estimateFromFeatures(q);
       convergence.restart();
+      rebase_filter = true;
       t0 = Clock::now();
       verge(state);
       times.command_ms += msSince(t0);
       return;
     }
-    if (r.converged() && p.valid) return verifyFrame(state, obs, p, ncc);
+    const bool moves = targetMoves();
+    if (moves) {
+      // A moving landmark: acquired once both eyes stay on it while they follow it (they never
+      // settle), verified as a still one is.
+      const double within = params.pursuit.acquire_deg;
+      const bool on = std::abs(r.horizontal_deg[0]) < within &&
+                      std::abs(r.horizontal_deg[1]) < within && std::abs(r.vertical_deg) < within;
+      acquire_count = on ? acquire_count + 1 : 0;
+      if (acquire_count >= params.pursuit.acquire_frames && p.valid)
+        return verifyFrame(state, obs, p, ncc, true);
+    } else {
+      acquire_count = 0;
+      if (r.converged() && p.valid) return verifyFrame(state, obs, p, ncc);
+    }
     if (convergence.notApproaching(frames, r))
       return abandon(state, obs,
                      fmt::format("not approaching: {} frames and still {:.2f} deg off", frames,
@@ -243,20 +333,27 @@ struct VergenceController::Impl {
       return abandon(state, obs, "not converged within " + std::to_string(frames) + " frames",
                      worst_ncc);
     t0 = Clock::now();
-    verge(state);
+    if (moves) {
+      pursuitCommand();
+    } else {
+      verge(state);
+    }
     times.command_ms += msSince(t0);
   }
 
   // Verify: the acceptance tests on the converged point p; a fixation, a moved aim, or given up.
+  // A moving landmark (moving) is not a return to a fixated region wherever it is now.
   void verifyFrame(const HeadState& state, VergenceObserver* obs, const StereoPoint& p,
-                   const double (&ncc)[2]) {
+                   const double (&ncc)[2], bool moving = false) {
     const JointVector& q = state.angles;
-    const IorPlace* returned = ior.fixatedRegionAt(aim.master, q, p.base_point);
+    const IorPlace* returned = moving ? nullptr : ior.fixatedRegionAt(aim.master, q, p.base_point);
     const FixationVerdict v = acceptance.judge(color, aim, ncc, returned, iorRadiusPx());
     if (v.kind == FixationVerdict::Kind::MoveAim) {
       aim.offset += v.move;
       convergence.restart();
       aim.follow(tracker);
+      rebase_filter = true;
+      acquire_count = 0;
       verge(state);
       return;
     }
@@ -265,12 +362,13 @@ struct VergenceController::Impl {
       if (v.returned) ior.add(chosen_point, iorAngle());
       return abandon(state, obs, v.reason, std::min(ncc[0], ncc[1]));
     }
-    fixated(state, obs, p, ncc, v.here);
+    fixated(state, obs, p, ncc, v.here, moving);
   }
 
   // Fixated: the event, the converged region masked for the rest of the run, the neck recentred.
+  // A moving target (pursue) is followed from here; its region is masked when the pursuit ends.
   void fixated(const HeadState& state, VergenceObserver* obs, const StereoPoint& p,
-               const double (&ncc)[2], const ObjectCentre& here) {
+               const double (&ncc)[2], const ObjectCentre& here, bool pursue = false) {
     FixationEvent f;
     f.index = fixation_index++;
     f.t = state.time;
@@ -290,6 +388,15 @@ struct VergenceController::Impl {
     f.position[0] = aim.position[0];
     f.position[1] = aim.position[1];
     ++summary.fixations;
+    if (pursue) {
+      phase = Phase::Pursue;
+      ++summary.pursuits;
+      lost_since = still_since = NAN;
+      catching_up = false;
+      if (obs) obs->onFixation(f);
+      pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
+      return;
+    }
     const double extent = aim_finder.convergedExtentPx(color, aim, here, tracker, iorRadiusPx());
     ior.add(p.base_point, iorAngle(extent), INFINITY, f.index);
     spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f})", p.base_point.x(), p.base_point.y(),
@@ -297,6 +404,72 @@ struct VergenceController::Impl {
     phase = Phase::Search;
     if (const auto turn = neck.afterFixation(state)) head.write(*turn);
     if (obs) obs->onFixation(f);
+  }
+
+  // Pursue: the target found near where the filter puts it, its point measured, the gaze sent
+  // ahead of it; a catch-up saccade when the master falls behind; ended when the target is lost
+  // or has stopped (then its region is masked as a fixation's is).
+  void pursueFrame(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
+    const JointVector& q = state.angles;
+    auto t0 = Clock::now();
+    ++frames;
+    const Eigen::Vector3d expected = filter.positionAt(image_time);
+    std::array<cv::Point2d, 2> predicted;
+    for (int e = 0; e < 2; ++e) {
+      const auto px = projectToEye(kinematics, camera(), static_cast<Eye>(e), q, expected);
+      predicted[e] = px ? *px - aim.offset : aim.feature[e];
+    }
+    target_seen = tracker.update(color, predicted);
+    times.track_ms = msSince(t0);
+    if (target_seen) {
+      aim.follow(tracker);
+      const StereoPoint p =
+          triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
+                              toContinuousPixel(aim.position[1]));
+      if (p.valid) depth_estimate = p.depth_m;
+      measureTarget(p, state.velocities);
+      if (!std::isnan(lost_since)) pursuitEvent(obs, PursuitEvent::Kind::Reacquired, state.time);
+      lost_since = NAN;
+      const int m = aim.masterIndex();
+      const Eigen::Vector2d uv = toContinuousPixel(aim.position[m]);
+      const double error_deg =
+          std::hypot(camera().horizontalAngle(uv.x()), camera().verticalAngle(uv.y())) * 180 / M_PI;
+      if (!catching_up && error_deg > params.pursuit.catch_up_deg) {
+        catching_up = true;
+        ++summary.catch_ups;
+        pursuitEvent(obs, PursuitEvent::Kind::CatchUp, state.time, "", error_deg);
+      } else if (catching_up && error_deg < 0.5 * params.pursuit.catch_up_deg) {
+        catching_up = false;
+      }
+    } else if (std::isnan(lost_since)) {
+      lost_since = state.time;
+      pursuitEvent(obs, PursuitEvent::Kind::Lost, state.time);
+    } else if (state.time - lost_since > params.pursuit.lost_after_s) {
+      return endPursuit(state, obs, "target lost", false);
+    }
+    if (filter.moving()) {
+      still_since = NAN;
+    } else if (std::isnan(still_since)) {
+      still_since = state.time;
+    } else if (state.time - still_since > params.pursuit.still_after_s && target_seen) {
+      return endPursuit(state, obs, "target stopped", true);
+    }
+    t0 = Clock::now();
+    pursuitCommand();
+    times.command_ms += msSince(t0);
+  }
+
+  // The pursuit ends: a target that stopped is masked as a fixated region; a lost one for a while.
+  void endPursuit(const HeadState& state, VergenceObserver* obs, const std::string& reason,
+                  bool stopped) {
+    pursuitEvent(obs, PursuitEvent::Kind::End, state.time, reason);
+    const Eigen::Vector3d point = filter.positionAt(image_time);
+    if (stopped) {
+      ior.add(point, iorAngle(tracker.extentPx()), INFINITY, fixation_index - 1);
+    } else {
+      ior.addTemporary(point, iorAngle(tracker.extentPx()), state.time);
+    }
+    phase = Phase::Search;
   }
 
   void stepFrame(VergenceObserver* obs) {
@@ -307,13 +480,16 @@ struct VergenceController::Impl {
     // head with --cameras sim) renders at the angles just read, so the geometry of this frame
     // uses the angles its images were taken at.
     HeadState state = head.read();
+    angles_now = state.angles;
+    velocities_now = state.velocities;
+    time_now = image_time = state.time;
     // A link that was down (a radio dropping out) and came back: logged; after one long enough
     // for the firmware to idle the motors the landmark's track is stale, so the search starts
     // over from what the eyes see now (the landmark is not masked: it was not at fault).
     for (LinkOutage& outage : head.takeLinkOutages()) {
       outage.ended_at_s = state.time;
       if (obs) obs->onLinkOutage(outage);
-      if (phase == Phase::Verge && outage.duration_s > kMotorsIdleAfterS) {
+      if (phase != Phase::Search && outage.duration_s > kMotorsIdleAfterS) {
         spdlog::debug("link down {:.2f} s: the landmark is looked for again", outage.duration_s);
         phase = Phase::Search;
       }
@@ -335,17 +511,27 @@ struct VergenceController::Impl {
       const int then = (summary.frames - frame.frames_late) % kAngleHistory;
       state.angles = recent_angles[then];
       state.velocities = recent_velocities[then];
+      image_time = state.time - frame.frames_late * params.control_period_s;
     }
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
     const bool was_verging = phase == Phase::Verge;
     neck.countFrame();
+    const bool was_pursuing = phase == Phase::Pursue;
+    const char* state_name = "search";
     bool searched = false;
+    target_seen = false;
     if (phase == Phase::Verge) {
+      state_name = "verge";
       vergeFrame(state, obs, times);
+    } else if (phase == Phase::Pursue) {
+      state_name = "pursue";
+      pursueFrame(state, obs, times);
     } else if (!neck.searchWaits(state)) {
       searchFrame(state, obs, times);
       searched = true;
+    } else {
+      state_name = "wait";
     }
     t0 = Clock::now();
     head.wait(params.control_period_s);
@@ -358,12 +544,18 @@ struct VergenceController::Impl {
       view.images = &frame;
       view.maps = searched ? &search.maps() : nullptr;
       view.regions = searched ? &search.regions() : nullptr;
-      view.tracking = phase == Phase::Verge;
+      view.tracking = phase == Phase::Verge || phase == Phase::Pursue;
       view.landmark[0] = aim.position[0];
       view.landmark[1] = aim.position[1];
       view.master = aim.master;
       view.depth_m = depth_estimate;
       view.times = times;
+      view.state = state_name;
+      view.joints = angles_now;
+      view.pursuing = was_pursuing;
+      view.target_seen = target_seen;
+      view.target_measured = target_measured;
+      view.target_predicted = target_predicted;
       obs->onFrame(view);
     }
     ++summary.frames;
@@ -371,7 +563,7 @@ struct VergenceController::Impl {
     if (searched) {
       t_saliency.add(times.saliency_ms);
       t_select.add(times.select_ms);
-    } else if (was_verging) {
+    } else if (was_verging || was_pursuing) {
       t_track.add(times.track_ms);
     }
     t_command.add(times.command_ms);
@@ -397,6 +589,16 @@ RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserv
   return summary();
 }
 
+RunSummary VergenceController::runFor(double seconds, VergenceObserver* observer) {
+  Impl& s = *impl_;
+  const auto wall0 = Clock::now();
+  // Whole control frames: a run of 1 s at 20 ms is 50 frames, not 51 for the float residue.
+  const int frames = static_cast<int>(std::ceil(seconds / s.params.control_period_s - 1e-9));
+  for (int k = 0; k < frames; ++k) s.stepFrame(observer);
+  s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
+  return summary();
+}
+
 void VergenceController::step(VergenceObserver* observer) {
   const auto wall0 = Clock::now();
   impl_->stepFrame(observer);
@@ -408,6 +610,7 @@ void VergenceController::reset() {
   s.ior.clear();
   s.phase = Impl::Phase::Search;
   s.depth_estimate = NAN;
+  s.filter = TargetFilter(s.params.pursuit.filter);
   s.aim.feature[0] = s.aim.feature[1] = s.aim.position[0] = s.aim.position[1] = cv::Point2d();
   s.aim.offset = cv::Point2d();
   s.frames = 0;

@@ -3,7 +3,9 @@
 //   search (LandmarkSearch; NeckPolicy may make it wait or turn the head when it stalls)
 //   -> verge (the landmark tracked in both eyes, vergenceTargets, ObjectAim, ConvergenceMonitor)
 //   -> verify (FixationAcceptance on the converged point; the aim may move once)
-//   -> fixated (depth by triangulation, HeadIor masks the converged region) -> search.
+//   -> fixated (depth by triangulation, HeadIor masks the converged region) -> search;
+//   a landmark that moves (TargetFilter) is acquired on the move and pursued until it stops or
+//   is lost (docs/PURSUIT.md), then the search goes on.
 // A landmark given up at any step is masked for a while (HeadIor) and the search goes on.
 #pragma once
 
@@ -29,6 +31,9 @@ class VergenceController {
 
   // Runs until `fixations` fixations are made or max_frames control frames have passed.
   RunSummary run(int fixations, int max_frames, VergenceObserver* observer = nullptr);
+  // Runs `seconds` of the backend's time (whole control frames), whatever the fixations: what is
+  // fixated and moves is pursued, then the search goes on.
+  RunSummary runFor(double seconds, VergenceObserver* observer = nullptr);
   // One control frame, the unit run() repeats: for viewers that pace, pause and single-step the
   // loop themselves.
   void step(VergenceObserver* observer = nullptr);

@@ -44,6 +44,21 @@ struct RejectionEvent {
   double best_ncc = -1;
 };
 
+// Pursuit of a moving target (docs/PURSUIT.md): started when a moving landmark is acquired, a
+// catch-up saccade, the target lost or found again, and the end.
+struct PursuitEvent {
+  enum class Kind { Start, CatchUp, Lost, Reacquired, End };
+  Kind kind = Kind::Start;
+  double t = 0;
+  Eye master = Eye::Left;
+  Eigen::Vector3d base_point = Eigen::Vector3d::Zero();  // the target's estimate, head base
+  Eigen::Vector3d velocity = Eigen::Vector3d::Zero();    // m/s, head base
+  double error_deg = 0;                                  // the master's error (catch-up)
+  std::string reason;                                    // End: why
+};
+inline constexpr const char* kPursuitEventNames[] = {"pursuit_start", "catch_up", "target_lost",
+                                                     "target_reacquired", "pursuit_end"};
+
 // What one control frame saw and did, for recording and viewers.
 struct FrameView {
   int frame = 0;
@@ -57,6 +72,14 @@ struct FrameView {
   Eye master = Eye::Left;
   double depth_m = NAN;  // latest estimate
   StageTimes times;
+  // The loop's state ("search", "wait", "verge", "pursue") and the joint angles read this frame.
+  const char* state = "search";
+  JointVector joints = JointVector::Zero();
+  // While pursuing: the target's measured and predicted points (head base; predicted: where the
+  // command aims), and whether it was seen this frame.
+  bool pursuing = false, target_seen = false;
+  Eigen::Vector3d target_measured = Eigen::Vector3d::Zero();
+  Eigen::Vector3d target_predicted = Eigen::Vector3d::Zero();
 };
 
 class VergenceObserver {
@@ -67,10 +90,12 @@ class VergenceObserver {
   virtual void onFrame(const FrameView&) {}
   // The link to the head came back after an outage (HeadBackend::takeLinkOutages).
   virtual void onLinkOutage(const LinkOutage&) {}
+  virtual void onPursuit(const PursuitEvent&) {}
 };
 
 struct RunSummary {
   int fixations = 0, rejections = 0, frames = 0, abandoned = 0;
+  int pursuits = 0, catch_ups = 0;  // pursuits started, catch-up saccades
   double wall_s = 0;
   double head_s = 0;  // on the backend's clock, from the first frame to the last
   StageTimes median;  // per control frame

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <vector>
 
+#include "controllers/target_filter.h"
 #include "stereo/landmark_selector.h"
 #include "stereo/landmark_tracker.h"
 #include "stereo/object_centre.h"
@@ -85,6 +86,31 @@ struct NeckParams {
   int search_max_wait_frames = 25;
 };
 
+// Pursuit: a fixated target that moves is followed (not in the paper: docs/PURSUIT.md).
+struct PursuitParams {
+  bool enabled = true;
+  TargetFilterParams filter;
+  // Points measured while the gaze turns faster than this (rad/s: a saccade, not a pursuit)
+  // restart the motion test: the track of a landmark far off the axes is not sure enough.
+  double measure_max_gaze_speed_rad_s = 1.0;
+  // A moving landmark is acquired once both eyes stay within acquire_deg of it (horizontally,
+  // the master vertically too) for acquire_frames frames in a row.
+  double acquire_deg = 0.3;
+  int acquire_frames = 3;
+  // Commands aim at where the target will be this long after the frame's read (the servos' lag
+  // and the command's way to the joints), plus the images' own age.
+  double lead_s = 0.03;
+  // The neck takes over when the gaze is farther than this from the neck's direction.
+  double neck_share_deg = 15;
+  // A master error beyond this starts a catch-up saccade (counted; the command goes there).
+  double catch_up_deg = 1.0;
+  // Lost for longer than this: the pursuit ends and the search starts again.
+  double lost_after_s = 0.5;
+  // Still for this long: the target stopped; the pursuit ends as a fixation and the search goes
+  // on.
+  double still_after_s = 0.5;
+};
+
 struct VergenceParams {
   double control_period_s = 0.02;  // one control frame: grab, compute, command (50 Hz)
   SearchParams search;
@@ -96,6 +122,7 @@ struct VergenceParams {
   LandmarkParams landmark;
   TrackerParams tracker;
   ObjectCentreParams object_centre;
+  PursuitParams pursuit;
 };
 
 // Throws SmartError naming the first field out of range.

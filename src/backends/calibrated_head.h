@@ -63,6 +63,9 @@ class CalibratedGroundTruth final : public GroundTruth {
   bool objectInView(Eye eye, const std::string& object) override {
     return inner_->objectInView(eye, object);
   }
+  std::optional<ObjectTruth> objectTruth(const std::string& object) const override {
+    return inner_->objectTruth(object);
+  }
 
  private:
   std::unique_ptr<GroundTruth> inner_;

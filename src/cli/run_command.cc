@@ -27,6 +27,8 @@ struct RunArgs {
   int max_frames = 0;  // 0: 40 frames per fixation
   std::string memory, log, record, model = "icos-ica", filters, config;
   uint64_t seed = 0;
+  double duration_s = 0;  // 0: until the fixations are made
+  bool log_frames = false;
 };
 
 // Prints progress on stderr: one line per fixation or rejection, as they happen.
@@ -41,6 +43,12 @@ class ProgressPrinter : public VergenceObserver {
   void onRejection(const RejectionEvent& r) override {
     std::fprintf(stderr, "        t=%.2fs rejected (%.0f, %.0f): %s\n", r.t, r.region.x, r.region.y,
                  r.reason.c_str());
+  }
+  void onPursuit(const PursuitEvent& p) override {
+    if (p.kind == PursuitEvent::Kind::CatchUp) return;  // many: in the log only
+    std::fprintf(stderr, "        t=%.2fs %s%s%s\n", p.t,
+                 kPursuitEventNames[static_cast<int>(p.kind)], p.reason.empty() ? "" : ": ",
+                 p.reason.c_str());
   }
   void onLinkOutage(const LinkOutage& o) override {
     std::fprintf(stderr, "        t=%.2fs link to the head down %.2f s (%s), resumed\n",
@@ -74,6 +82,7 @@ void runClosedLoop(const CLI::App& cmd, RunArgs a) {
   VergenceController controller(*backend.head, backend.kinematics, params, saliency,
                                 modulator ? &*modulator : nullptr);
   RunLog log(a.log, backend.truth.get(), a.backend.scene);
+  log.setFrameLines(a.log_frames);
   ProgressPrinter progress(a.fixations);
   std::optional<FrameRecorder> recorder;
   if (!a.record.empty()) recorder.emplace(a.record, 1.0 / params.control_period_s, backend.world);
@@ -83,7 +92,8 @@ void runClosedLoop(const CLI::App& cmd, RunArgs a) {
   if (recorder) observers.add(&*recorder);
 
   const int max_frames = a.max_frames > 0 ? a.max_frames : 40 * a.fixations;
-  const RunSummary s = controller.run(a.fixations, max_frames, &observers);
+  const RunSummary s = a.duration_s > 0 ? controller.runFor(a.duration_s, &observers)
+                                        : controller.run(a.fixations, max_frames, &observers);
   backend.head->stop();
   log.finish(s, {{"backend", a.backend.backend},
                  {"scene", a.backend.scene},
@@ -96,6 +106,8 @@ void runClosedLoop(const CLI::App& cmd, RunArgs a) {
       backend.head->name() == "sim" ? "simulation" : "head's",
       log.linkOutages() > 0 ? (", " + std::to_string(log.linkOutages()) + " link outages").c_str()
                             : "");
+  if (s.pursuits > 0)
+    std::printf("%d pursuits of a moving target, %d catch-up saccades\n", s.pursuits, s.catch_ups);
   std::printf("wall %.2f s: %.1f control frames per second\n", s.wall_s,
               s.wall_s > 0 ? s.frames / s.wall_s : 0.0);
   std::printf(
@@ -137,7 +149,15 @@ void registerRunCommand(CLI::App& app) {
                   "ICA filter file (default: models/ica_filters_default)");
   cmd->add_option("--seed", args->seed, "Seed of the start pose (0: all joints at zero)")
       ->default_val(0);
-  cmd->add_option("--log", args->log, "JSON Lines log of every event")->check(outputFile());
+  auto* log =
+      cmd->add_option("--log", args->log, "JSON Lines log of every event")->check(outputFile());
+  cmd->add_option("--duration", args->duration_s,
+                  "Run this many seconds of the head's time whatever the fixations (pursuing "
+                  "what moves); 0: until --fixations are made")
+      ->check(CLI::NonNegativeNumber);
+  cmd->add_flag("--log-frames", args->log_frames,
+                "One log line per control frame: t, state, joint angles, the target and its truth")
+      ->needs(log);
   cmd->add_option("--record", args->record,
                   "Folder for per-frame PNGs and vergence.avi: what smart view shows")
       ->check(outputFolder());

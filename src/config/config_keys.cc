@@ -214,6 +214,39 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
   v.enter("object_centre", "ObjectCentreFinder: the object under the landmark");
   visitObjectCentre(v, p.object_centre);
   v.leave();
+  PursuitParams& u = p.pursuit;
+  v.enter("pursuit", "pursuit of a fixated target that moves (docs/PURSUIT.md)");
+  v.flag("enabled", u.enabled, "follow a moving target; off: every landmark is taken as still");
+  v.number("measure_max_gaze_speed_rad_s", u.measure_max_gaze_speed_rad_s,
+           "points taken while the gaze turns faster restart the motion test", 0, kUnbounded);
+  v.number("acquire_deg", u.acquire_deg, "a moving landmark is acquired within this", 0, 10);
+  v.integer("acquire_frames", u.acquire_frames, "...for this many frames in a row", 1, 1000);
+  v.number("lead_s", u.lead_s, "commands aim this far ahead of the frame's read, s", 0, 1);
+  v.number("neck_share_deg", u.neck_share_deg,
+           "the neck takes over a gaze farther than this from it", 0, 180);
+  v.number("catch_up_deg", u.catch_up_deg, "a master error beyond this is a catch-up saccade", 0,
+           180);
+  v.number("lost_after_s", u.lost_after_s, "lost longer than this: the pursuit ends", 0,
+           kUnbounded);
+  v.number("still_after_s", u.still_after_s, "still longer than this: the pursuit ends", 0,
+           kUnbounded);
+  TargetFilterParams& f = u.filter;
+  v.enter("filter", "TargetFilter: the target's position and velocity (Kalman)");
+  v.number("angular_acceleration_deg_s2", f.angular_acceleration_deg_s2,
+           "process noise: angular acceleration, deg/s^2/sqrt(Hz)", 1e-6, 1e6);
+  v.number("radial_acceleration_m_s2", f.radial_acceleration_m_s2,
+           "process noise: radial acceleration, m/s^2/sqrt(Hz)", 1e-6, 1e4);
+  v.number("direction_sigma_deg", f.direction_sigma_deg, "a measured point's direction error", 1e-6,
+           10);
+  v.number("range_sigma_per_m2", f.range_sigma_per_m2, "its range error per squared metre", 1e-6,
+           10);
+  v.number("min_speed_deg_s", f.min_speed_deg_s, "moving: faster than this across the view", 0,
+           1e4);
+  v.number("min_radial_m_s", f.min_radial_m_s, "...or than this in depth", 0, 100);
+  v.number("moving_sigmas", f.moving_sigmas, "...by this many standard deviations", 0, 100);
+  v.integer("min_updates", f.min_updates, "...after this many points", 1, 1000);
+  v.leave();
+  v.leave();
 }
 
 }  // namespace

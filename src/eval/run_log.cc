@@ -72,6 +72,7 @@ void RunLog::onFixation(const FixationEvent& f) {
     r.truth = truth_->fixation();
     r.right_object = truth_->objectOnAxis(Eye::Right);
   }
+  if (r.truth) target_object_ = r.truth->object;
   fixations_.push_back(r);
   nlohmann::json j = fixationJson(r);
   if (!scene_.empty()) j["scene"] = scene_;
@@ -84,6 +85,59 @@ void RunLog::onLinkOutage(const LinkOutage& o) {
              {"t", o.ended_at_s},
              {"duration_s", o.duration_s},
              {"request", o.request}});
+}
+
+namespace {
+
+nlohmann::json vec3(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+nlohmann::json objectTruthJson(const std::string& name, const ObjectTruth& t) {
+  return {{"object", name},
+          {"t", t.t},
+          {"centre", vec3(t.centre)},
+          {"distance_m", t.distance_m},
+          {"horizontal_deg", {t.horizontal_deg[0], t.horizontal_deg[1]}},
+          {"vertical_deg", {t.vertical_deg[0], t.vertical_deg[1]}},
+          {"pointing_error_deg", {t.pointing_error_deg[0], t.pointing_error_deg[1]}},
+          {"vergence_error_deg", t.vergence_error_deg},
+          {"azimuth_deg", t.azimuth_deg},
+          {"elevation_deg", t.elevation_deg},
+          {"gaze_azimuth_deg", t.gaze_azimuth_deg},
+          {"gaze_elevation_deg", t.gaze_elevation_deg}};
+}
+
+}  // namespace
+
+void RunLog::onPursuit(const PursuitEvent& p) {
+  nlohmann::json j = {{"event", kPursuitEventNames[static_cast<int>(p.kind)]},
+                      {"t", p.t},
+                      {"master", std::string(kEyeNames[static_cast<int>(p.master)])},
+                      {"base_point", vec3(p.base_point)},
+                      {"velocity_m_s", vec3(p.velocity)}};
+  if (p.kind == PursuitEvent::Kind::CatchUp) j["error_deg"] = p.error_deg;
+  if (!p.reason.empty()) j["reason"] = p.reason;
+  if (truth_ && !target_object_.empty()) j["gt"] = {{"object", target_object_}};
+  if (!scene_.empty()) j["scene"] = scene_;
+  writeLine(j);
+}
+
+void RunLog::onFrame(const FrameView& v) {
+  if (!frame_lines_) return;
+  nlohmann::json j = {{"event", "frame"},
+                      {"frame", v.frame},
+                      {"t", v.t},
+                      {"state", v.state},
+                      {"joints", {v.joints[0], v.joints[1], v.joints[2], v.joints[3]}},
+                      {"depth_m", numberOrNull(v.depth_m)}};
+  if (v.pursuing) {
+    j["target"] = {{"seen", v.target_seen},
+                   {"measured", vec3(v.target_measured)},
+                   {"predicted", vec3(v.target_predicted)}};
+  }
+  if (truth_ && !target_object_.empty())
+    if (const auto t = truth_->objectTruth(target_object_))
+      j["gt"] = objectTruthJson(target_object_, *t);
+  writeLine(j);
 }
 
 void RunLog::onRejection(const RejectionEvent& r) {
@@ -107,6 +161,8 @@ nlohmann::json RunLog::summaryJson(const RunSummary& s) {
           {"frames", s.frames},
           {"rejections", s.rejections},
           {"abandoned", s.abandoned},
+          {"pursuits", s.pursuits},
+          {"catch_ups", s.catch_ups},
           {"wall_s", s.wall_s},
           {"head_s", s.head_s},
           {"frames_per_wall_s", s.wall_s > 0 ? s.frames / s.wall_s : 0.0},

@@ -1,6 +1,7 @@
 // RunLog: a VergenceObserver that writes the closed loop's events as JSON Lines (one object per
 // fixation or rejection, a summary last) and keeps each fixation with its ground truth
-// (GroundTruth); rejections are written, not kept, so a long run's memory stays flat. The file
+// (GroundTruth), pursuit events and, when asked, a line per frame; rejections and frames are
+// written, not kept, so a long run's memory stays flat. The file
 // is written as FILE.partial line by line and renamed to FILE when the run ends.
 #pragma once
 
@@ -33,6 +34,13 @@ class RunLog : public VergenceObserver {
   void onFixation(const FixationEvent& f) override;
   void onRejection(const RejectionEvent& r) override;
   void onLinkOutage(const LinkOutage& o) override;
+  void onPursuit(const PursuitEvent& p) override;
+  // With frame lines on, one line per control frame ("event":"frame": t, the state, the four
+  // joint angles in radians, the pursued target's estimate and, with a simulator, its truth).
+  void onFrame(const FrameView& v) override;
+  void setFrameLines(bool on) { frame_lines_ = on; }
+  // The object of the last fixation (ground truth), whose truth the frame lines carry.
+  const std::string& targetObject() const { return target_object_; }
   // Writes the summary line and renames the log into place.
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
@@ -54,6 +62,8 @@ class RunLog : public VergenceObserver {
   std::string scene_;
   std::vector<FixationRecord> fixations_;
   int outages_ = 0;
+  bool frame_lines_ = false;
+  std::string target_object_;
   std::function<void(const nlohmann::json&)> sink_;
 };
 

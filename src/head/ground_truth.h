@@ -3,7 +3,9 @@
 // controller never sees it); null where no simulator renders the images (the real cameras).
 #pragma once
 
+#include <Eigen/Core>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "head/head_joints.h"
@@ -18,6 +20,25 @@ struct FixationTruth {
   // optical axis and the surface point the other eye's axis meets; the mean of both, degrees.
   double vergence_error_deg = NAN;
   double pointing_error_deg[2] = {NAN, NAN};  // left, right: axis vs ray to the object's centre
+};
+
+// Where an object is against the eyes' lines of sight (pursuit's scores).
+struct ObjectTruth {
+  double t = 0;                                      // the simulator's time of this truth
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the object's body frame, world, m
+  // The centre's angles off each eye's optical axis (left, right): horizontal (positive to the
+  // right in the image), vertical (positive down), and the angle between axis and ray (deg).
+  double horizontal_deg[2] = {NAN, NAN}, vertical_deg[2] = {NAN, NAN};
+  double pointing_error_deg[2] = {NAN, NAN};
+  // Its distance from the cameras' midpoint (m), and the eyes' vergence error at it: the
+  // difference of the two horizontal angles (deg; zero when both axes pass through the centre
+  // or miss it alike).
+  double distance_m = NAN;
+  double vergence_error_deg = NAN;
+  // The gaze's and the centre's azimuth and elevation from the cameras' midpoint, head base
+  // frame (deg): the cyclopean gaze is the mean of both axes.
+  double gaze_azimuth_deg = NAN, gaze_elevation_deg = NAN;
+  double azimuth_deg = NAN, elevation_deg = NAN;
 };
 
 class GroundTruth {
@@ -36,6 +57,8 @@ class GroundTruth {
   // Whether any pixel of an eye's image at the current pose shows an object (renders its
   // segmentation). In: the eye and the object's name. Out: true when seen; false for "".
   virtual bool objectInView(Eye eye, const std::string& object) = 0;
+  // Where a named object is now against the eyes' axes; none for an unknown name.
+  virtual std::optional<ObjectTruth> objectTruth(const std::string& object) const = 0;
 };
 
 }  // namespace smart

@@ -10,6 +10,7 @@ add_library(smart_sim
   sim_stereo_source.cc
   scene_generator.cc
   scene_values.cc
+  scene_motion.cc
   simulated_cameras.cc
   calibration_board.cc
   simulated_calibration.cc

@@ -66,6 +66,8 @@ MujocoHead::MujocoHead(const std::filesystem::path& scene_file) : scene_file_(sc
   require(data_ != nullptr, scene_file.string() + ": MuJoCo cannot allocate mjData");
   validateHead();
   collectObjects();
+  motion_ = SceneMotion(model_.get(), scene_file_);
+  motion_.apply(data_.get(), data_->time);
   mj_forward(model_.get(), data_.get());
 }
 
@@ -179,8 +181,10 @@ const SceneObject* MujocoHead::objectOfBody(int body_id) const {
 void MujocoHead::step(int steps, const std::function<void(int)>& before_step) {
   for (int i = 0; i < steps; ++i) {
     if (before_step) before_step(i);
+    motion_.apply(data_.get(), data_->time);
     mj_step(model_.get(), data_.get());
   }
+  motion_.apply(data_.get(), data_->time);
   mj_forward(model_.get(), data_.get());
 }
 
@@ -189,7 +193,15 @@ double MujocoHead::timestep() const { return model_->opt.timestep; }
 
 void MujocoHead::reset() {
   mj_resetData(model_.get(), data_.get());
+  motion_.apply(data_.get(), data_->time);
   mj_forward(model_.get(), data_.get());
+}
+
+Eigen::Vector3d MujocoHead::bodyPosition(int body_id) const {
+  require(body_id >= 0 && body_id < model_->nbody,
+          "bodyPosition: no body " + std::to_string(body_id));
+  const mjtNum* p = data_->xpos + 3 * body_id;
+  return {p[0], p[1], p[2]};
 }
 
 JointVector MujocoHead::jointAngles() const {

@@ -15,6 +15,7 @@
 #include "head/head_joints.h"
 #include "head/head_kinematics.h"
 #include "head/joint_limits.h"
+#include "sim/scene_motion.h"
 
 struct mjModel_;
 struct mjData_;
@@ -99,6 +100,11 @@ class MujocoHead {
   Eigen::Isometry3d worldTbase() const;
 
   const std::vector<SceneObject>& objects() const { return objects_; }
+  // The scene's scripted motion ("trajectory:BODY" texts), applied before every physics step and
+  // at every recomputed state, so a render shows each mover where it is at time().
+  const SceneMotion& motion() const { return motion_; }
+  // The world position of an object's body frame (a mover's is where its trajectory is now).
+  Eigen::Vector3d bodyPosition(int body_id) const;
   // The object a body belongs to (its top-level body), or nullptr for the world and the head.
   const SceneObject* objectOfBody(int body_id) const;
 
@@ -126,6 +132,7 @@ class MujocoHead {
   double encoder_counts_per_rev_ = 0;
   std::vector<SceneObject> objects_;
   std::vector<int> object_index_of_body_;  // -1 where the body is no object
+  SceneMotion motion_;
 };
 
 }  // namespace smart

@@ -1,5 +1,7 @@
 #include "sim/simulator_ground_truth.h"
 
+#include <algorithm>
+#include <cmath>
 #include <opencv2/core.hpp>
 
 #include "sim/ground_truth.h"
@@ -30,6 +32,37 @@ bool SimulatorGroundTruth::objectInView(Eye eye, const std::string& object) {
     return cv::countNonZero(scratch_.segmentation == o.id) > 0;
   }
   return false;
+}
+
+std::optional<ObjectTruth> SimulatorGroundTruth::objectTruth(const std::string& object) const {
+  constexpr double kDeg = 180.0 / M_PI;
+  for (const SceneObject& o : world_.objects()) {
+    if (o.name != object) continue;
+    ObjectTruth t;
+    t.t = world_.time();
+    t.centre = world_.bodyPosition(o.id);
+    const Eigen::Isometry3d pose[2] = {world_.cameraPose(Eye::Left), world_.cameraPose(Eye::Right)};
+    for (int e = 0; e < 2; ++e) {
+      const Eigen::Vector3d c = pose[e].inverse() * t.centre;  // x right, y down, z forward
+      t.horizontal_deg[e] = kDeg * std::atan2(c.x(), c.z());
+      t.vertical_deg[e] = kDeg * std::atan2(c.y(), c.z());
+      t.pointing_error_deg[e] = kDeg * std::acos(std::clamp(c.normalized().z(), -1.0, 1.0));
+    }
+    t.vergence_error_deg = t.horizontal_deg[0] - t.horizontal_deg[1];
+    // Azimuth and elevation in the head base's frame (+x forward, +y left, +z up).
+    const Eigen::Isometry3d base = world_.worldTbase();
+    const Eigen::Vector3d mid = 0.5 * (pose[0].translation() + pose[1].translation());
+    t.distance_m = (t.centre - mid).norm();
+    const Eigen::Vector3d d = base.linear().transpose() * (t.centre - mid);
+    const Eigen::Vector3d g = base.linear().transpose() *
+                              (pose[0].linear().col(2) + pose[1].linear().col(2)).normalized();
+    t.azimuth_deg = kDeg * std::atan2(d.y(), d.x());
+    t.elevation_deg = kDeg * std::atan2(d.z(), std::hypot(d.x(), d.y()));
+    t.gaze_azimuth_deg = kDeg * std::atan2(g.y(), g.x());
+    t.gaze_elevation_deg = kDeg * std::atan2(g.z(), std::hypot(g.x(), g.y()));
+    return t;
+  }
+  return std::nullopt;
 }
 
 }  // namespace smart

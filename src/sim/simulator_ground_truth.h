@@ -20,6 +20,7 @@ class SimulatorGroundTruth final : public GroundTruth {
   std::string objectOnAxis(Eye eye) const override;
   std::string objectAt(Eye eye, double x, double y) const override;
   bool objectInView(Eye eye, const std::string& object) override;
+  std::optional<ObjectTruth> objectTruth(const std::string& object) const override;
 
  private:
   const MujocoHead& world_;

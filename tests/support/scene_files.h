@@ -10,9 +10,10 @@
 namespace smart::test {
 
 // Writes <mujoco><include head/> BODY </mujoco> (BODY goes inside <worldbody>; ASSETS inside
-// <asset>) into dir/name and returns its path.
+// <asset>, CUSTOM inside <custom>) into dir/name and returns its path.
 std::filesystem::path writeSceneWithHead(const std::filesystem::path& dir, const std::string& name,
-                                         const std::string& body, const std::string& assets = "");
+                                         const std::string& body, const std::string& assets = "",
+                                         const std::string& custom = "");
 
 // An object's silhouette in a rendered segmentation image (CV_16UC1 ids): its centroid and, on the
 // centroid's row, its leftmost and rightmost pixels (pixel centres at integers).

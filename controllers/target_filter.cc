@@ -1,0 +1,186 @@
+#include "controllers/target_filter.h"
+
+#include <cmath>
+
+namespace smart {
+namespace {
+
+constexpr double kRad = M_PI / 180.0;
+// The fixed point of the base frame the spherical coordinates are taken about: the neck's tilt
+// axis over the pan axis (models/smart_head.xml), near the eyes' midpoint at any pose.
+const Eigen::Vector3d kOrigin(0, 0, 0.08);
+// The velocity's initial uncertainty: a target may already move at up to about this much.
+constexpr double kInitialAngularRate = 60 * kRad, kInitialRadialRate = 2.0;
+
+struct Spherical {
+  double az, el, range;
+};
+
+Spherical toSpherical(const Eigen::Vector3d& p) {
+  const Eigen::Vector3d d = p - kOrigin;
+  return {std::atan2(d.y(), d.x()), std::atan2(d.z(), std::hypot(d.x(), d.y())), d.norm()};
+}
+
+Eigen::Vector3d fromSpherical(double az, double el, double range) {
+  return kOrigin + range * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
+                                           std::sin(el));
+}
+
+// The angle a - b wrapped into (-pi, pi].
+double wrapped(double a) { return std::remainder(a, 2 * M_PI); }
+
+}  // namespace
+
+void TargetFilter::Axis::predict(double dt, double q) {
+  // Constant velocity, white acceleration of spectral density q (Bar-Shalom's discrete model).
+  x += v * dt;
+  const double p00n = p00 + 2 * dt * p01 + dt * dt * p11 + q * dt * dt * dt / 3;
+  const double p01n = p01 + dt * p11 + q * dt * dt / 2;
+  const double p11n = p11 + q * dt;
+  p00 = p00n;
+  p01 = p01n;
+  p11 = p11n;
+}
+
+void TargetFilter::Axis::update(double z, double r) {
+  const double s = p00 + r;
+  const double k0 = p00 / s, k1 = p01 / s;
+  const double innovation = z - x;
+  x += k0 * innovation;
+  v += k1 * innovation;
+  const double p00n = (1 - k0) * p00, p01n = (1 - k0) * p01, p11n = p11 - k1 * p01;
+  p00 = p00n;
+  p01 = p01n;
+  p11 = p11n;
+}
+
+void TargetFilter::restart(const Eigen::Vector3d& p, double t) {
+  const Spherical s = toSpherical(p);
+  const double dir_var = std::pow(params_.direction_sigma_deg * kRad, 2);
+  const double range_var = std::pow(params_.range_sigma_per_m2 * s.range * s.range, 2);
+  az_ = {s.az, 0, dir_var, 0, kInitialAngularRate * kInitialAngularRate};
+  el_ = {s.el, 0, dir_var, 0, kInitialAngularRate * kInitialAngularRate};
+  range_ = {s.range, 0, range_var, 0, kInitialRadialRate * kInitialRadialRate};
+  t_ = t;
+  updates_ = 1;
+  started_ = true;
+  window_size_ = 0;
+  remember(t);
+}
+
+void TargetFilter::remember(double t) {
+  if (window_size_ == kMotionWindow) {
+    for (int i = 1; i < kMotionWindow; ++i) window_[i - 1] = window_[i];
+    --window_size_;
+  }
+  window_[window_size_++] = {t, az_.x, el_.x, range_.x};
+}
+
+void TargetFilter::fitted(double& az_rate, double& el_rate, double& range_rate,
+                          double& sigma_per_noise) const {
+  az_rate = el_rate = range_rate = 0;
+  sigma_per_noise = INFINITY;
+  if (window_size_ < 2) return;
+  double mean_t = 0;
+  for (int i = 0; i < window_size_; ++i) mean_t += window_[i].t;
+  mean_t /= window_size_;
+  double stt = 0, sa = 0, se = 0, sr = 0;
+  for (int i = 0; i < window_size_; ++i) {
+    const double dt = window_[i].t - mean_t;
+    stt += dt * dt;
+    sa += dt * window_[i].az;
+    se += dt * window_[i].el;
+    sr += dt * window_[i].range;
+  }
+  if (stt <= 0) return;
+  az_rate = sa / stt * std::cos(el_.x);
+  el_rate = se / stt;
+  range_rate = sr / stt;
+  sigma_per_noise = 1 / std::sqrt(stt);
+}
+
+void TargetFilter::update(const Eigen::Vector3d& p, double t) {
+  if (!started_) return restart(p, t);
+  const double dt = std::max(0.0, t - t_);
+  const double qa = std::pow(params_.angular_acceleration_deg_s2 * kRad, 2);
+  const double qr = std::pow(params_.radial_acceleration_m_s2, 2);
+  az_.predict(dt, qa);
+  el_.predict(dt, qa);
+  range_.predict(dt, qr);
+  const Spherical s = toSpherical(p);
+  const double dir_var = std::pow(params_.direction_sigma_deg * kRad, 2);
+  // The azimuth's measurement, unwrapped next to the prediction.
+  az_.update(az_.x + wrapped(s.az - az_.x), dir_var / std::max(1e-6, std::pow(std::cos(s.el), 2)));
+  el_.update(s.el, dir_var);
+  range_.update(s.range, std::pow(params_.range_sigma_per_m2 * s.range * s.range, 2));
+  t_ = t;
+  ++updates_;
+  // The raw point, unwrapped next to the last one, for the motion test.
+  const double az =
+      window_size_ > 0 ? window_[window_size_ - 1].az + wrapped(s.az - window_[window_size_ - 1].az)
+                       : s.az;
+  if (window_size_ == kMotionWindow) {
+    for (int i = 1; i < kMotionWindow; ++i) window_[i - 1] = window_[i];
+    --window_size_;
+  }
+  window_[window_size_++] = {t, az, s.el, s.range};
+}
+
+void TargetFilter::rebase(const Eigen::Vector3d& p, double t) {
+  if (!started_) return restart(p, t);
+  // The velocity stands; the positions are the new point's at time t.
+  const Spherical s = toSpherical(p);
+  az_.x = s.az;
+  el_.x = s.el;
+  range_.x = s.range;
+  t_ = t;
+  window_size_ = 0;
+  remember(t);
+}
+
+Eigen::Vector3d TargetFilter::positionAt(double t) const {
+  const double dt = t - t_;
+  return fromSpherical(az_.x + az_.v * dt, el_.x + el_.v * dt,
+                       std::max(0.05, range_.x + range_.v * dt));
+}
+
+Eigen::Vector3d TargetFilter::velocity() const {
+  const double h = 1e-3;
+  return (positionAt(t_ + h) - positionAt(t_)) / h;
+}
+
+double TargetFilter::angularSpeedDegS() const {
+  return std::hypot(az_.v * std::cos(el_.x), el_.v) / kRad;
+}
+
+double TargetFilter::radialSpeedMS() const { return range_.v; }
+
+double TargetFilter::fittedAngularSpeedDegS() const {
+  double a, e, r, k;
+  fitted(a, e, r, k);
+  return std::hypot(a, e) / kRad;
+}
+
+double TargetFilter::fittedRadialSpeedMS() const {
+  double a, e, r, k;
+  fitted(a, e, r, k);
+  return r;
+}
+
+bool TargetFilter::moving() const {
+  if (!started_ || window_size_ < std::min(params_.min_updates, kMotionWindow)) return false;
+  double a, e, r, k;
+  fitted(a, e, r, k);
+  // The slope's deviation for the direction's noise (per axis; the speed is the norm of two),
+  // and for the range's at this range.
+  const double angular_sigma_deg = k * params_.direction_sigma_deg;
+  const double range_sigma = k * params_.range_sigma_per_m2 * range_.x * range_.x;
+  const double speed = std::hypot(a, e) / kRad;
+  const bool turning =
+      speed > params_.min_speed_deg_s && speed > params_.moving_sigmas * angular_sigma_deg;
+  const bool receding =
+      std::abs(r) > params_.min_radial_m_s && std::abs(r) > params_.moving_sigmas * range_sigma;
+  return turning || receding;
+}
+
+}  // namespace smart

@@ -1,0 +1,162 @@
+// SceneMotion: trajectories of mocap bodies: the keyframe path, its parser, and the bodies moved
+// every physics step of MujocoHead.
+#include "sim/scene_motion.h"
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "core/error.h"
+#include "core/image_io.h"
+#include "sim/mujoco_head.h"
+#include "support/run_smart.h"
+#include "support/scene_files.h"
+
+namespace smart {
+namespace {
+
+using ::testing::HasSubstr;
+
+std::string parseError(const std::string& data) {
+  try {
+    parseTrajectory(data, "scene.xml: custom text 'trajectory:ball'");
+  } catch (const SmartError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(KeyframePath, PassesThroughEveryKeyAndRestsBeyondTheEnds) {
+  const KeyframePath path = parseTrajectory("0 1 0 1; 1 1 0.5 1; 3 2 0.5 1.5", "t");
+  EXPECT_FALSE(path.loops());
+  for (const auto& key : path.keys())
+    EXPECT_LT((path.position(key.t) - key.position).norm(), 1e-12);
+  EXPECT_LT((path.position(-1) - Eigen::Vector3d(1, 0, 1)).norm(), 1e-12);
+  EXPECT_LT((path.position(10) - Eigen::Vector3d(2, 0.5, 1.5)).norm(), 1e-12);
+  // At rest at both ends: no jump of velocity where the rest begins.
+  EXPECT_LT(path.velocity(1e-9).norm(), 1e-6);
+  EXPECT_LT(path.velocity(3 - 1e-9).norm(), 1e-6);
+  EXPECT_EQ(path.velocity(5).norm(), 0);
+}
+
+TEST(KeyframePath, VelocityIsTheDerivativeOfPositionAndContinuousAtKeys) {
+  const KeyframePath path = parseTrajectory("0 0 0 0; 0.5 1 2 0; 1.5 0 1 1; 2 3 0 0", "t");
+  for (double t = 0.05; t < 2; t += 0.0731) {
+    const Eigen::Vector3d numeric = (path.position(t + 1e-6) - path.position(t - 1e-6)) / 2e-6;
+    EXPECT_LT((numeric - path.velocity(t)).norm(), 1e-5) << t;
+  }
+  // Catmull-Rom tangents at an inner key: the chord from the key before to the key after.
+  EXPECT_LT((path.velocity(0.5 - 1e-9) - path.velocity(0.5 + 1e-9)).norm(), 1e-6);
+  EXPECT_LT((path.velocity(0.5) - Eigen::Vector3d(0, 1, 1) / 1.5).norm(), 1e-9);
+}
+
+TEST(KeyframePath, ALoopRepeatsWithItsPeriodAndIsSmoothAcrossTheSeam) {
+  // A square at 1 s per side, back where it began at t = 4.
+  const KeyframePath path =
+      parseTrajectory("loop 0 0 0 0; 1 1 0 0; 2 1 1 0; 3 0 1 0; 4 0 0 0", "t");
+  EXPECT_TRUE(path.loops());
+  for (double t : {0.3, 1.7, 2.2, 3.9})
+    EXPECT_LT((path.position(t) - path.position(t + 8)).norm(), 1e-9) << t;
+  EXPECT_LT((path.velocity(4 - 1e-9) - path.velocity(4 + 1e-9)).norm(), 1e-6);
+  EXPECT_GT(path.velocity(4).norm(), 0.1);  // it moves on through the seam
+}
+
+TEST(KeyframePath, SampledSinusoidFollowsTheSineClosely) {
+  // 40 keys per period of a 0.5 Hz, 0.2 m sine: within 0.1 mm of it everywhere.
+  std::string data = "loop";
+  for (int k = 0; k <= 40; ++k) {
+    const double t = k * 0.05;
+    data += (k ? "; " : " ") + std::to_string(t) + " 1 " +
+            std::to_string(0.2 * std::sin(M_PI * t)) + " 1";
+  }
+  const KeyframePath path = parseTrajectory(data, "t");
+  for (double t = 0; t < 4; t += 0.0137)
+    EXPECT_NEAR(path.position(t).y(), 0.2 * std::sin(M_PI * t), 1e-4) << t;
+}
+
+TEST(KeyframePath, MalformedDataIsRefusedNamingTheItem) {
+  EXPECT_THAT(parseError(""), HasSubstr("trajectory:ball': 0 keyframes, expected at least 2"));
+  EXPECT_THAT(parseError("0 1 2 3"), HasSubstr("1 keyframes, expected at least 2"));
+  EXPECT_THAT(parseError("0 1 2 3; 1 1 2"),
+              HasSubstr("keyframe 2 is \"1 1 2\", expected four finite numbers \"t x y z\""));
+  EXPECT_THAT(parseError("0 1 2 3;; 1 1 2 3"), HasSubstr("keyframe 2 is \"\""));
+  EXPECT_THAT(parseError("0 1 2 3; 1 1 x 3"), HasSubstr("keyframe 2 is \"1 1 x 3\""));
+  EXPECT_THAT(parseError("0 1 2 3; 1 1 nan 3"), HasSubstr("keyframe 2"));
+  EXPECT_THAT(parseError("0 1 2 3; 1 1 2 3; 1 0 0 0"),
+              HasSubstr("keyframe 3 has t = 1 s, expected later than keyframe 2's 1 s"));
+  EXPECT_THAT(parseError("-1 1 2 3; 1 1 2 3"),
+              HasSubstr("keyframe 1 has t = -1 s, expected t >= 0"));
+  EXPECT_THAT(parseError("loop 0 0 0 0; 1 1 0 0; 2 1 1 0"),
+              HasSubstr("a loop's last keyframe (1 1 0) must be at its first keyframe's position"));
+  EXPECT_THAT(parseError("loops 0 0 0 0; 1 1 0 0"), HasSubstr("keyframe 1 is \"loops 0 0 0 0\""));
+  // A trailing ';' is allowed.
+  EXPECT_EQ(parseError("0 1 2 3; 1 1 2 3;"), "");
+}
+
+std::string loadError(const std::string& body, const std::string& custom) {
+  const std::filesystem::path dir = test::makeTempDir("motion-test");
+  const auto file = test::writeSceneWithHead(dir, "moving.xml", body, "", custom);
+  std::string error;
+  try {
+    MujocoHead head(file);
+  } catch (const SmartError& e) {
+    error = e.what();
+  }
+  std::filesystem::remove_all(dir);
+  return error;
+}
+
+constexpr const char* kBall =
+    "<body name=\"ball\" mocap=\"true\" pos=\"1 0 1.2\"><geom type=\"sphere\" "
+    "size=\"0.05\"/></body>";
+
+TEST(SceneMotion, BadTrajectoriesAreRefusedNamingTheFileTextAndBody) {
+  EXPECT_THAT(loadError(kBall, "<text name=\"trajectory:\" data=\"0 1 0 1; 1 1 1 1\"/>"),
+              HasSubstr("moving.xml: custom text 'trajectory:': names no body"));
+  EXPECT_THAT(loadError(kBall, "<text name=\"trajectory:bal\" data=\"0 1 0 1; 1 1 1 1\"/>"),
+              HasSubstr("custom text 'trajectory:bal': no body named 'bal'"));
+  EXPECT_THAT(
+      loadError("<body name=\"box\" pos=\"1 0 1\"><geom type=\"box\" size=\"0.1 0.1 0.1\"/></body>",
+                "<text name=\"trajectory:box\" data=\"0 1 0 1; 1 1 1 1\"/>"),
+      HasSubstr("body 'box' must be a top-level mocap body"));
+  EXPECT_THAT(loadError(kBall, "<text name=\"trajectory:ball\" data=\"0 1 0 1; 1 1 1\"/>"),
+              HasSubstr("moving.xml: custom text 'trajectory:ball': keyframe 2 is \"1 1 1\""));
+  EXPECT_EQ(loadError(kBall, "<text name=\"trajectory:ball\" data=\"0 1 0 1; 1 1 1 1\"/>"), "");
+}
+
+TEST(SceneMotion, MujocoHeadMovesTheBodyEveryStepAndResetsIt) {
+  const std::filesystem::path dir = test::makeTempDir("motion-test");
+  const auto file = test::writeSceneWithHead(
+      dir, "moving.xml", kBall, "",
+      "<text name=\"trajectory:ball\" data=\"0 1 0 1.2; 1 1 0.5 1.2; 2 1 0 1.2\"/>");
+  MujocoHead head(file);
+  ASSERT_EQ(head.motion().movers().size(), 1u);
+  const SceneMotion::Mover& mover = head.motion().movers()[0];
+  EXPECT_EQ(mover.name, "ball");
+  int ball = -1;
+  for (const SceneObject& o : head.objects())
+    if (o.name == "ball") ball = o.id;
+  ASSERT_GE(ball, 0);
+  EXPECT_LT((head.bodyPosition(ball) - Eigen::Vector3d(1, 0, 1.2)).norm(), 1e-12);
+  // After any number of steps the body is where its path is at the head's time (the poses are
+  // recomputed after the last step: a render shows it there).
+  for (int k = 0; k < 5; ++k) {
+    head.step(37);
+    EXPECT_LT((head.bodyPosition(ball) - mover.path.position(head.time())).norm(), 1e-12);
+  }
+  EXPECT_GT(head.bodyPosition(ball).y(), 0.05);
+  head.reset();
+  EXPECT_LT((head.bodyPosition(ball) - Eigen::Vector3d(1, 0, 1.2)).norm(), 1e-12);
+  std::filesystem::remove_all(dir);
+}
+
+TEST(SceneMotion, TheHandMadeMovingScenesLoad) {
+  for (const char* name : {"pendulum_ball.xml"}) {
+    MujocoHead head(projectDataDir() / "scenes" / name);
+    EXPECT_FALSE(head.motion().empty()) << name;
+  }
+}
+
+}  // namespace
+}  // namespace smart

@@ -45,6 +45,15 @@ cv::Point2d ObjectAim::offsetAtChoice(const std::array<cv::Mat, 2>& color, const
   return c.master - l.position[mi];
 }
 
+bool ObjectAim::offsetToMiddle(const std::array<cv::Mat, 2>& color, const AimedLandmark& aim,
+                               double ior_radius_px, ObjectCentre& centre, cv::Point2d& offset) {
+  centre = findObjectAround(object_centre_, color, aim.master, aim.position,
+                            windowPx(params_.reaim_window_ior_radii, ior_radius_px));
+  if (!centre.valid) return false;
+  offset = centre.master - aim.position[aim.masterIndex()];
+  return std::hypot(offset.x, offset.y) < ior_radius_px;
+}
+
 bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
                                      const ConvergenceReading& error, double smear_px,
                                      double ior_radius_px, LandmarkTracker& tracker,
@@ -55,13 +64,10 @@ bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
       !(smear_px <= params_.reaim_max_smear_px))
     return false;
   reaimed_ = true;
-  const int mi = aim.masterIndex();
-  const ObjectCentre c = findObjectAround(object_centre_, color, aim.master, aim.position,
-                                          windowPx(params_.reaim_window_ior_radii, ior_radius_px));
-  if (!c.valid) return false;
-  const cv::Point2d d = c.master - aim.position[mi];
+  ObjectCentre c;
+  cv::Point2d d;
+  if (!offsetToMiddle(color, aim, ior_radius_px, c, d)) return false;
   const double moved = std::hypot(d.x, d.y);
-  if (!(moved < ior_radius_px)) return false;
   // The track moves inside the object when its middle has texture: a template within
   // reanchor_inside_radius of the silhouette's radius holds no background.
   const std::array<cv::Point2d, 2> middle = {aim.position[0] + d, aim.position[1] + d};
@@ -76,6 +82,17 @@ bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
   } else {
     return false;
   }
+  aim.follow(tracker);
+  return true;
+}
+
+bool ObjectAim::recentre(const std::array<cv::Mat, 2>& color, double ior_radius_px,
+                         const LandmarkTracker& tracker, AimedLandmark& aim) {
+  ObjectCentre c;
+  cv::Point2d d;
+  if (!offsetToMiddle(color, aim, ior_radius_px, c, d) || !(std::hypot(d.x, d.y) > 0.3))
+    return false;
+  aim.offset += d;
   aim.follow(tracker);
   return true;
 }

@@ -54,6 +54,13 @@ class ObjectAim {
                             double smear_px, double ior_radius_px, LandmarkTracker& tracker,
                             AimedLandmark& aim);
 
+  // While pursuing: the aim moves onto the object's middle (found as the re-aim finds it) when
+  // that is more than 0.3 px and less than an IOR radius away; the track is left as it is. A
+  // blob's centroid is the middle of its lit part: a ball lit from above is aimed above its
+  // centre. True when the aim moved.
+  bool recentre(const std::array<cv::Mat, 2>& color, double ior_radius_px,
+                const LandmarkTracker& tracker, AimedLandmark& aim);
+
   // The fixation's IOR extent (px): what the tracker followed, the surface around the aimed point
   // with zero disparity, or the object's reach from it (the silhouette `here`, or the
   // disparity-specific pixels in a wider window), whichever is larger; the last two at most
@@ -63,6 +70,11 @@ class ObjectAim {
                            double ior_radius_px);
 
  private:
+  // The object's middle around the aim (the re-aim's window) and the offset to it from the
+  // master's aimed point; false when none is found or it is an IOR radius or more away.
+  bool offsetToMiddle(const std::array<cv::Mat, 2>& color, const AimedLandmark& aim,
+                      double ior_radius_px, ObjectCentre& centre, cv::Point2d& offset);
+
   AimParams params_;
   ObjectCentreFinder object_centre_;
   ZeroDisparityFilter zero_disparity_;

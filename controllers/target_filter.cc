@@ -65,6 +65,7 @@ void TargetFilter::restart(const Eigen::Vector3d& p, double t) {
   updates_ = 1;
   started_ = true;
   window_size_ = 0;
+  moving_run_ = 0;
   remember(t);
 }
 
@@ -77,15 +78,16 @@ void TargetFilter::remember(double t) {
 }
 
 void TargetFilter::fitted(double& az_rate, double& el_rate, double& range_rate,
-                          double& sigma_per_noise) const {
+                          double& sigma_per_noise, int from, int to) const {
   az_rate = el_rate = range_rate = 0;
   sigma_per_noise = INFINITY;
-  if (window_size_ < 2) return;
+  if (to < 0) to = window_size_;
+  if (to - from < 2) return;
   double mean_t = 0;
-  for (int i = 0; i < window_size_; ++i) mean_t += window_[i].t;
-  mean_t /= window_size_;
+  for (int i = from; i < to; ++i) mean_t += window_[i].t;
+  mean_t /= to - from;
   double stt = 0, sa = 0, se = 0, sr = 0;
-  for (int i = 0; i < window_size_; ++i) {
+  for (int i = from; i < to; ++i) {
     const double dt = window_[i].t - mean_t;
     stt += dt * dt;
     sa += dt * window_[i].az;
@@ -124,6 +126,7 @@ void TargetFilter::update(const Eigen::Vector3d& p, double t) {
     --window_size_;
   }
   window_[window_size_++] = {t, az, s.el, s.range};
+  moving_run_ = movingNow() ? moving_run_ + 1 : 0;
 }
 
 void TargetFilter::rebase(const Eigen::Vector3d& p, double t) {
@@ -135,6 +138,7 @@ void TargetFilter::rebase(const Eigen::Vector3d& p, double t) {
   range_.x = s.range;
   t_ = t;
   window_size_ = 0;
+  moving_run_ = 0;
   remember(t);
 }
 
@@ -167,7 +171,34 @@ double TargetFilter::fittedRadialSpeedMS() const {
   return r;
 }
 
-bool TargetFilter::moving() const {
+bool TargetFilter::halvesAgree(bool radial) const {
+  constexpr int kMinForHalves = 6;
+  if (window_size_ < kMinForHalves) return true;
+  const int mid = window_size_ / 2;
+  double a[2], e[2], r[2], k;
+  fitted(a[0], e[0], r[0], k, 0, mid);
+  fitted(a[1], e[1], r[1], k, mid, window_size_);
+  auto alike = [](double s0, double s1, double min_each) {
+    return s0 >= min_each && s1 >= min_each && s0 <= 3 * s1 && s1 <= 3 * s0;
+  };
+  if (radial)
+    return r[0] * r[1] > 0 && alike(std::abs(r[0]), std::abs(r[1]), 0.5 * params_.min_radial_m_s);
+  const double s0 = std::hypot(a[0], e[0]) / kRad, s1 = std::hypot(a[1], e[1]) / kRad;
+  return a[0] * a[1] + e[0] * e[1] > 0 && alike(s0, s1, 0.5 * params_.min_speed_deg_s);
+}
+
+bool TargetFilter::still() const {
+  if (!started_ || window_size_ < std::min(params_.min_updates, kMotionWindow)) return false;
+  double a, e, r, k;
+  fitted(a, e, r, k);
+  const double speed = std::hypot(a, e) / kRad;
+  const double angular_sigma_deg = k * params_.direction_sigma_deg;
+  const double range_sigma = k * params_.range_sigma_per_m2 * range_.x * range_.x;
+  return speed < std::max(params_.min_speed_deg_s, 2 * angular_sigma_deg) &&
+         std::abs(r) < std::max(params_.min_radial_m_s, 2 * range_sigma);
+}
+
+bool TargetFilter::movingNow() const {
   if (!started_ || window_size_ < std::min(params_.min_updates, kMotionWindow)) return false;
   double a, e, r, k;
   fitted(a, e, r, k);
@@ -176,10 +207,10 @@ bool TargetFilter::moving() const {
   const double angular_sigma_deg = k * params_.direction_sigma_deg;
   const double range_sigma = k * params_.range_sigma_per_m2 * range_.x * range_.x;
   const double speed = std::hypot(a, e) / kRad;
-  const bool turning =
-      speed > params_.min_speed_deg_s && speed > params_.moving_sigmas * angular_sigma_deg;
-  const bool receding =
-      std::abs(r) > params_.min_radial_m_s && std::abs(r) > params_.moving_sigmas * range_sigma;
+  const bool turning = speed > params_.min_speed_deg_s &&
+                       speed > params_.moving_sigmas * angular_sigma_deg && halvesAgree(false);
+  const bool receding = std::abs(r) > params_.min_radial_m_s &&
+                        std::abs(r) > params_.moving_sigmas * range_sigma && halvesAgree(true);
   return turning || receding;
 }
 

@@ -17,16 +17,20 @@ struct TargetFilterParams {
   // Measurement noise of a triangulated point: its direction (deg) and its range relative to the
   // range squared (m per m^2: a disparity error grows the range error as z^2).
   double direction_sigma_deg = 0.05;
-  double range_sigma_per_m2 = 0.02;
+  double range_sigma_per_m2 = 0.007;
   // The target moves when the slope of a straight line fitted to its last points (at most
   // kMotionWindow, at least min_updates since the last restart or rebase) exceeds
   // min_speed_deg_s across the view or min_radial_m_s in depth, each by moving_sigmas of the
   // slope's standard deviation for the measurement noise above. The Kalman velocity, which must
-  // follow accelerations, is too noisy to tell a slow target from a still one.
+  // follow accelerations, is too noisy to tell a slow target from a still one. From 6 points
+  // on, both halves of the window must show the motion too (halvesAgree).
   double min_speed_deg_s = 3.0;
   double min_radial_m_s = 0.15;
   double moving_sigmas = 4.0;
   int min_updates = 4;
+  // ...on this many points in a row: a track that slides while the eyes converge on a still
+  // landmark looks like motion for a frame or two (table_top's bottle and book did).
+  int confirm_updates = 3;
 };
 
 class TargetFilter {
@@ -43,7 +47,10 @@ class TargetFilter {
 
   // The motion test starts again from the next point (points taken while the eyes saccade are
   // smeared and their track unsure: the test is not made on them).
-  void restartMotionTest() { window_size_ = 0; }
+  void restartMotionTest() {
+    window_size_ = 0;
+    moving_run_ = 0;
+  }
 
   // The target's position at time t, extrapolated along its velocity.
   Eigen::Vector3d positionAt(double t) const;
@@ -51,7 +58,13 @@ class TargetFilter {
   // Angular speed (deg/s) about the base point, and radial speed (m/s, positive receding).
   double angularSpeedDegS() const;
   double radialSpeedMS() const;
-  bool moving() const;
+  bool moving() const { return moving_run_ >= params_.confirm_updates; }
+  // The motion test on the window as it is now (moving() asks it on confirm_updates in a row).
+  bool movingNow() const;
+  // Whether the fitted motion is consistent with a still target: both speeds below their minimum
+  // or within two standard deviations of zero. Not the opposite of moving(): a far target that
+  // recedes at 0.5 m/s is neither surely moving nor still.
+  bool still() const;
   // The fitted line's speeds (the `moving` test's).
   double fittedAngularSpeedDegS() const;
   double fittedRadialSpeedMS() const;
@@ -75,10 +88,16 @@ class TargetFilter {
   };
   std::array<Sample, kMotionWindow> window_{};
   int window_size_ = 0;
+  int moving_run_ = 0;  // updates in a row on which movingNow() held
   void remember(double t);
   // The least-squares slopes over the window: azimuth (scaled by cos el), elevation, range; and
   // the slope's standard deviation per unit of measurement noise.
-  void fitted(double& az_rate, double& el_rate, double& range_rate, double& sigma_per_noise) const;
+  void fitted(double& az_rate, double& el_rate, double& range_rate, double& sigma_per_noise,
+              int from = 0, int to = -1) const;
+  // Whether the two halves of the window move alike (same direction, speeds within a factor of
+  // three, each at least half the minimum): a track that jumps once (sliding onto another
+  // object, a blob that leaks) makes one half steep and the other flat.
+  bool halvesAgree(bool radial) const;
   TargetFilterParams params_;
   double t_ = 0;
   int updates_ = 0;

@@ -33,7 +33,7 @@ double msSince(Clock::time_point t0) {
 }  // namespace
 
 struct VergenceController::Impl {
-  enum class Phase { Search, Verge, Pursue };
+  enum class Phase { Search, Verge, Hold, Pursue };
 
   HeadBackend& head;
   HeadKinematics kinematics;
@@ -66,6 +66,11 @@ struct VergenceController::Impl {
   TargetFilter filter;
   bool rebase_filter = false;  // the aim moved: the next point is another spot of the target
   int acquire_count = 0;       // frames in a row within acquire_deg of a moving landmark
+  // A still fixation held (PursuitParams::hold_frames): frames left, and what its end masks.
+  int hold_left = 0;
+  Eigen::Vector3d held_point = Eigen::Vector3d::Zero();
+  double held_extent_px = 0;
+  int held_index = 0;
   // While pursuing: since when the target was lost or still (NaN: it is not), whether the
   // master's error is a catch-up saccade's, what was measured and aimed at this frame.
   double lost_since = NAN, still_since = NAN;
@@ -128,11 +133,14 @@ struct VergenceController::Impl {
     std::optional<cv::Point2d> px[2];
     for (int e = 0; e < 2; ++e)
       px[e] = projectToEye(kinematics, camera(), static_cast<Eye>(e), angles_now, point);
+    // The tilt turns onto where the target will be a tilt's lag ahead.
+    const auto tilt_px = projectToEye(kinematics, camera(), aim.master, angles_now,
+                                      filter.positionAt(time_now + params.pursuit.tilt_lead_s));
     for (int e = 0; e < 2; ++e)
       if (px[e])
         target[2 + e] = angles_now[2 + e] - camera().horizontalAngle(toContinuousPixel(*px[e]).x());
-    const int m = aim.masterIndex();
-    if (px[m]) target[1] = angles_now[1] + camera().verticalAngle(toContinuousPixel(*px[m]).y());
+    if (tilt_px)
+      target[1] = angles_now[1] + camera().verticalAngle(toContinuousPixel(*tilt_px).y());
     const double gaze = angles_now[0] + 0.5 * (target[2] + target[3]);
     if (std::abs(gaze - neck.panTarget()) * 180 / M_PI > params.pursuit.neck_share_deg)
       neck.follow(limits.clamp(JointVector(gaze, 0, 0, 0))[0]);
@@ -240,6 +248,7 @@ struct VergenceController::Impl {
     frames = 0;
     coasted = 0;
     filter.restart(l.point.base_point, image_time);
+    tracker.setAdaptive(false);
     rebase_filter = false;
     acquire_count = 0;
     verge(state);
@@ -390,6 +399,7 @@ struct VergenceController::Impl {
     ++summary.fixations;
     if (pursue) {
       phase = Phase::Pursue;
+      tracker.setAdaptive(true);
       ++summary.pursuits;
       lost_since = still_since = NAN;
       catching_up = false;
@@ -398,12 +408,67 @@ struct VergenceController::Impl {
       return;
     }
     const double extent = aim_finder.convergedExtentPx(color, aim, here, tracker, iorRadiusPx());
-    ior.add(p.base_point, iorAngle(extent), INFINITY, f.index);
     spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f})", p.base_point.x(), p.base_point.y(),
                   p.base_point.z());
+    held_point = p.base_point;
+    held_extent_px = extent;
+    held_index = f.index;
+    if (params.pursuit.enabled && params.pursuit.hold_frames > 0) {
+      phase = Phase::Hold;
+      hold_left = params.pursuit.hold_frames;
+      if (obs) obs->onFixation(f);
+      return;
+    }
+    endHold(state);
+    if (obs) obs->onFixation(f);
+  }
+
+  // A still fixation's end: its region masked for the rest of the run, the neck recentred.
+  void endHold(const HeadState& state) {
+    ior.add(held_point, iorAngle(held_extent_px), INFINITY, held_index);
     phase = Phase::Search;
     if (const auto turn = neck.afterFixation(state)) head.write(*turn);
-    if (obs) obs->onFixation(f);
+  }
+
+  // Hold: the eyes stay on a fixated landmark; if it turns out to move, it is pursued.
+  void holdFrame(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
+    const JointVector& q = state.angles;
+    auto t0 = Clock::now();
+    std::array<cv::Point2d, 2> predicted;
+    for (int e = 0; e < 2; ++e) {
+      const auto px =
+          projectToEye(kinematics, camera(), static_cast<Eye>(e), q, filter.positionAt(image_time));
+      predicted[e] = px ? *px - aim.offset : aim.feature[e];
+    }
+    const bool found = tracker.update(color, predicted);
+    times.track_ms = msSince(t0);
+    --hold_left;
+    if (!found) return endHold(state);
+    aim.follow(tracker);
+    const StereoPoint p =
+        triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
+                            toContinuousPixel(aim.position[1]));
+    measureTarget(p, state.velocities);
+    spdlog::debug("hold t={:.3f} ({} left): target {:.1f} deg/s {:.3f} m/s{}, |v| {:.3f}",
+                  state.time, hold_left, filter.fittedAngularSpeedDegS(),
+                  filter.fittedRadialSpeedMS(), filter.moving() ? " moving" : "",
+                  gazeSpeedRadS(state.velocities));
+    if (targetMoves()) {
+      phase = Phase::Pursue;
+      tracker.setAdaptive(true);
+      ++summary.pursuits;
+      lost_since = still_since = NAN;
+      catching_up = false;
+      pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
+      t0 = Clock::now();
+      pursuitCommand();
+      times.command_ms += msSince(t0);
+      return;
+    }
+    if (hold_left <= 0) return endHold(state);
+    t0 = Clock::now();
+    verge(state);
+    times.command_ms += msSince(t0);
   }
 
   // Pursue: the target found near where the filter puts it, its point measured, the gaze sent
@@ -428,6 +493,9 @@ struct VergenceController::Impl {
                               toContinuousPixel(aim.position[1]));
       if (p.valid) depth_estimate = p.depth_m;
       measureTarget(p, state.velocities);
+      if (params.pursuit.recentre_frames > 0 && frames % params.pursuit.recentre_frames == 0 &&
+          aim_finder.recentre(color, iorRadiusPx(), tracker, aim))
+        rebase_filter = true;
       if (!std::isnan(lost_since)) pursuitEvent(obs, PursuitEvent::Kind::Reacquired, state.time);
       lost_since = NAN;
       const int m = aim.masterIndex();
@@ -447,7 +515,7 @@ struct VergenceController::Impl {
     } else if (state.time - lost_since > params.pursuit.lost_after_s) {
       return endPursuit(state, obs, "target lost", false);
     }
-    if (filter.moving()) {
+    if (!filter.still()) {
       still_since = NAN;
     } else if (std::isnan(still_since)) {
       still_since = state.time;
@@ -518,6 +586,7 @@ struct VergenceController::Impl {
     const bool was_verging = phase == Phase::Verge;
     neck.countFrame();
     const bool was_pursuing = phase == Phase::Pursue;
+    const bool was_holding = phase == Phase::Hold;
     const char* state_name = "search";
     bool searched = false;
     target_seen = false;
@@ -527,6 +596,9 @@ struct VergenceController::Impl {
     } else if (phase == Phase::Pursue) {
       state_name = "pursue";
       pursueFrame(state, obs, times);
+    } else if (phase == Phase::Hold) {
+      state_name = "hold";
+      holdFrame(state, obs, times);
     } else if (!neck.searchWaits(state)) {
       searchFrame(state, obs, times);
       searched = true;
@@ -544,7 +616,7 @@ struct VergenceController::Impl {
       view.images = &frame;
       view.maps = searched ? &search.maps() : nullptr;
       view.regions = searched ? &search.regions() : nullptr;
-      view.tracking = phase == Phase::Verge || phase == Phase::Pursue;
+      view.tracking = phase != Phase::Search;
       view.landmark[0] = aim.position[0];
       view.landmark[1] = aim.position[1];
       view.master = aim.master;
@@ -563,7 +635,7 @@ struct VergenceController::Impl {
     if (searched) {
       t_saliency.add(times.saliency_ms);
       t_select.add(times.select_ms);
-    } else if (was_verging || was_pursuing) {
+    } else if (was_verging || was_pursuing || was_holding) {
       t_track.add(times.track_ms);
     }
     t_command.add(times.command_ms);

@@ -93,6 +93,10 @@ struct PursuitParams {
   // Points measured while the gaze turns faster than this (rad/s: a saccade, not a pursuit)
   // restart the motion test: the track of a landmark far off the axes is not sure enough.
   double measure_max_gaze_speed_rad_s = 1.0;
+  // After a still landmark's fixation the eyes stay on it for hold_frames frames (its IOR and
+  // the neck's recentring wait): a target that moves off the line of sight at a few tenths of a
+  // m/s is seen moving only over that long, and is then pursued. 0: the search goes on at once.
+  int hold_frames = 0;
   // A moving landmark is acquired once both eyes stay within acquire_deg of it (horizontally,
   // the master vertically too) for acquire_frames frames in a row.
   double acquire_deg = 0.3;
@@ -100,6 +104,11 @@ struct PursuitParams {
   // Commands aim at where the target will be this long after the frame's read (the servos' lag
   // and the command's way to the joints), plus the images' own age.
   double lead_s = 0.03;
+  // ...the neck tilt, slower than the eyes, this long.
+  double tilt_lead_s = 0.06;
+  // Every this many frames of pursuit the aim moves onto the object's middle again
+  // (ObjectAim::recentre); 0: never.
+  int recentre_frames = 0;
   // The neck takes over when the gaze is farther than this from the neck's direction.
   double neck_share_deg = 15;
   // A master error beyond this starts a catch-up saccade (counted; the command goes there).

@@ -1,5 +1,6 @@
 # Tests mirror src/: tests/<area>/<file>_test.cc. Labels: unit (no GL), render (EGL + MuJoCo),
-# vergence, hil, viewer (a window under Xvfb), paper (the paper's experiments on small inputs).
+# vergence, hil, viewer (a window under Xvfb), paper (the paper's experiments on small inputs),
+# pursuit (moving targets: short trials against issue 27's bars).
 # python_nosan: the Python module's pytest suites (tests/python, Release tree only).
 # lint_nosan: the sources match .clang-format (SourceFormat, Release tree only). slurm_nosan: a
 # sweep through a real Slurm started on this machine (Release tree only).

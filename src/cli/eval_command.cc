@@ -1,7 +1,7 @@
-// `smart eval vergence|table1|table2|popout`: evaluations against the simulator's ground truth.
-// vergence: the closed loop on hand-made and generated scenes; table1, table2, popout: the
-// paper's Tables 1 and 2 and Fig. 14 (section 4.2). JSON on stdout, files in --out, progress on
-// stderr.
+// `smart eval vergence|table1|table2|popout|pursuit`: evaluations against the simulator's ground
+// truth. vergence: the closed loop on hand-made and generated scenes; table1, table2, popout: the
+// paper's Tables 1 and 2 and Fig. 14 (section 4.2); pursuit: moving targets. JSON on stdout, files
+// in --out, progress on stderr.
 #include <fmt/format.h>
 
 #include <cstdio>
@@ -17,6 +17,7 @@
 #include "eval/eval_parts.h"
 #include "eval/popout_eval.h"
 #include "eval/preference_eval.h"
+#include "eval/pursuit_eval.h"
 #include "eval/sweep.h"
 #include "eval/vergence_eval.h"
 #include "eval/vergence_parts.h"
@@ -302,6 +303,60 @@ void registerPopout(CLI::App* eval) {
   });
 }
 
+void registerPursuit(CLI::App* eval) {
+  auto* cmd = eval->add_subcommand(
+      "pursuit", "Smooth pursuit and vergence in depth of moving targets (issue 27)");
+  auto o = std::make_shared<PursuitEvalOptions>();
+  auto out = std::make_shared<std::string>();
+  cmd->add_option("--seeds", o->seeds,
+                  "Generated trial sets: sines in azimuth at 0.2, 0.5 and 1 Hz, one in elevation, "
+                  "an approach and recede")
+      ->default_val(o->seeds)
+      ->check(CLI::Range(0, 1000));
+  cmd->add_option("--seed", o->seed, "Seed of the first trial set")->default_val(1);
+  cmd->add_option("--duration", o->duration_s,
+                  "Simulated seconds per generated trial (0: 1.5 s plus two periods, at least "
+                  "3 s; an approach there and back)")
+      ->default_val(0)
+      ->check(CLI::Range(0.0, 3600.0));
+  cmd->add_option("--scene", o->scenes,
+                  "A hand-made motion scene run too, its first mover the target (repeatable)")
+      ->check(CLI::ExistingFile);
+  cmd->add_option("--scene-duration", o->scene_duration_s, "Simulated seconds per --scene")
+      ->default_val(o->scene_duration_s)
+      ->check(CLI::Range(0.001, 3600.0));
+  cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
+      ->default_val("icos-ica");
+  cmd->add_flag("!--no-plots", o->plots, "Write no plots");
+  addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
+  cmd->add_option("--out", *out, "Output folder: " + evalOutputList("pursuit"))
+      ->check(outputFolder())
+      ->required();
+  auto config_path = std::make_shared<std::string>();
+  addConfigOption(*cmd, *config_path);
+  auto camera = std::make_shared<CameraModelFlags>();
+  addCameraModelOption(*cmd, *camera);
+  cmd->callback([cmd, o, out, config_path, camera] {
+    o->out_dir = *out;
+    SmartConfig config = loadConfigOption(*config_path);
+    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
+    resolveCameraModelFlag(*cmd, config, *camera);
+    o->camera = config.camera.model;
+    resolveSaliencyFlags(*cmd, config, o->model, "");
+    o->model = std::string(saliencyModelName(config.saliency.model));
+    o->params = config.vergence;
+    o->saliency = config.saliency;
+    o->config = configJson(config);
+    if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
+    o->validate();
+    const auto result = evaluatePursuit(*o, [](int i, int n, const std::string& trial) {
+      std::fprintf(stderr, "[%d/%d] %s\n", i + 1, n, trial.c_str());
+    });
+    std::cout << result.markdown();
+    std::cout << "\nwrote " << *out << "/" << evalOutputList("pursuit") << "\n";
+  });
+}
+
 // `smart eval merge OUT PART...`: the parts of a sharded evaluation into what one process would
 // have written.
 void registerMerge(CLI::App* eval) {
@@ -396,6 +451,7 @@ void registerEvalCommand(CLI::App& app) {
   registerTable1(eval);
   registerTable2(eval);
   registerPopout(eval);
+  registerPursuit(eval);
 }
 
 }  // namespace smart::cli

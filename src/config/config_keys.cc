@@ -219,9 +219,14 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
   v.flag("enabled", u.enabled, "follow a moving target; off: every landmark is taken as still");
   v.number("measure_max_gaze_speed_rad_s", u.measure_max_gaze_speed_rad_s,
            "points taken while the gaze turns faster restart the motion test", 0, kUnbounded);
+  v.integer("hold_frames", u.hold_frames,
+            "after a still fixation the eyes stay this many frames (a slow move shows)", 0, 1000);
   v.number("acquire_deg", u.acquire_deg, "a moving landmark is acquired within this", 0, 10);
   v.integer("acquire_frames", u.acquire_frames, "...for this many frames in a row", 1, 1000);
   v.number("lead_s", u.lead_s, "commands aim this far ahead of the frame's read, s", 0, 1);
+  v.number("tilt_lead_s", u.tilt_lead_s, "...the neck tilt this far, s", 0, 1);
+  v.integer("recentre_frames", u.recentre_frames,
+            "the aim moves onto the object's middle every this many frames (0: never)", 0, 100000);
   v.number("neck_share_deg", u.neck_share_deg,
            "the neck takes over a gaze farther than this from it", 0, 180);
   v.number("catch_up_deg", u.catch_up_deg, "a master error beyond this is a catch-up saccade", 0,
@@ -245,6 +250,7 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
   v.number("min_radial_m_s", f.min_radial_m_s, "...or than this in depth", 0, 100);
   v.number("moving_sigmas", f.moving_sigmas, "...by this many standard deviations", 0, 100);
   v.integer("min_updates", f.min_updates, "...after this many points", 1, 1000);
+  v.integer("confirm_updates", f.confirm_updates, "...on this many points in a row", 1, 1000);
   v.leave();
   v.leave();
 }

@@ -12,6 +12,7 @@ add_library(smart_eval
   attention_eval.cc
   preference_eval.cc
   popout_eval.cc
+  pursuit_eval.cc
 )
 target_include_directories(smart_eval PUBLIC ${SMART_SOURCE_DIR})
 target_link_libraries(smart_eval PUBLIC smart_config smart_controllers smart_backends smart_attention smart_sim

@@ -41,8 +41,15 @@ struct SweepOutputs {
   static constexpr const char* plot = "sweep.png";
 };
 
-// "summary.json, results.md, ..." of evaluation `eval` (vergence, table1, table2, popout or
-// sweep); empty for another name.
+struct PursuitOutputs {
+  static constexpr const char* summary = "summary.json";
+  static constexpr const char* results = "results.md";
+  static constexpr const char* plots = "plots/TRIAL.png";
+  static constexpr const char* scenes = "scenes/TRIAL.xml";
+};
+
+// "summary.json, results.md, ..." of evaluation `eval` (vergence, table1, table2, popout,
+// pursuit or sweep); empty for another name.
 inline std::string evalOutputList(std::string_view eval) {
   auto list = [](auto... names) {
     std::string s;
@@ -59,6 +66,9 @@ inline std::string evalOutputList(std::string_view eval) {
                 Table2Outputs::fig13);
   if (eval == "popout")
     return list(PopoutOutputs::json, PopoutOutputs::markdown, PopoutOutputs::fig14);
+  if (eval == "pursuit")
+    return list(PursuitOutputs::summary, PursuitOutputs::results, PursuitOutputs::plots,
+                PursuitOutputs::scenes);
   if (eval == "sweep")
     return list(SweepOutputs::markdown, SweepOutputs::csv, SweepOutputs::items_csv,
                 SweepOutputs::plot);

@@ -122,4 +122,24 @@ void plotBarsWithRange(const std::filesystem::path& png, const std::vector<std::
   runGnuplot(png, body, {x, values, low, high});
 }
 
+void plotLines(const std::filesystem::path& png, const std::vector<double>& x,
+               const std::vector<std::pair<std::string, std::vector<double>>>& series,
+               const PlotLabels& labels) {
+  if (x.empty() || series.empty()) return;
+  std::vector<std::vector<double>> columns = {x};
+  std::string plot = "plot ";
+  for (size_t i = 0; i < series.size(); ++i) {
+    require(series[i].second.size() == x.size(), "plotLines: each series as long as x");
+    columns.push_back(series[i].second);
+    plot += (i ? ", " : "") + std::string(i ? "''" : "datafile") +
+            " using 1:" + std::to_string(i + 2) + " with lines lw 1.5 title " +
+            quoted(series[i].first);
+  }
+  const std::string body = "set title " + quoted(labels.title) + "\nset xlabel " +
+                           quoted(labels.x) + "\nset ylabel " + quoted(labels.y) +
+                           "\nset key outside bottom center horizontal\n" +
+                           "set datafile missing 'nan'\n" + plot + "\n";
+  runGnuplot(png, body, columns);
+}
+
 }  // namespace smart

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace smart {
@@ -27,5 +28,10 @@ void plotScatterWithIdentity(const std::filesystem::path& png, const std::vector
 void plotBarsWithRange(const std::filesystem::path& png, const std::vector<std::string>& labels,
                        const std::vector<double>& values, const std::vector<double>& low,
                        const std::vector<double>& high, const PlotLabels& labels_text);
+
+// Lines of y against x, one per named series (each as long as x; NaN: a gap).
+void plotLines(const std::filesystem::path& png, const std::vector<double>& x,
+               const std::vector<std::pair<std::string, std::vector<double>>>& series,
+               const PlotLabels& labels);
 
 }  // namespace smart

@@ -9,6 +9,7 @@ double LandmarkTracker::scaled(int px) const { return px * width_ / 320.0; }
 void LandmarkTracker::startBlob(const Blob& master_blob, const Blob& slave_blob, int mi) {
   mode_ = Mode::Blob;
   reference_blob_ = master_blob;
+  reference_eye_ = mi;
   std::array<Blob, 2> blobs;
   blobs[mi] = master_blob;
   blobs[1 - mi] = slave_blob;
@@ -115,6 +116,7 @@ bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images,
   position_[0] = p[0];
   position_[1] = p[1];
   extent_px_ = 0.5 * std::hypot(blobs[0].box.width, blobs[0].box.height);
+  if (adaptive_) reference_blob_ = blobs[reference_eye_];
   return true;
 }
 

@@ -59,6 +59,12 @@ class LandmarkTracker {
   bool reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,
                       const std::array<cv::Point2d, 2>& at, int max_half);
 
+  // A target that moves changes its size in the image (approaching, it grows fourfold from 2.5
+  // to 1.2 m): after every frame it is found in, a blob track takes that frame's blob (the
+  // reference eye's) as the reference the next is compared with. A template track is left as
+  // it is (a re-cut template drifts). Off (the default) while verging on a still landmark.
+  void setAdaptive(bool on) { adaptive_ = on; }
+
   Mode mode() const { return mode_; }
   cv::Point2d position(int eye) const { return position_[eye]; }
   // How well each eye's view agrees with the reference: NCC (template) or 1 for an agreeing blob.
@@ -78,6 +84,8 @@ class LandmarkTracker {
   TrackerParams params_;
   BlobLocalizer blobs_;
   Mode mode_ = Mode::Template;
+  bool adaptive_ = false;
+  int reference_eye_ = 0;
   Blob reference_blob_;
   cv::Mat template_;
   cv::Mat scratch_;

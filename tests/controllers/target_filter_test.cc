@@ -15,13 +15,13 @@ constexpr double kDt = 0.02;
 const Eigen::Vector3d kOrigin(0, 0, 0.08);
 
 // A point at azimuth az (rad), range r, at the origin's height, with the measurement noise the
-// filter assumes (direction 0.05 deg, range 2 % per m^2).
+// filter assumes (direction 0.05 deg, range 0.7 % per m^2).
 Eigen::Vector3d noisyPoint(double az, double el, double r, std::mt19937& rng) {
   std::normal_distribution<double> n(0, 1);
   const double dir = 0.05 * M_PI / 180;
   az += dir * n(rng);
   el += dir * n(rng);
-  r += 0.02 * r * r * n(rng);
+  r += 0.007 * r * r * n(rng);
   return kOrigin + r * Eigen::Vector3d(std::cos(el) * std::cos(az), std::cos(el) * std::sin(az),
                                        std::sin(el));
 }
@@ -42,7 +42,7 @@ TEST(TargetFilter, AStillTargetIsNeverTakenForAMovingOne) {
   EXPECT_EQ(moving_frames, 0) << "of " << frames;
 }
 
-TEST(TargetFilter, ATargetCrossingAt10DegPerSecondIsMovingWithinSixFrames) {
+TEST(TargetFilter, ATargetCrossingAt10DegPerSecondIsMovingWithinEightFrames) {
   std::mt19937 rng(5);
   const double rate = 10 * M_PI / 180;
   TargetFilter f;
@@ -53,7 +53,7 @@ TEST(TargetFilter, ATargetCrossingAt10DegPerSecondIsMovingWithinSixFrames) {
     if (f.moving()) first_moving = k;
   }
   ASSERT_GE(first_moving, 0);
-  EXPECT_LE(first_moving, 6);
+  EXPECT_LE(first_moving, 8);  // min_updates 4, then confirm_updates 3 in a row
   EXPECT_NEAR(f.fittedAngularSpeedDegS(), 10, 2);
 }
 

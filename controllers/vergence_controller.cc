@@ -398,14 +398,8 @@ struct VergenceController::Impl {
     f.position[1] = aim.position[1];
     ++summary.fixations;
     if (pursue) {
-      phase = Phase::Pursue;
-      tracker.setAdaptive(true);
-      ++summary.pursuits;
-      lost_since = still_since = NAN;
-      catching_up = false;
       if (obs) obs->onFixation(f);
-      pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
-      return;
+      return startPursuit(state, obs);
     }
     const double extent = aim_finder.convergedExtentPx(color, aim, here, tracker, iorRadiusPx());
     spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f})", p.base_point.x(), p.base_point.y(),
@@ -423,6 +417,28 @@ struct VergenceController::Impl {
     if (obs) obs->onFixation(f);
   }
 
+  // A fixated target moves: it is followed from here (its region is not masked).
+  void startPursuit(const HeadState& state, VergenceObserver* obs) {
+    phase = Phase::Pursue;
+    tracker.setAdaptive(true);
+    ++summary.pursuits;
+    lost_since = still_since = NAN;
+    catching_up = false;
+    pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
+  }
+
+  // Where the tracked features should be in this frame's images (taken at joints q): the
+  // filter's point at their exposure, less the aim's offset.
+  std::array<cv::Point2d, 2> predictedFeatures(const JointVector& q) const {
+    const Eigen::Vector3d expected = filter.positionAt(image_time);
+    std::array<cv::Point2d, 2> predicted;
+    for (int e = 0; e < 2; ++e) {
+      const auto px = projectToEye(kinematics, camera(), static_cast<Eye>(e), q, expected);
+      predicted[e] = px ? *px - aim.offset : aim.feature[e];
+    }
+    return predicted;
+  }
+
   // A still fixation's end: its region masked for the rest of the run, the neck recentred.
   void endHold(const HeadState& state) {
     ior.add(held_point, iorAngle(held_extent_px), INFINITY, held_index);
@@ -434,13 +450,7 @@ struct VergenceController::Impl {
   void holdFrame(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
     const JointVector& q = state.angles;
     auto t0 = Clock::now();
-    std::array<cv::Point2d, 2> predicted;
-    for (int e = 0; e < 2; ++e) {
-      const auto px =
-          projectToEye(kinematics, camera(), static_cast<Eye>(e), q, filter.positionAt(image_time));
-      predicted[e] = px ? *px - aim.offset : aim.feature[e];
-    }
-    const bool found = tracker.update(color, predicted);
+    const bool found = tracker.update(color, predictedFeatures(q));
     times.track_ms = msSince(t0);
     --hold_left;
     if (!found) return endHold(state);
@@ -454,12 +464,7 @@ struct VergenceController::Impl {
                   filter.fittedRadialSpeedMS(), filter.moving() ? " moving" : "",
                   gazeSpeedRadS(state.velocities));
     if (targetMoves()) {
-      phase = Phase::Pursue;
-      tracker.setAdaptive(true);
-      ++summary.pursuits;
-      lost_since = still_since = NAN;
-      catching_up = false;
-      pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
+      startPursuit(state, obs);
       t0 = Clock::now();
       pursuitCommand();
       times.command_ms += msSince(t0);
@@ -478,13 +483,7 @@ struct VergenceController::Impl {
     const JointVector& q = state.angles;
     auto t0 = Clock::now();
     ++frames;
-    const Eigen::Vector3d expected = filter.positionAt(image_time);
-    std::array<cv::Point2d, 2> predicted;
-    for (int e = 0; e < 2; ++e) {
-      const auto px = projectToEye(kinematics, camera(), static_cast<Eye>(e), q, expected);
-      predicted[e] = px ? *px - aim.offset : aim.feature[e];
-    }
-    target_seen = tracker.update(color, predicted);
+    target_seen = tracker.update(color, predictedFeatures(q));
     times.track_ms = msSince(t0);
     if (target_seen) {
       aim.follow(tracker);

@@ -78,12 +78,6 @@ double defaultDuration(const PursuitTrialSpec& s) {
   return 1.5 + std::max(3.0, 2 / s.frequency_hz);
 }
 
-double mean(const std::vector<double>& v) {
-  double s = 0;
-  for (double x : v) s += x;
-  return v.empty() ? NAN : s / v.size();
-}
-
 double rms(const std::vector<double>& v) {
   double s = 0;
   for (double x : v) s += x * x;
@@ -141,7 +135,6 @@ class TrialRecorder : public VergenceObserver {
     vergence_.push_back(t->vergence_error_deg);
     depth_share_.push_back(v.pursuing && std::isfinite(v.depth_m) ? v.depth_m / t->distance_m - 1
                                                                   : NAN);
-    pursuing_frames_.push_back(v.pursuing && pursuing_);
   }
 
   // The scores over the frames recorded.
@@ -188,7 +181,6 @@ class TrialRecorder : public VergenceObserver {
   PursuitTrialResult& out_;
   bool pursuing_ = false;
   std::vector<double> vergence_, depth_share_, catch_up_times_;
-  std::vector<bool> pursuing_frames_;
 };
 
 }  // namespace

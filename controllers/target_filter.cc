@@ -62,19 +62,18 @@ void TargetFilter::restart(const Eigen::Vector3d& p, double t) {
   el_ = {s.el, 0, dir_var, 0, kInitialAngularRate * kInitialAngularRate};
   range_ = {s.range, 0, range_var, 0, kInitialRadialRate * kInitialRadialRate};
   t_ = t;
-  updates_ = 1;
   started_ = true;
   window_size_ = 0;
   moving_run_ = 0;
-  remember(t);
+  remember({t, az_.x, el_.x, range_.x});
 }
 
-void TargetFilter::remember(double t) {
+void TargetFilter::remember(const Sample& sample) {
   if (window_size_ == kMotionWindow) {
     for (int i = 1; i < kMotionWindow; ++i) window_[i - 1] = window_[i];
     --window_size_;
   }
-  window_[window_size_++] = {t, az_.x, el_.x, range_.x};
+  window_[window_size_++] = sample;
 }
 
 void TargetFilter::fitted(double& az_rate, double& el_rate, double& range_rate,
@@ -116,16 +115,11 @@ void TargetFilter::update(const Eigen::Vector3d& p, double t) {
   el_.update(s.el, dir_var);
   range_.update(s.range, std::pow(params_.range_sigma_per_m2 * s.range * s.range, 2));
   t_ = t;
-  ++updates_;
   // The raw point, unwrapped next to the last one, for the motion test.
   const double az =
       window_size_ > 0 ? window_[window_size_ - 1].az + wrapped(s.az - window_[window_size_ - 1].az)
                        : s.az;
-  if (window_size_ == kMotionWindow) {
-    for (int i = 1; i < kMotionWindow; ++i) window_[i - 1] = window_[i];
-    --window_size_;
-  }
-  window_[window_size_++] = {t, az, s.el, s.range};
+  remember({t, az, s.el, s.range});
   moving_run_ = movingNow() ? moving_run_ + 1 : 0;
 }
 
@@ -139,7 +133,7 @@ void TargetFilter::rebase(const Eigen::Vector3d& p, double t) {
   t_ = t;
   window_size_ = 0;
   moving_run_ = 0;
-  remember(t);
+  remember({t, az_.x, el_.x, range_.x});
 }
 
 Eigen::Vector3d TargetFilter::positionAt(double t) const {
@@ -152,12 +146,6 @@ Eigen::Vector3d TargetFilter::velocity() const {
   const double h = 1e-3;
   return (positionAt(t_ + h) - positionAt(t_)) / h;
 }
-
-double TargetFilter::angularSpeedDegS() const {
-  return std::hypot(az_.v * std::cos(el_.x), el_.v) / kRad;
-}
-
-double TargetFilter::radialSpeedMS() const { return range_.v; }
 
 double TargetFilter::fittedAngularSpeedDegS() const {
   double a, e, r, k;

@@ -55,9 +55,6 @@ class TargetFilter {
   // The target's position at time t, extrapolated along its velocity.
   Eigen::Vector3d positionAt(double t) const;
   Eigen::Vector3d velocity() const;
-  // Angular speed (deg/s) about the base point, and radial speed (m/s, positive receding).
-  double angularSpeedDegS() const;
-  double radialSpeedMS() const;
   bool moving() const { return moving_run_ >= params_.confirm_updates; }
   // The motion test on the window as it is now (moving() asks it on confirm_updates in a row).
   bool movingNow() const;
@@ -69,9 +66,6 @@ class TargetFilter {
   double fittedAngularSpeedDegS() const;
   double fittedRadialSpeedMS() const;
   static constexpr int kMotionWindow = 12;
-  int updates() const { return updates_; }
-  double time() const { return t_; }
-  bool started() const { return started_; }
 
  private:
   // One coordinate's constant-velocity filter: x = (value, rate), covariance P.
@@ -89,7 +83,7 @@ class TargetFilter {
   std::array<Sample, kMotionWindow> window_{};
   int window_size_ = 0;
   int moving_run_ = 0;  // updates in a row on which movingNow() held
-  void remember(double t);
+  void remember(const Sample& sample);
   // The least-squares slopes over the window: azimuth (scaled by cos el), elevation, range; and
   // the slope's standard deviation per unit of measurement noise.
   void fitted(double& az_rate, double& el_rate, double& range_rate, double& sigma_per_noise,
@@ -100,7 +94,6 @@ class TargetFilter {
   bool halvesAgree(bool radial) const;
   TargetFilterParams params_;
   double t_ = 0;
-  int updates_ = 0;
   bool started_ = false;
 };
 

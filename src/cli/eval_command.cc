@@ -69,6 +69,23 @@ EvalShard shardOf(const PartFlags& f) {
   return shard;
 }
 
+// The configuration file and the flags into an evaluation's options: image size, baseline,
+// camera model, saliency model, the closed loop's and the saliency's parameters, and the full
+// configuration as recorded in its outputs.
+template <class Options>
+void applyEvalConfig(const CLI::App& cmd, const std::string& config_path, CameraModelFlags& camera,
+                     Options& o) {
+  SmartConfig config = loadConfigOption(config_path);
+  resolveCameraFlags(cmd, config, o.width, o.height, &o.baseline_m);
+  resolveCameraModelFlag(cmd, config, camera);
+  o.camera = config.camera.model;
+  resolveSaliencyFlags(cmd, config, o.model, "");
+  o.model = std::string(saliencyModelName(config.saliency.model));
+  o.params = config.vergence;
+  o.saliency = config.saliency;
+  o.config = configJson(config);
+}
+
 // `smart eval merge`'s work for the parts of any evaluation: the merged result on stdout as the
 // evaluation itself prints it (the Markdown table of vergence, the JSON of the others).
 void mergeParts(const std::vector<std::filesystem::path>& inputs, const std::string& out,
@@ -338,15 +355,7 @@ void registerPursuit(CLI::App* eval) {
   addCameraModelOption(*cmd, *camera);
   cmd->callback([cmd, o, out, config_path, camera] {
     o->out_dir = *out;
-    SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
-    resolveCameraModelFlag(*cmd, config, *camera);
-    o->camera = config.camera.model;
-    resolveSaliencyFlags(*cmd, config, o->model, "");
-    o->model = std::string(saliencyModelName(config.saliency.model));
-    o->params = config.vergence;
-    o->saliency = config.saliency;
-    o->config = configJson(config);
+    applyEvalConfig(*cmd, *config_path, *camera, *o);
     if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
     o->validate();
     const auto result = evaluatePursuit(*o, [](int i, int n, const std::string& trial) {
@@ -419,15 +428,7 @@ void registerEvalCommand(CLI::App& app) {
       o->include_hand_made = false;
       o->generated_scenes = 0;
     }
-    SmartConfig config = loadConfigOption(*config_path);
-    resolveCameraFlags(*cmd, config, o->width, o->height, &o->baseline_m);
-    resolveCameraModelFlag(*cmd, config, *camera);
-    o->camera = config.camera.model;
-    resolveSaliencyFlags(*cmd, config, o->model, "");
-    o->model = std::string(saliencyModelName(config.saliency.model));
-    o->params = config.vergence;
-    o->saliency = config.saliency;
-    o->config = configJson(config);
+    applyEvalConfig(*cmd, *config_path, *camera, *o);
     // The configuration is read (and refused) here once, and again by every part.
     if (runAsLocalParts(*parts, vergenceWorkSize(*o), *out)) return;
     const auto result = evaluateVergence(*o, [](int i, int n, const std::string& scene,

@@ -39,8 +39,6 @@ class RunLog : public VergenceObserver {
   // joint angles in radians, the pursued target's estimate and, with a simulator, its truth).
   void onFrame(const FrameView& v) override;
   void setFrameLines(bool on) { frame_lines_ = on; }
-  // The object of the last fixation (ground truth), whose truth the frame lines carry.
-  const std::string& targetObject() const { return target_object_; }
   // Writes the summary line and renames the log into place.
   void finish(const RunSummary& summary, const nlohmann::json& extra = {});
 
@@ -63,7 +61,7 @@ class RunLog : public VergenceObserver {
   std::vector<FixationRecord> fixations_;
   int outages_ = 0;
   bool frame_lines_ = false;
-  std::string target_object_;
+  std::string target_object_;  // the last fixation's object (truth): the frame lines' target
   std::function<void(const nlohmann::json&)> sink_;
 };
 

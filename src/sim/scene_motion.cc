@@ -183,10 +183,4 @@ void SceneMotion::apply(mjData* d, double t) const {
   }
 }
 
-const SceneMotion::Mover* SceneMotion::moverOf(int body_id) const {
-  for (const Mover& mover : movers_)
-    if (mover.body_id == body_id) return &mover;
-  return nullptr;
-}
-
 }  // namespace smart

@@ -34,7 +34,6 @@ class KeyframePath {
   Eigen::Vector3d velocity(double t) const;
   bool loops() const { return loop_; }
   const std::vector<Key>& keys() const { return keys_; }
-  double duration() const { return keys_.back().t - keys_.front().t; }
 
  private:
   // The segment holding t (keys_[k] .. keys_[k+1]) and the local time there, after the loop's
@@ -69,8 +68,6 @@ class SceneMotion {
   const std::vector<Mover>& movers() const { return movers_; }
   // Sets each mover's mocap position at time t (its orientation is the model's).
   void apply(mjData_* data, double t) const;
-  // The mover of a body, or nullptr when that body does not move.
-  const Mover* moverOf(int body_id) const;
 
  private:
   std::vector<Mover> movers_;

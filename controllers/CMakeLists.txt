@@ -10,6 +10,7 @@ add_library(smart_controllers
   fixation_acceptance.cc
   vergence_controller.cc
   target_filter.cc
+  fixation_watch.cc
 )
 target_include_directories(smart_controllers PUBLIC ${SMART_SOURCE_DIR})
 target_link_libraries(smart_controllers PUBLIC smart_stereo smart_saliency smart_head opencv_imgproc spdlog::spdlog)

@@ -64,6 +64,11 @@ bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
       !(smear_px <= params_.reaim_max_smear_px))
     return false;
   reaimed_ = true;
+  return moveInside(color, ior_radius_px, tracker, aim);
+}
+
+bool ObjectAim::moveInside(const std::array<cv::Mat, 2>& color, double ior_radius_px,
+                           LandmarkTracker& tracker, AimedLandmark& aim) {
   ObjectCentre c;
   cv::Point2d d;
   if (!offsetToMiddle(color, aim, ior_radius_px, c, d)) return false;

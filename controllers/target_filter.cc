@@ -100,6 +100,36 @@ void TargetFilter::fitted(double& az_rate, double& el_rate, double& range_rate,
   sigma_per_noise = 1 / std::sqrt(stt);
 }
 
+void TargetFilter::scatter(double& direction_deg, double& range_m) const {
+  direction_deg = range_m = 0;
+  const int n = window_size_;
+  if (n < 3) return;
+  double mean_t = 0, mean[3] = {0, 0, 0};
+  for (int i = 0; i < n; ++i) {
+    mean_t += window_[i].t;
+    mean[0] += window_[i].az;
+    mean[1] += window_[i].el;
+    mean[2] += window_[i].range;
+  }
+  mean_t /= n;
+  for (double& m : mean) m /= n;
+  double a, e, r, k;
+  fitted(a, e, r, k);
+  const double c = std::max(1e-6, std::cos(el_.x));
+  const double rate[3] = {a / c, e, r};  // fitted() scales the azimuth's rate by cos(el)
+  double ss_dir = 0, ss_range = 0;
+  for (int i = 0; i < n; ++i) {
+    const double dt = window_[i].t - mean_t;
+    const double res[3] = {window_[i].az - mean[0] - rate[0] * dt,
+                           window_[i].el - mean[1] - rate[1] * dt,
+                           window_[i].range - mean[2] - rate[2] * dt};
+    ss_dir += std::pow(res[0] * c, 2) + res[1] * res[1];
+    ss_range += res[2] * res[2];
+  }
+  direction_deg = std::sqrt(ss_dir / (2.0 * (n - 2))) / kRad;
+  range_m = std::sqrt(ss_range / (n - 2));
+}
+
 void TargetFilter::update(const Eigen::Vector3d& p, double t) {
   if (!started_) return restart(p, t);
   const double dt = std::max(0.0, t - t_);
@@ -192,8 +222,13 @@ bool TargetFilter::movingNow() const {
   fitted(a, e, r, k);
   // The slope's deviation for the direction's noise (per axis; the speed is the norm of two),
   // and for the range's at this range.
-  const double angular_sigma_deg = k * params_.direction_sigma_deg;
-  const double range_sigma = k * params_.range_sigma_per_m2 * range_.x * range_.x;
+  // The points' own scatter about the fitted line where it is larger than the assumed noise: a
+  // target tracked far off the axes (FixationWatch), or a track that slides, scatters more.
+  double scatter_deg, scatter_m;
+  scatter(scatter_deg, scatter_m);
+  const double angular_sigma_deg = k * std::max(params_.direction_sigma_deg, scatter_deg);
+  const double range_sigma =
+      k * std::max(params_.range_sigma_per_m2 * range_.x * range_.x, scatter_m);
   const double speed = std::hypot(a, e) / kRad;
   const bool turning = speed > params_.min_speed_deg_s &&
                        speed > params_.moving_sigmas * angular_sigma_deg && halvesAgree(false);

@@ -10,6 +10,7 @@
 
 #include "controllers/convergence.h"
 #include "controllers/fixation_acceptance.h"
+#include "controllers/fixation_watch.h"
 #include "controllers/head_ior.h"
 #include "controllers/landmark_search.h"
 #include "controllers/neck_policy.h"
@@ -64,6 +65,8 @@ struct VergenceController::Impl {
 
   // The landmark's state (position, velocity): a moving one is acquired and pursued.
   TargetFilter filter;
+  // The last still fixation's object, watched while the search goes on: pursued if it moves.
+  FixationWatch watch;
   bool rebase_filter = false;  // the aim moved: the next point is another spot of the target
   int acquire_count = 0;       // frames in a row within acquire_deg of a moving landmark
   // A still fixation held (PursuitParams::hold_frames): frames left, and what its end masks.
@@ -75,6 +78,7 @@ struct VergenceController::Impl {
   // master's error is a catch-up saccade's, what was measured and aimed at this frame.
   double lost_since = NAN, still_since = NAN;
   bool catching_up = false, target_seen = false;
+  bool moved_inside = false;  // the pursuit's track moved inside the object (once per pursuit)
   Eigen::Vector3d target_measured = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_predicted = Eigen::Vector3d::Zero();
   // The frame's read (the angles the commands start from) and its images' exposure time (late
@@ -105,7 +109,8 @@ struct VergenceController::Impl {
         aim_finder(p.aim, p.object_centre),
         convergence(p.convergence, p.control_period_s),
         acceptance(p.acceptance, p.aim, p.object_centre),
-        filter(p.pursuit.filter) {}
+        filter(p.pursuit.filter),
+        watch(p.pursuit.watch, p.tracker, p.pursuit.filter) {}
 
   const PinholeCamera& camera() const { return frame.left.camera; }
   double iorRadiusPx() const { return search.iorRadiusPx(camera()); }
@@ -171,6 +176,7 @@ struct VergenceController::Impl {
     e.kind = kind;
     e.t = t;
     e.master = aim.master;
+    e.position = aim.position[aim.masterIndex()];
     e.base_point = filter.positionAt(t);
     e.velocity = filter.velocity();
     e.error_deg = error_deg;
@@ -402,8 +408,9 @@ struct VergenceController::Impl {
       return startPursuit(state, obs);
     }
     const double extent = aim_finder.convergedExtentPx(color, aim, here, tracker, iorRadiusPx());
-    spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f})", p.base_point.x(), p.base_point.y(),
-                  p.base_point.z());
+    spdlog::debug("fixation at base ({:.3f}, {:.3f}, {:.3f}) fitted {:.2f} deg/s {:.3f} m/s",
+                  p.base_point.x(), p.base_point.y(), p.base_point.z(),
+                  filter.fittedAngularSpeedDegS(), filter.fittedRadialSpeedMS());
     held_point = p.base_point;
     held_extent_px = extent;
     held_index = f.index;
@@ -420,10 +427,12 @@ struct VergenceController::Impl {
   // A fixated target moves: it is followed from here (its region is not masked).
   void startPursuit(const HeadState& state, VergenceObserver* obs) {
     phase = Phase::Pursue;
+    watch.stop();
     tracker.setAdaptive(true);
     ++summary.pursuits;
     lost_since = still_since = NAN;
     catching_up = false;
+    moved_inside = false;
     pursuitEvent(obs, PursuitEvent::Kind::Start, state.time);
   }
 
@@ -442,6 +451,7 @@ struct VergenceController::Impl {
   // A still fixation's end: its region masked for the rest of the run, the neck recentred.
   void endHold(const HeadState& state) {
     ior.add(held_point, iorAngle(held_extent_px), INFINITY, held_index);
+    watchFixated(held_point, state);
     phase = Phase::Search;
     if (const auto turn = neck.afterFixation(state)) head.write(*turn);
   }
@@ -501,6 +511,15 @@ struct VergenceController::Impl {
       const Eigen::Vector2d uv = toContinuousPixel(aim.position[m]);
       const double error_deg =
           std::hypot(camera().horizontalAngle(uv.x()), camera().verticalAngle(uv.y())) * 180 / M_PI;
+      // Once the eyes are on the target and its images sharp, the track moves inside the object
+      // (its middle): a track started on a still landmark's rim, or left by the verge's re-aim
+      // while the target moved away, would keep its offset from the object's middle.
+      const double smear_px = gazeSpeedRadS(state.velocities) * frame.exposure_s * camera().fx;
+      if (!moved_inside && error_deg < params.pursuit.acquire_deg &&
+          smear_px <= params.aim.reaim_max_smear_px) {
+        moved_inside = true;
+        if (aim_finder.moveInside(color, iorRadiusPx(), tracker, aim)) rebase_filter = true;
+      }
       if (!catching_up && error_deg > params.pursuit.catch_up_deg) {
         catching_up = true;
         ++summary.catch_ups;
@@ -533,10 +552,35 @@ struct VergenceController::Impl {
     const Eigen::Vector3d point = filter.positionAt(image_time);
     if (stopped) {
       ior.add(point, iorAngle(tracker.extentPx()), INFINITY, fixation_index - 1);
+      watchFixated(point, state);
     } else {
       ior.addTemporary(point, iorAngle(tracker.extentPx()), state.time);
     }
     phase = Phase::Search;
+  }
+
+  // The object the tracker follows, fixated at point (still, or stopped), is watched from now.
+  void watchFixated(const Eigen::Vector3d& point, const HeadState& state) {
+    if (params.pursuit.enabled)
+      watch.start(tracker, aim, point, image_time, state.time + params.pursuit.watch.watch_s);
+  }
+
+  // The watched object moves: whatever was searched or verged on is dropped, and the object is
+  // pursued from where it is now (its fixation was made when it stood still).
+  void pursueWatched(const HeadState& state, VergenceObserver* obs, StageTimes& times) {
+    tracker.copyStateFrom(watch.tracker());
+    aim = watch.aim();
+    filter = watch.filter();
+    rebase_filter = false;
+    frames = 0;
+    target_measured = filter.positionAt(image_time);
+    depth_estimate = watch.depthM();
+    spdlog::debug("the watched object moves ({:.1f} deg/s, {:.2f} m/s): pursued",
+                  filter.fittedAngularSpeedDegS(), filter.fittedRadialSpeedMS());
+    startPursuit(state, obs);
+    const auto t0 = Clock::now();
+    pursuitCommand();
+    times.command_ms += msSince(t0);
   }
 
   void stepFrame(VergenceObserver* obs) {
@@ -589,7 +633,17 @@ struct VergenceController::Impl {
     const char* state_name = "search";
     bool searched = false;
     target_seen = false;
-    if (phase == Phase::Verge) {
+    bool watched_moves = false;
+    if (phase != Phase::Pursue && watch.active()) {
+      t0 = Clock::now();
+      watched_moves = watch.update(color, kinematics, camera(), state.angles, state.velocities,
+                                   image_time, params.pursuit.measure_max_gaze_speed_rad_s);
+      times.track_ms += msSince(t0);
+    }
+    if (watched_moves) {
+      state_name = "pursue";
+      pursueWatched(state, obs, times);
+    } else if (phase == Phase::Verge) {
       state_name = "verge";
       vergeFrame(state, obs, times);
     } else if (phase == Phase::Pursue) {
@@ -686,6 +740,7 @@ void VergenceController::reset() {
   s.aim.offset = cv::Point2d();
   s.frames = 0;
   s.neck.reset();
+  s.watch.stop();
   s.started = false;
 }
 

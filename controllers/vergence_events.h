@@ -51,6 +51,7 @@ struct PursuitEvent {
   Kind kind = Kind::Start;
   double t = 0;
   Eye master = Eye::Left;
+  cv::Point2d position;  // where the target is aimed at in the master's image (px)
   Eigen::Vector3d base_point = Eigen::Vector3d::Zero();  // the target's estimate, head base
   Eigen::Vector3d velocity = Eigen::Vector3d::Zero();    // m/s, head base
   double error_deg = 0;                                  // the master's error (catch-up)

@@ -86,10 +86,25 @@ struct NeckParams {
   int search_max_wait_frames = 25;
 };
 
+// FixationWatch (controllers/fixation_watch.h): the last still fixation's object watched.
+struct FixationWatchParams {
+  // How long after a still fixation its object is watched (s); 0: not at all.
+  double watch_s = 3.0;
+  // Frames in a row it may be missed where it should be in view before the watch ends.
+  int max_misses = 5;
+  // The object is looked for only where both eyes see it at least this far (px at 320 wide)
+  // inside their images.
+  double margin_px = 12;
+};
+
 // Pursuit: a fixated target that moves is followed (not in the paper: docs/PURSUIT.md).
 struct PursuitParams {
   bool enabled = true;
   TargetFilterParams filter;
+  // The last still fixation's object stays tracked while the search goes on: one that starts to
+  // move (it may move along the line of sight, too slowly to show over a verge's few frames)
+  // is pursued.
+  FixationWatchParams watch;
   // Points measured while the gaze turns faster than this (rad/s: a saccade, not a pursuit)
   // restart the motion test: the track of a landmark far off the axes is not sure enough.
   double measure_max_gaze_speed_rad_s = 1.0;

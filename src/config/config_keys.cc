@@ -235,6 +235,15 @@ void visitVergence(ParamVisitor& v, VergenceParams& p) {
            kUnbounded);
   v.number("still_after_s", u.still_after_s, "still longer than this: the pursuit ends", 0,
            kUnbounded);
+  FixationWatchParams& w = u.watch;
+  v.enter("watch", "FixationWatch: the last still fixation's object watched for motion");
+  v.number("watch_s", w.watch_s, "how long after its fixation it is watched, s (0: not)", 0,
+           kUnbounded);
+  v.integer("max_misses", w.max_misses, "missed this many frames in a row: the watch ends", 1,
+            100000);
+  v.number("margin_px", w.margin_px, "looked for this far inside both images (px at 320 wide)", 0,
+           160);
+  v.leave();
   TargetFilterParams& f = u.filter;
   v.enter("filter", "TargetFilter: the target's position and velocity (Kalman)");
   v.number("angular_acceleration_deg_s2", f.angular_acceleration_deg_s2,

@@ -99,7 +99,9 @@ class TrialRecorder : public VergenceObserver {
       : truth_(truth), target_(std::move(target)), out_(out) {}
 
   void onPursuit(const PursuitEvent& p) override {
-    const bool on_target = truth_.objectOnAxis(p.master) == target_;
+    // The pursued object is the one at the aim in the master's image: a watched object that
+    // starts to move is pursued from wherever the eyes look then.
+    const bool on_target = truth_.objectAt(p.master, p.position.x, p.position.y) == target_;
     switch (p.kind) {
       case PursuitEvent::Kind::Start:
         if (on_target) {

@@ -63,6 +63,8 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
     patch = centeredPatch(images[mi], at[mi], half);
     if (patch.empty() || patchContrast(patch) >= params_.template_min_contrast) break;
   }
+  // An inside smaller than the smallest template (a far ball) holds no template without
+  // background: its face's blob is all there is to follow (the loop above does not run).
   if (patch.empty() || patchContrast(patch) < params_.template_min_contrast) {
     // A plain inside: the object's face is a blob, tracked by its centroid in each eye.
     const Blob master_blob = blobs_.find(images[mi], at[mi]);
@@ -87,6 +89,22 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
   score_[si] = in_slave.score;
   extent_px_ = M_SQRT2 * (template_.cols / 2);
   return true;
+}
+
+void LandmarkTracker::copyStateFrom(const LandmarkTracker& other) {
+  // The blob localizer keeps its own buffer: both trackers are made with the same parameters.
+  params_ = other.params_;
+  mode_ = other.mode_;
+  adaptive_ = other.adaptive_;
+  reference_eye_ = other.reference_eye_;
+  reference_blob_ = other.reference_blob_;
+  other.template_.copyTo(template_);
+  width_ = other.width_;
+  for (int e = 0; e < 2; ++e) {
+    position_[e] = other.position_[e];
+    score_[e] = other.score_[e];
+  }
+  extent_px_ = other.extent_px_;
 }
 
 bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images,

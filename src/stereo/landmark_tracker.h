@@ -65,6 +65,11 @@ class LandmarkTracker {
   // it is (a re-cut template drifts). Off (the default) while verging on a still landmark.
   void setAdaptive(bool on) { adaptive_ = on; }
 
+  // This tracker becomes a copy of `other`'s track (its template copied into this one's own
+  // buffer, which is reused when the sizes agree): a second track of the same landmark that
+  // goes on independently (FixationWatch).
+  void copyStateFrom(const LandmarkTracker& other);
+
   Mode mode() const { return mode_; }
   cv::Point2d position(int eye) const { return position_[eye]; }
   // How well each eye's view agrees with the reference: NCC (template) or 1 for an agreeing blob.

@@ -42,6 +42,26 @@ TEST(TargetFilter, AStillTargetIsNeverTakenForAMovingOne) {
   EXPECT_EQ(moving_frames, 0) << "of " << frames;
 }
 
+TEST(TargetFilter, PointsThatScatterMoreThanAssumedAreNotTakenForMotion) {
+  // A still target far off the axes (FixationWatch) at 3 m whose range scatters three times
+  // the assumed 0.7 % per m^2: judged against the assumed noise alone, its chance slopes read
+  // as motion in depth; judged against the points' own scatter, they do not.
+  std::mt19937 rng(11);
+  std::normal_distribution<double> n(0, 1);
+  int moving_frames = 0, frames = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    TargetFilter f;
+    auto point = [&] { return noisyPoint(0.2, 0.05, 3.0 + 3 * 0.007 * 9 * n(rng), rng); };
+    f.restart(point(), 0);
+    for (int k = 1; k < 40; ++k) {
+      f.update(point(), k * kDt);
+      moving_frames += f.moving();
+      ++frames;
+    }
+  }
+  EXPECT_EQ(moving_frames, 0) << "of " << frames;
+}
+
 TEST(TargetFilter, ATargetCrossingAt10DegPerSecondIsMovingWithinEightFrames) {
   std::mt19937 rng(5);
   const double rate = 10 * M_PI / 180;

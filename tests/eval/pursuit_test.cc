@@ -5,6 +5,7 @@
 
 #include <cmath>
 #include <fstream>
+#include <regex>
 
 #include "core/atomic_file.h"
 #include "core/image_io.h"
@@ -107,6 +108,34 @@ TEST(PursuitRegression, WithoutPursuitTheSameBallIsNotHeld) {
   const PursuitTrialResult r = runPursuitTrial(projectDataDir() / "scenes" / "pendulum_ball.xml",
                                                pendulum, "ball_swing", 4.0, o);
   EXPECT_THAT(pursuitTrialFailures(r), ::testing::Not(::testing::IsEmpty()));
+}
+
+// A ball that stands still for 1.5 s and then recedes along the line of sight at 0.5 m/s: it is
+// fixated as a still object, and the watch on it (FixationWatch) starts the pursuit once it
+// moves. Without the watch it is never pursued: a verge's few frames do not show that motion.
+TEST(PursuitRegression, AFixatedBallThatStartsToRecedeIsPursued) {
+  const std::filesystem::path dir = test::makeTempDir("pursuit-late");
+  PursuitTrialSpec spec = pursuitTrials(1, 1).back();
+  ASSERT_EQ(spec.kind, "approach");
+  const std::string xml =
+      pursuitSceneXml(spec, headIncludePathFor(dir / "late.xml", headModelFile()));
+  const std::regex data("trajectory:ball_target\" data=\"[^\"]*\"");
+  const std::string late = std::regex_replace(
+      xml, data,
+      "trajectory:ball_target\" data=\"0 1.2 0.05 1.2; 1.5 1.2 0.05 1.2; 1.6 1.225 0.05 1.2; "
+      "1.7 1.275 0.05 1.2; 3.5 2.175 0.05 1.2\"");
+  ASSERT_NE(late, xml);
+  writeTextAtomically(dir / "late.xml", late);
+  PursuitEvalOptions o;
+  const PursuitTrialResult watched = runPursuitTrial(dir / "late.xml", spec, "ball_target", 2.2, o);
+  EXPECT_GE(watched.pursuits, 1) << watched.json().dump();
+  EXPECT_GT(watched.acquire_s, 1.5);
+  EXPECT_LT(watched.acquire_s, 2.0);
+  o.params.pursuit.watch.watch_s = 0;
+  const PursuitTrialResult unwatched =
+      runPursuitTrial(dir / "late.xml", spec, "ball_target", 2.2, o);
+  EXPECT_EQ(unwatched.pursuits, 0) << unwatched.json().dump();
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -11,7 +11,8 @@ FixationWatch::FixationWatch(const FixationWatchParams& params, const TrackerPar
     : params_(params), tracker_(tracker), filter_(filter) {}
 
 void FixationWatch::start(const LandmarkTracker& tracker, const AimedLandmark& aim,
-                          const Eigen::Vector3d& point, double t, double until) {
+                          const Eigen::Vector3d& point, double t, double until,
+                          double template_depth_m) {
   active_ = params_.watch_s > 0 && until > t;
   if (!active_) return;
   tracker_.copyStateFrom(tracker);
@@ -20,6 +21,7 @@ void FixationWatch::start(const LandmarkTracker& tracker, const AimedLandmark& a
   until_ = until;
   misses_ = 0;
   depth_m_ = NAN;
+  template_depth_m_ = template_depth_m;
 }
 
 bool FixationWatch::update(const std::array<cv::Mat, 2>& color, const HeadKinematics& kinematics,
@@ -42,6 +44,7 @@ bool FixationWatch::update(const std::array<cv::Mat, 2>& color, const HeadKinema
       return false;
     predicted[e] = *px - aim_.offset;
   }
+  if (depth_m_ > 0) tracker_.setTemplateScale(template_depth_m_ / depth_m_);
   if (!tracker_.update(color, predicted)) {
     active_ = ++misses_ < params_.max_misses;
     return false;

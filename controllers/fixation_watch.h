@@ -20,10 +20,10 @@ class FixationWatch {
   FixationWatch(const FixationWatchParams& params, const TrackerParams& tracker,
                 const TargetFilterParams& filter);
 
-  // Watches the object `tracker` follows (aimed at as `aim`), fixated at `point` (head-base
-  // frame) at time t, until `until`.
+  // Watches the object `tracker` follows (aimed at as `aim`, its template cut at depth
+  // template_depth_m), fixated at `point` (head-base frame) at time t, until `until`.
   void start(const LandmarkTracker& tracker, const AimedLandmark& aim, const Eigen::Vector3d& point,
-             double t, double until);
+             double t, double until, double template_depth_m);
   void stop() { active_ = false; }
   bool active() const { return active_; }
 
@@ -41,6 +41,7 @@ class FixationWatch {
   const TargetFilter& filter() const { return filter_; }
   // The depth of the last point measured (StereoPoint::depth_m).
   double depthM() const { return depth_m_; }
+  double templateDepthM() const { return template_depth_m_; }
 
  private:
   FixationWatchParams params_;
@@ -48,7 +49,7 @@ class FixationWatch {
   AimedLandmark aim_;
   TargetFilter filter_;
   double until_ = 0;
-  double depth_m_ = NAN;
+  double depth_m_ = NAN, template_depth_m_ = NAN;
   int misses_ = 0;
   bool active_ = false;
 };

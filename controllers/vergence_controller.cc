@@ -62,6 +62,10 @@ struct VergenceController::Impl {
   int coasted = 0;  // frames in a row the landmark was lost in a fast turn's smeared images
   double saliency = 0, stereo_saliency = 0;
   double depth_estimate = NAN;
+  // The depth the tracker's template was cut at, and its cut count then: a pursued target's
+  // template is matched at the size it has now (LandmarkTracker::setTemplateScale).
+  double template_depth_m = NAN;
+  int template_cuts = 0;
 
   // The landmark's state (position, velocity): a moving one is acquired and pursued.
   TargetFilter filter;
@@ -240,6 +244,8 @@ struct VergenceController::Impl {
       return;
     }
     phase = Phase::Verge;
+    template_depth_m = l.point.depth_m;
+    template_cuts = tracker.templateCuts();
     aim.master = l.master;
     estimate = l.point.base_point;
     chosen_point = l.point.base_point;
@@ -262,6 +268,13 @@ struct VergenceController::Impl {
 
   // The tracked point in 3-D, from the tracked features at joints q (unchanged where the lines of
   // sight do not meet): where the landmark is looked for next frame.
+  // A template cut since the last frame (a re-aim, a move inside) was cut at about this depth.
+  void noteTemplateCut() {
+    if (tracker.templateCuts() == template_cuts) return;
+    template_cuts = tracker.templateCuts();
+    template_depth_m = depth_estimate;
+  }
+
   void estimateFromFeatures(const JointVector& q) {
     const StereoPoint tracked =
         triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
@@ -300,6 +313,7 @@ struct VergenceController::Impl {
         triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
                             toContinuousPixel(aim.position[1]));
     if (p.valid) depth_estimate = p.depth_m;
+    noteTemplateCut();
     measureTarget(p, state.velocities);
     const ConvergenceReading r =
         convergence.update(camera(), aim.position, aim.master, state.velocities);
@@ -493,6 +507,7 @@ struct VergenceController::Impl {
     const JointVector& q = state.angles;
     auto t0 = Clock::now();
     ++frames;
+    if (depth_estimate > 0) tracker.setTemplateScale(template_depth_m / depth_estimate);
     target_seen = tracker.update(color, predictedFeatures(q));
     times.track_ms = msSince(t0);
     if (target_seen) {
@@ -501,6 +516,7 @@ struct VergenceController::Impl {
           triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.position[0]),
                               toContinuousPixel(aim.position[1]));
       if (p.valid) depth_estimate = p.depth_m;
+      noteTemplateCut();
       measureTarget(p, state.velocities);
       if (params.pursuit.recentre_frames > 0 && frames % params.pursuit.recentre_frames == 0 &&
           aim_finder.recentre(color, iorRadiusPx(), tracker, aim))
@@ -562,7 +578,8 @@ struct VergenceController::Impl {
   // The object the tracker follows, fixated at point (still, or stopped), is watched from now.
   void watchFixated(const Eigen::Vector3d& point, const HeadState& state) {
     if (params.pursuit.enabled)
-      watch.start(tracker, aim, point, image_time, state.time + params.pursuit.watch.watch_s);
+      watch.start(tracker, aim, point, image_time, state.time + params.pursuit.watch.watch_s,
+                  template_depth_m);
   }
 
   // The watched object moves: whatever was searched or verged on is dropped, and the object is
@@ -571,6 +588,8 @@ struct VergenceController::Impl {
     tracker.copyStateFrom(watch.tracker());
     aim = watch.aim();
     filter = watch.filter();
+    template_depth_m = watch.templateDepthM();
+    template_cuts = tracker.templateCuts();
     rebase_filter = false;
     frames = 0;
     target_measured = filter.positionAt(image_time);

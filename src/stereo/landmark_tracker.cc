@@ -1,6 +1,8 @@
 #include "stereo/landmark_tracker.h"
 
+#include <algorithm>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 namespace smart {
 
@@ -18,6 +20,28 @@ void LandmarkTracker::startBlob(const Blob& master_blob, const Blob& slave_blob,
   position_[1] = p[1];
   score_[0] = score_[1] = 1;
   extent_px_ = 0.5 * std::hypot(master_blob.box.width, master_blob.box.height);
+}
+
+void LandmarkTracker::cutTemplate(const cv::Mat& patch) {
+  patch.copyTo(template_);
+  template_scale_ = 1;
+  ++cuts_;
+}
+
+void LandmarkTracker::setTemplateScale(double scale) {
+  if (mode_ != Mode::Template || template_.empty() || !std::isfinite(scale)) return;
+  scale = std::clamp(scale, 0.25, 4.0);
+  if (std::abs(scale / template_scale_ - 1) < 0.03) return;
+  const int half = std::max(2, static_cast<int>(std::lround(0.5 * (template_.cols - 1) * scale)));
+  const int side = 2 * half + 1;
+  if (side == template_.cols) {
+    template_scale_ = 1;
+  } else {
+    cv::resize(template_, scaled_template_, cv::Size(side, side), 0, 0,
+               scale < 1 ? cv::INTER_AREA : cv::INTER_LINEAR);
+    template_scale_ = scale;
+  }
+  extent_px_ = M_SQRT2 * half;
 }
 
 bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLandmark& l,
@@ -46,7 +70,7 @@ bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLa
     if (reason) *reason = "landmark has neither a plain face nor texture to localise it";
     return false;
   }
-  patch.copyTo(template_);
+  cutTemplate(patch);
   mode_ = Mode::Template;
   score_[0] = score_[1] = l.ncc;
   extent_px_ = M_SQRT2 * (template_.cols / 2);
@@ -82,7 +106,7 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
   const TemplateMatch in_master = matchTemplateNear(images[mi], patch, at[mi], 1, 1, scratch_);
   const TemplateMatch in_slave = matchTemplateNear(images[si], patch, at[si], sx, sy, scratch_);
   if (!in_master.found || !in_slave.found || in_slave.score < params_.min_ncc) return false;
-  patch.copyTo(template_);
+  cutTemplate(patch);
   position_[mi] = in_master.center;
   position_[si] = in_slave.center;
   score_[mi] = in_master.score;
@@ -99,6 +123,9 @@ void LandmarkTracker::copyStateFrom(const LandmarkTracker& other) {
   reference_eye_ = other.reference_eye_;
   reference_blob_ = other.reference_blob_;
   other.template_.copyTo(template_);
+  other.scaled_template_.copyTo(scaled_template_);
+  template_scale_ = other.template_scale_;
+  cuts_ = other.cuts_;
   width_ = other.width_;
   for (int e = 0; e < 2; ++e) {
     position_[e] = other.position_[e];
@@ -144,7 +171,8 @@ bool LandmarkTracker::updateTemplate(const std::array<cv::Mat, 2>& images,
   const int sx = static_cast<int>(std::lround(scaled(params_.search_x)));
   const int sy = static_cast<int>(std::lround(scaled(params_.search_y)));
   for (int e = 0; e < 2; ++e) {
-    const TemplateMatch m = matchTemplateNear(images[e], template_, predicted[e], sx, sy, scratch_);
+    const TemplateMatch m =
+        matchTemplateNear(images[e], activeTemplate(), predicted[e], sx, sy, scratch_);
     score_[e] = m.found ? m.score : -1;
     if (m.found && m.score >= params_.min_ncc)
       position_[e] = m.center;

@@ -65,6 +65,14 @@ class LandmarkTracker {
   // it is (a re-cut template drifts). Off (the default) while verging on a still landmark.
   void setAdaptive(bool on) { adaptive_ = on; }
 
+  // A template track of a target that moves in depth: its template is matched at `scale` times
+  // the size it was cut at (cut at 1.7 m, the target now at 2.3 m: 0.74), resized from the cut
+  // (a re-cut template drifts) once the scale differs by 3 % from the one in use. A new cut
+  // starts at 1. Blob tracks are left alone (their reference adapts: setAdaptive).
+  void setTemplateScale(double scale);
+  // How many templates were cut so far (start, reanchorInside): a new count is a new template.
+  int templateCuts() const { return cuts_; }
+
   // This tracker becomes a copy of `other`'s track (its template copied into this one's own
   // buffer, which is reused when the sizes agree): a second track of the same landmark that
   // goes on independently (FixationWatch).
@@ -93,6 +101,13 @@ class LandmarkTracker {
   int reference_eye_ = 0;
   Blob reference_blob_;
   cv::Mat template_;
+  cv::Mat scaled_template_;  // template_ at template_scale_ (setTemplateScale), when not 1
+  double template_scale_ = 1;
+  int cuts_ = 0;
+  const cv::Mat& activeTemplate() const {
+    return template_scale_ == 1 ? template_ : scaled_template_;
+  }
+  void cutTemplate(const cv::Mat& patch);
   cv::Mat scratch_;
   int width_ = 320;
   cv::Point2d position_[2];

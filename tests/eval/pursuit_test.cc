@@ -110,6 +110,23 @@ TEST(PursuitRegression, WithoutPursuitTheSameBallIsNotHeld) {
   EXPECT_THAT(pursuitTrialFailures(r), ::testing::Not(::testing::IsEmpty()));
 }
 
+// Trial set 1's approach and recede (0.5 m/s, 0.5-2.5 m), 6 s: fixated as a still ball, found
+// receding by the watch, pursued in depth with its template matched at the ball's size: the
+// approach bars (vergence RMS, depth RMS), held >= 90 %.
+TEST(PursuitRegression, ABallApproachingAndRecedingMeetsTheDepthBars) {
+  const std::filesystem::path dir = test::makeTempDir("pursuit-approach");
+  const PursuitTrialSpec spec = pursuitTrials(1, 1).back();
+  ASSERT_EQ(spec.kind, "approach");
+  const std::filesystem::path file = dir / (spec.name + ".xml");
+  writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+  const PursuitTrialResult r =
+      runPursuitTrial(file, spec, "ball_target", 6.0, PursuitEvalOptions{});
+  EXPECT_THAT(pursuitTrialFailures(r), ::testing::IsEmpty()) << r.json().dump();
+  EXPECT_GE(r.held_share, 0.9);
+  EXPECT_EQ(r.losses, 0);
+  std::filesystem::remove_all(dir);
+}
+
 // A ball that stands still for 1.5 s and then recedes along the line of sight at 0.5 m/s: it is
 // fixated as a still object, and the watch on it (FixationWatch) starts the pursuit once it
 // moves. Without the watch it is never pursued: a verge's few frames do not show that motion.

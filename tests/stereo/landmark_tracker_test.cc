@@ -172,5 +172,57 @@ TEST(LandmarkTrackerInside, AStructurelessInsideIsNotAnchoredOn) {
                                    {cv::Point2d(151.5, 120), cv::Point2d(131.5, 120)}, 7));
 }
 
+// A grey image with a textured disc of radius 24 * scale px at its centre: the same texture seen
+// from 1 / scale times as far.
+cv::Mat texturedDisc(double scale) {
+  cv::Mat texture(64, 64, CV_8UC3);
+  cv::RNG rng(5);
+  rng.fill(texture, cv::RNG::UNIFORM, 0, 255);
+  cv::GaussianBlur(texture, texture, cv::Size(5, 5), 1.2);
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(128, 128, 128));
+  const int side = static_cast<int>(std::lround(64 * scale)) | 1;
+  cv::Mat scaled;
+  cv::resize(texture, scaled, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+  cv::Mat mask(side, side, CV_8UC1, cv::Scalar(0));
+  cv::circle(mask, {side / 2, side / 2}, static_cast<int>(24 * scale), 255, -1);
+  scaled.copyTo(image(cv::Rect(160 - side / 2, 120 - side / 2, side, side)), mask);
+  return image;
+}
+
+// A template track of a target that recedes to 1.6 times its distance: matched at the size it
+// was cut, it is lost; matched at 1 / 1.6 of it (setTemplateScale), it is found where it is. A
+// copy (copyStateFrom) goes on with its own template when the original cuts another.
+TEST(LandmarkTrackerScale, ATemplateMatchedAtTheTargetsSizeFollowsItInDepth) {
+  const std::array<cv::Mat, 2> near = {texturedDisc(1), texturedDisc(1)};
+  StereoLandmark landmark;
+  landmark.master = Eye::Left;
+  landmark.position[0] = landmark.position[1] = {160, 120};
+  landmark.ncc = 1;
+  LandmarkTracker tracker;
+  std::string reason;
+  ASSERT_TRUE(tracker.start(near, landmark, &reason)) << reason;
+  ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Template);
+  const int cuts = tracker.templateCuts();
+  LandmarkTracker copy;
+  copy.copyStateFrom(tracker);
+
+  const std::array<cv::Mat, 2> far = {texturedDisc(1 / 1.6), texturedDisc(1 / 1.6)};
+  const std::array<cv::Point2d, 2> at = {cv::Point2d(160, 120), cv::Point2d(160, 120)};
+  EXPECT_FALSE(tracker.update(far, at)) << "NCC " << tracker.score(0);
+  tracker.setTemplateScale(1 / 1.6);
+  EXPECT_EQ(tracker.templateCuts(), cuts) << "a scale is not a cut";
+  ASSERT_TRUE(tracker.update(far, at)) << "NCC " << tracker.score(0);
+  for (int e = 0; e < 2; ++e) {
+    EXPECT_NEAR(tracker.position(e).x, 160, 1.0);
+    EXPECT_NEAR(tracker.position(e).y, 120, 1.0);
+  }
+
+  // The original starts on the far image (a new cut); the copy still holds the near template.
+  ASSERT_TRUE(tracker.start(far, landmark, &reason)) << reason;
+  EXPECT_GT(tracker.templateCuts(), cuts);
+  EXPECT_TRUE(copy.update(near, at)) << "NCC " << copy.score(0);
+  EXPECT_FALSE(copy.update(far, at));
+}
+
 }  // namespace
 }  // namespace smart

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 #include <mujoco/mujoco.h>
 
+#include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <cmath>
@@ -14,6 +15,13 @@ namespace smart {
 namespace {
 
 constexpr std::string_view kTrajectoryPrefix = "trajectory:";
+constexpr std::string_view kGaitPrefix = "gait:";
+// A walker's limbs swing fully from this pace (m/s) on; slower, in proportion.
+constexpr double kFullGaitSpeed = 0.5;
+// Slower than this (m/s) a walker keeps the heading it had.
+constexpr double kHeadingMinSpeed = 0.05;
+constexpr std::array<std::string_view, 6> kGaitJoints = {"hip_l",  "hip_r",      "knee_l",
+                                                         "knee_r", "shoulder_l", "shoulder_r"};
 // A loop's last key must be at its first key's position within this (m).
 constexpr double kLoopClosureM = 1e-6;
 
@@ -67,6 +75,12 @@ KeyframePath::KeyframePath(std::vector<Key> keys, bool loop, const std::string& 
 
 Eigen::Vector3d KeyframePath::tangent(int k) const {
   const int n = static_cast<int>(keys_.size());
+  // A key where the body stands (at the position of the key before or after it): zero, so it
+  // stands there exactly, without the overshoot a chord tangent gives next to a rest.
+  auto same = [&](int a, int b) {
+    return (keys_[a].position - keys_[b].position).norm() <= kLoopClosureM;
+  };
+  if ((k > 0 && same(k, k - 1)) || (k < n - 1 && same(k, k + 1))) return Eigen::Vector3d::Zero();
   if (k > 0 && k < n - 1)
     return (keys_[k + 1].position - keys_[k - 1].position) / (keys_[k + 1].t - keys_[k - 1].t);
   // The ends: at rest (position and velocity continuous with the rest before and after), or
@@ -151,6 +165,28 @@ KeyframePath parseTrajectory(std::string_view data, const std::string& where) {
   return KeyframePath(std::move(keys), loop, where);
 }
 
+GaitSpec parseGait(std::string_view data, const std::string& where) {
+  GaitSpec g;
+  const std::vector<std::string_view> w = words(data);
+  for (size_t i = 0; i < w.size(); i += 2) {
+    double* value = w[i] == "stride" ? &g.stride_m
+                    : w[i] == "hip"  ? &g.hip_deg
+                    : w[i] == "knee" ? &g.knee_deg
+                    : w[i] == "arm"  ? &g.arm_deg
+                                     : nullptr;
+    if (!value)
+      throw SmartError(fmt::format(
+          "{}: unknown key '{}', expected \"stride M hip DEG knee DEG arm DEG\" (pairs optional)",
+          where, w[i]));
+    if (i + 1 >= w.size() || !parseNumber(w[i + 1], *value))
+      throw SmartError(fmt::format("{}: '{}' needs a finite number after it", where, w[i]));
+    if (*value < 0 || (value == &g.stride_m && *value <= 0))
+      throw SmartError(fmt::format("{}: '{}' is {}, expected {}", where, w[i], *value,
+                                   value == &g.stride_m ? "> 0 m" : ">= 0 degrees"));
+  }
+  return g;
+}
+
 SceneMotion::SceneMotion(const mjModel* m, const std::filesystem::path& file) {
   std::set<int> bodies;
   for (int i = 0; i < m->ntext; ++i) {
@@ -174,12 +210,110 @@ SceneMotion::SceneMotion(const mjModel* m, const std::filesystem::path& file) {
     movers_.push_back(
         {b, m->body_mocapid[b], body, parseTrajectory(m->text_data + m->text_adr[i], where)});
   }
+  for (int i = 0; i < m->ntext; ++i) {
+    const char* raw = mj_id2name(m, mjOBJ_TEXT, i);
+    const std::string_view name = raw ? raw : "";
+    if (!name.starts_with(kGaitPrefix)) continue;
+    const std::string where = fmt::format("{}: custom text '{}'", file.string(), name);
+    const std::string body(trim(name.substr(kGaitPrefix.size())));
+    Walker w;
+    for (size_t k = 0; k < movers_.size(); ++k)
+      if (movers_[k].name == body) w.mover = static_cast<int>(k);
+    if (w.mover < 0)
+      throw SmartError(where + ": '" + body +
+                       "' has no trajectory (a gait walks a body along its \"trajectory:" + body +
+                       "\")");
+    w.gait = parseGait(m->text_data + m->text_adr[i], where);
+    for (size_t j = 0; j < kGaitJoints.size(); ++j) {
+      const std::string joint = body + "_" + std::string(kGaitJoints[j]);
+      const int id = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+      if (id < 0 || m->jnt_type[id] != mjJNT_HINGE)
+        throw SmartError(where + ": the walker needs a hinge joint named '" + joint + "'");
+      w.qpos[j] = m->jnt_qposadr[id];
+      w.dof[j] = m->jnt_dofadr[id];
+    }
+    // The tables: the distance walked (the trapezoid rule on the speed) and the heading.
+    const KeyframePath& path = movers_[w.mover].path;
+    const double t0 = path.keys().front().t, t1 = path.keys().back().t;
+    const int n = static_cast<int>(std::ceil((t1 - t0) / kTableStepS)) + 1;
+    double heading = NAN, speed_before = 0, walked = 0;
+    for (int k = 0; k < n; ++k) {
+      const Eigen::Vector3d v = path.velocity(t0 + k * kTableStepS);
+      const double speed = v.norm(), ground = std::hypot(v.x(), v.y());
+      if (k > 0) walked += 0.5 * (speed + speed_before) * kTableStepS;
+      speed_before = speed;
+      if (ground > kHeadingMinSpeed) {
+        const double h = std::atan2(v.y(), v.x());
+        heading = std::isnan(heading) ? h : heading + std::remainder(h - heading, 2 * M_PI);
+      }
+      w.distance.push_back(walked);
+      w.heading.push_back(heading);
+    }
+    // Before it first moves it faces the way it will go.
+    const auto moving =
+        std::find_if(w.heading.begin(), w.heading.end(), [](double h) { return !std::isnan(h); });
+    const double first = moving == w.heading.end() ? 0.0 : *moving;
+    for (double& h : w.heading)
+      if (std::isnan(h)) h = first;
+    walkers_.push_back(std::move(w));
+  }
+}
+
+void SceneMotion::tableIndex(const Walker& w, double t, int& i, double& frac, int& periods) const {
+  const KeyframePath& path = movers_[w.mover].path;
+  const double t0 = path.keys().front().t, t1 = path.keys().back().t;
+  periods = 0;
+  if (path.loops()) {
+    const double period = t1 - t0;
+    periods = static_cast<int>(std::floor((t - t0) / period));
+    t -= periods * period;
+  }
+  const double x = std::clamp((t - t0) / kTableStepS, 0.0, double(w.distance.size() - 1));
+  i = std::min(static_cast<int>(x), static_cast<int>(w.distance.size()) - 2);
+  frac = x - i;
+}
+
+double SceneMotion::distanceAt(const Walker& w, double t) const {
+  int i = 0, periods = 0;
+  double frac = 0;
+  tableIndex(w, t, i, frac, periods);
+  return periods * w.distance.back() + w.distance[i] + frac * (w.distance[i + 1] - w.distance[i]);
+}
+
+double SceneMotion::headingAt(const Walker& w, double t) const {
+  int i = 0, periods = 0;
+  double frac = 0;
+  tableIndex(w, t, i, frac, periods);
+  return w.heading[i] + frac * (w.heading[i + 1] - w.heading[i]);
 }
 
 void SceneMotion::apply(mjData* d, double t) const {
   for (const Mover& mover : movers_) {
     const Eigen::Vector3d p = mover.path.position(t);
     for (int i = 0; i < 3; ++i) d->mocap_pos[3 * mover.mocap_id + i] = p[i];
+  }
+  constexpr double kRad = M_PI / 180;
+  for (const Walker& w : walkers_) {
+    const Mover& mover = movers_[w.mover];
+    const double yaw = headingAt(w, t);
+    double* q = d->mocap_quat + 4 * mover.mocap_id;
+    q[0] = std::cos(0.5 * yaw);
+    q[1] = q[2] = 0;
+    q[3] = std::sin(0.5 * yaw);
+    // The gait cycle: the left leg forward at phase pi/2; the knee of the leg that swings
+    // forward bends; each arm swings against its leg.
+    const double phase = 2 * M_PI * distanceAt(w, t) / w.gait.stride_m;
+    const double a = std::min(1.0, mover.path.velocity(t).norm() / kFullGaitSpeed);
+    const double swing = a * std::sin(phase), bend = a * std::cos(phase);
+    const double hip = w.gait.hip_deg * kRad, knee = w.gait.knee_deg * kRad;
+    const double arm = w.gait.arm_deg * kRad;
+    const double angles[6] = {
+        hip * swing,  -hip * swing, knee * std::max(0.0, bend), knee * std::max(0.0, -bend),
+        -arm * swing, arm * swing};
+    for (int j = 0; j < 6; ++j) {
+      d->qpos[w.qpos[j]] = angles[j];
+      d->qvel[w.dof[j]] = 0;
+    }
   }
 }
 

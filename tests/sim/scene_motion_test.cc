@@ -4,6 +4,7 @@
 
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <mujoco/mujoco.h>
 
 #include <cmath>
 
@@ -73,6 +74,16 @@ TEST(KeyframePath, SampledSinusoidFollowsTheSineClosely) {
   const KeyframePath path = parseTrajectory(data, "t");
   for (double t = 0; t < 4; t += 0.0137)
     EXPECT_NEAR(path.position(t).y(), 0.2 * std::sin(M_PI * t), 1e-4) << t;
+}
+
+TEST(KeyframePath, AKeyAtTheSamePlaceAsItsNeighbourIsARestWithoutOvershoot) {
+  // Standing from 0 to 1 s, then off along x: a chord tangent at t = 1 would move the body
+  // backwards before it starts.
+  const KeyframePath path = parseTrajectory("0 0 0 0; 1 0 0 0; 2 1 0 0; 3 3 0 0", "t");
+  for (double t = 0; t <= 1.5; t += 0.01) EXPECT_GE(path.position(t).x(), 0) << t;
+  EXPECT_EQ(path.velocity(1.0).norm(), 0);
+  EXPECT_EQ(path.position(0.5), Eigen::Vector3d::Zero());
+  EXPECT_GT(path.velocity(2.0).x(), 0);
 }
 
 TEST(KeyframePath, MalformedDataIsRefusedNamingTheItem) {
@@ -152,10 +163,94 @@ TEST(SceneMotion, MujocoHeadMovesTheBodyEveryStepAndResetsIt) {
 }
 
 TEST(SceneMotion, TheHandMadeMovingScenesLoad) {
-  for (const char* name : {"pendulum_ball.xml"}) {
+  for (const char* name : {"pendulum_ball.xml", "walking_person.xml"}) {
     MujocoHead head(projectDataDir() / "scenes" / name);
     EXPECT_FALSE(head.motion().empty()) << name;
   }
+}
+
+TEST(Gait, PairsInAnyOrderAndBadWordsNamed) {
+  const GaitSpec g = parseGait("knee 30 stride 1.2", "gait:p");
+  EXPECT_EQ(g.stride_m, 1.2);
+  EXPECT_EQ(g.knee_deg, 30);
+  EXPECT_EQ(g.hip_deg, GaitSpec{}.hip_deg);
+  auto error = [](const char* data) {
+    try {
+      parseGait(data, "gait:p");
+    } catch (const SmartError& e) {
+      return std::string(e.what());
+    }
+    return std::string();
+  };
+  EXPECT_THAT(error("speed 2"), HasSubstr("gait:p: unknown key 'speed'"));
+  EXPECT_THAT(error("stride"), HasSubstr("'stride' needs a finite number"));
+  EXPECT_THAT(error("stride 0"), HasSubstr("'stride' is 0, expected > 0 m"));
+  EXPECT_THAT(error("hip -5"), HasSubstr("'hip' is -5, expected >= 0 degrees"));
+}
+
+// A figure with the six gait joints, walking along +y at 1 m/s from t = 1 to 3 s, then standing.
+constexpr const char* kWalker =
+    "<body name=\"p\" mocap=\"true\" pos=\"2 0 1\"><geom type=\"capsule\" fromto=\"0 0 -0.2 0 0 "
+    "0.2\" size=\"0.15\"/>"
+    "<body name=\"tl\" pos=\"0 0.1 -0.3\"><joint name=\"p_hip_l\" axis=\"0 -1 0\"/><geom "
+    "type=\"capsule\" fromto=\"0 0 0 0 0 -0.4\" size=\"0.05\" contype=\"0\" conaffinity=\"0\"/>"
+    "<body name=\"sl\" pos=\"0 0 -0.4\"><joint name=\"p_knee_l\" axis=\"0 1 0\"/><geom "
+    "type=\"sphere\" size=\"0.05\" contype=\"0\" conaffinity=\"0\"/></body></body>"
+    "<body name=\"tr\" pos=\"0 -0.1 -0.3\"><joint name=\"p_hip_r\" axis=\"0 -1 0\"/><geom "
+    "type=\"capsule\" fromto=\"0 0 0 0 0 -0.4\" size=\"0.05\" contype=\"0\" conaffinity=\"0\"/>"
+    "<body name=\"sr\" pos=\"0 0 -0.4\"><joint name=\"p_knee_r\" axis=\"0 1 0\"/><geom "
+    "type=\"sphere\" size=\"0.05\" contype=\"0\" conaffinity=\"0\"/></body></body>"
+    "<body name=\"al\" pos=\"0 0.2 0.1\"><joint name=\"p_shoulder_l\" axis=\"0 -1 0\"/><geom "
+    "type=\"sphere\" size=\"0.04\" contype=\"0\" conaffinity=\"0\"/></body>"
+    "<body name=\"ar\" pos=\"0 -0.2 0.1\"><joint name=\"p_shoulder_r\" axis=\"0 -1 0\"/><geom "
+    "type=\"sphere\" size=\"0.04\" contype=\"0\" conaffinity=\"0\"/></body></body>";
+constexpr const char* kWalk =
+    "<text name=\"trajectory:p\" data=\"0 2 0 1; 1 2 0 1; 1.5 2 0.5 1; 2 2 1 1; 2.5 2 1.5 1; "
+    "3 2 2 1; 5 2 2 1\"/><text name=\"gait:p\" data=\"stride 1.0 hip 20 knee 30 arm 10\"/>";
+
+TEST(Gait, AWalkerFacesItsWayAndSwingsItsLimbsWithItsPace) {
+  const std::filesystem::path dir = test::makeTempDir("gait-test");
+  const auto file = test::writeSceneWithHead(dir, "walker.xml", kWalker, "", kWalk);
+  MujocoHead head(file);
+  ASSERT_EQ(head.motion().walkers().size(), 1u);
+  const SceneMotion& motion = head.motion();
+  const SceneMotion::Walker& w = motion.walkers()[0];
+  // It walks along +y: it faces +y (90 degrees), before it starts and after it stops too.
+  for (double t : {0.5, 2.0, 4.5}) EXPECT_NEAR(motion.headingAt(w, t), M_PI / 2, 0.05) << t;
+  // The distance walked is the path's length; standing, it does not grow.
+  EXPECT_NEAR(motion.distanceAt(w, 4.0), 2.0, 0.02);
+  EXPECT_NEAR(motion.distanceAt(w, 4.5), motion.distanceAt(w, 4.0), 1e-9);
+  const mjModel_* m = head.model();
+  mjData_* d = head.data();
+  auto angle = [&](int j) { return d->qpos[w.qpos[j]]; };
+  double max_hip = 0;
+  for (double t = 1.6; t < 2.6; t += 0.01) {
+    motion.apply(d, t);
+    max_hip = std::max(max_hip, std::abs(angle(0)));
+    EXPECT_NEAR(angle(1), -angle(0), 1e-12);            // the legs swing against each other
+    EXPECT_NEAR(angle(4), -angle(0) * 10 / 20, 1e-12);  // the left arm against the left leg
+    EXPECT_GE(std::min(angle(2), angle(3)), 0);         // knees bend one way only
+  }
+  EXPECT_NEAR(max_hip, 20 * M_PI / 180, 0.01);  // at full pace (1 m/s), the full swing
+  // One gait cycle per stride: at 1 m/s and a 1 m stride, the swing repeats after 1 s.
+  motion.apply(d, 1.8);
+  const double hip = angle(0);
+  motion.apply(d, 2.3);
+  EXPECT_NEAR(angle(0), -hip, 0.02);  // half a cycle later
+  // Standing, the limbs hang straight.
+  motion.apply(d, 4.5);
+  for (int j = 0; j < 6; ++j) EXPECT_NEAR(angle(j), 0, 1e-9) << j;
+  (void)m;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(Gait, AGaitWithoutATrajectoryOrAJointIsRefusedNamingIt) {
+  EXPECT_THAT(loadError(kWalker, "<text name=\"gait:p\" data=\"stride 1\"/>"),
+              HasSubstr("custom text 'gait:p': 'p' has no trajectory"));
+  std::string without_knee = kWalker;
+  without_knee.replace(without_knee.find("p_knee_r"), 8, "p_kneeXr");
+  EXPECT_THAT(loadError(without_knee, kWalk),
+              HasSubstr("the walker needs a hinge joint named 'p_knee_r'"));
 }
 
 }  // namespace

@@ -68,7 +68,7 @@ bool ObjectAim::reaimNearConvergence(const std::array<cv::Mat, 2>& color,
 }
 
 bool ObjectAim::moveInside(const std::array<cv::Mat, 2>& color, double ior_radius_px,
-                           LandmarkTracker& tracker, AimedLandmark& aim) {
+                           LandmarkTracker& tracker, AimedLandmark& aim, bool to_blob) {
   ObjectCentre c;
   cv::Point2d d;
   if (!offsetToMiddle(color, aim, ior_radius_px, c, d)) return false;
@@ -77,7 +77,8 @@ bool ObjectAim::moveInside(const std::array<cv::Mat, 2>& color, double ior_radiu
   // reanchor_inside_radius of the silhouette's radius holds no background.
   const std::array<cv::Point2d, 2> middle = {aim.position[0] + d, aim.position[1] + d};
   const int inside_half = static_cast<int>(params_.reanchor_inside_radius * c.radius_px);
-  if (params_.reanchor_inside && tracker.reanchorInside(color, aim.master, middle, inside_half)) {
+  if (params_.reanchor_inside &&
+      tracker.reanchorInside(color, aim.master, middle, inside_half, to_blob)) {
     spdlog::debug("re-anchored inside the object, template half {} px, moved ({:.1f}, {:.1f}) px",
                   inside_half, d.x, d.y);
     aim.offset = {0, 0};

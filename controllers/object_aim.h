@@ -55,10 +55,10 @@ class ObjectAim {
                             AimedLandmark& aim);
 
   // The aim moves onto the object's middle, the track inside it where the middle has texture (a
-  // template cut there) or onto the face's blob where it is plain: the re-aim's move, ungated.
-  // True when the aim or the track moved.
+  // template cut there) or, with to_blob, onto the face's blob where it is plain: the re-aim's
+  // move, ungated. True when the aim or the track moved.
   bool moveInside(const std::array<cv::Mat, 2>& color, double ior_radius_px,
-                  LandmarkTracker& tracker, AimedLandmark& aim);
+                  LandmarkTracker& tracker, AimedLandmark& aim, bool to_blob = true);
 
   // While pursuing: the aim moves onto the object's middle (found as the re-aim finds it) when
   // that is more than 0.3 px and less than an IOR radius away; the track is left as it is. A

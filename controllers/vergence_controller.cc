@@ -529,12 +529,14 @@ struct VergenceController::Impl {
           std::hypot(camera().horizontalAngle(uv.x()), camera().verticalAngle(uv.y())) * 180 / M_PI;
       // Once the eyes are on the target and its images sharp, the track moves inside the object
       // (its middle): a track started on a still landmark's rim, or left by the verge's re-aim
-      // while the target moved away, would keep its offset from the object's middle.
+      // while the target moved away, would keep its offset from the object's middle. A template
+      // track stays one: the plain inside of a far ball is a blob at the localizer's smallest,
+      // which a moving ball's shading drops in and out of (s102_1 was lost five times).
       const double smear_px = gazeSpeedRadS(state.velocities) * frame.exposure_s * camera().fx;
       if (!moved_inside && error_deg < params.pursuit.acquire_deg &&
           smear_px <= params.aim.reaim_max_smear_px) {
         moved_inside = true;
-        if (aim_finder.moveInside(color, iorRadiusPx(), tracker, aim)) rebase_filter = true;
+        if (aim_finder.moveInside(color, iorRadiusPx(), tracker, aim, false)) rebase_filter = true;
       }
       if (!catching_up && error_deg > params.pursuit.catch_up_deg) {
         catching_up = true;

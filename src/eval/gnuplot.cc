@@ -34,7 +34,8 @@ void runGnuplot(const std::filesystem::path& png, const std::string& script_body
   }
   {
     std::ofstream g(script);
-    g << "set terminal pngcairo size 720,480 font 'DejaVu Sans,11'\n"
+    // noenhanced: a scene's name (walking_person) is printed as it is, its '_' no subscript.
+    g << "set terminal pngcairo size 720,480 font 'DejaVu Sans,11' noenhanced\n"
       << "set output " << quoted(tmp_png.string()) << "\n"
       << "datafile = " << quoted(data.string()) << "\n"
       << "set grid\n"

@@ -394,6 +394,14 @@ std::vector<std::string> pursuitTrialFailures(const PursuitTrialResult& r,
                          100 * bars.depth_rms_share));
       return out;
     }
+    if (r.spec.kind == "walk") {
+      if (!(r.held_share >= bars.walk_held_share))
+        fail(fmt::format("held {:.0f} % < {:.0f} %", 100 * r.held_share,
+                         100 * bars.walk_held_share));
+      if (!(worst_rms <= bars.walk_rms_deg))
+        fail(fmt::format("RMS error {:.3f} deg > {}", worst_rms, bars.walk_rms_deg));
+      return out;
+    }
     if (r.spec.kind.empty()) return out;  // a hand-made scene: reported, no bar
     if (!(worst_rms <= bars.rms_deg))
       fail(fmt::format("RMS error {:.3f} deg > {}", worst_rms, bars.rms_deg));
@@ -425,7 +433,9 @@ nlohmann::json PursuitEvalResult::json() const {
                {"gain", {bars.gain_low, bars.gain_high}},
                {"phase_lag_deg_at_0_5_hz", bars.phase_lag_deg},
                {"vergence_rms_deg", bars.vergence_rms_deg},
-               {"depth_rms_share", bars.depth_rms_share}};
+               {"depth_rms_share", bars.depth_rms_share},
+               {"walk_held_share", bars.walk_held_share},
+               {"walk_rms_deg", bars.walk_rms_deg}};
   j["failures"] = failures();
   j["passes"] = passes();
   j["wall_s"] = wall_s;
@@ -464,7 +474,10 @@ std::string PursuitEvalResult::markdown() const {
     << " deg, gain " << bars.gain_low << "-" << bars.gain_high
     << ", phase lag <= " << bars.phase_lag_deg
     << " deg at 0.5 Hz; approach and recede: vergence RMS <= " << bars.vergence_rms_deg
-    << " deg, depth within " << 100 * bars.depth_rms_share << " % RMS.\n\n";
+    << " deg, depth within " << 100 * bars.depth_rms_share
+    << " % RMS; a walking person: held >= " << 100 * bars.walk_held_share
+    << " %, RMS <= " << bars.walk_rms_deg
+    << " deg. Other hand-made scenes are reported without bars.\n\n";
   const auto failed = failures();
   if (failed.empty()) {
     m << "**Every trial passes its bars.**\n";
@@ -501,15 +514,18 @@ PursuitEvalResult evaluatePursuit(
   for (const std::string& scene : o.scenes) {
     // A hand-made scene: its first mover is the target.
     std::string target;
+    PursuitTrialSpec spec;
     {
       MujocoHead world(scene);
       require(!world.motion().empty(),
               "eval pursuit: " + scene + ": no moving body (a custom text trajectory:BODY)");
       target = world.motion().movers().front().name;
+      // A walker (a gait on the first mover) is scored by the walking person's bars.
+      for (const SceneMotion::Walker& w : world.motion().walkers())
+        if (w.mover == 0) spec.kind = "walk";
     }
     if (progress) progress(i, n, fs::path(scene).stem().string());
-    result.trials.push_back(
-        runPursuitTrial(scene, PursuitTrialSpec{}, target, o.scene_duration_s, o));
+    result.trials.push_back(runPursuitTrial(scene, spec, target, o.scene_duration_s, o));
     ++i;
   }
   if (o.out_dir.empty()) fs::remove_all(scene_dir);

@@ -20,7 +20,7 @@ namespace smart {
 // A generated trial's motion. Sine: the target's direction swings about the straight-ahead one at
 // a distance; approach: it moves along a line of sight between near and far at a speed.
 struct PursuitTrialSpec {
-  std::string kind;          // "sine_azimuth", "sine_elevation", "approach"
+  std::string kind;          // "sine_azimuth", "sine_elevation", "approach"; "walk", "" (hand-made)
   double frequency_hz = 0;   // sines
   double amplitude_deg = 0;  // sines
   double distance_m = 0;     // sines: the distance; approach: unused
@@ -83,6 +83,9 @@ struct PursuitBars {
   double rms_deg = 0.25, max_deg = 1.0, gain_low = 0.95, gain_high = 1.05;
   double phase_lag_deg = 5;  // at 0.5 Hz
   double vergence_rms_deg = 0.2, depth_rms_share = 0.03;
+  // A walking figure (a hand-made scene whose target has a gait): held this share of the time
+  // after its acquisition, within walk_rms_deg RMS of its target point (the walker's body frame).
+  double walk_held_share = 0.95, walk_rms_deg = 0.5;
 };
 
 struct PursuitEvalResult {

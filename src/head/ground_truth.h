@@ -24,8 +24,10 @@ struct FixationTruth {
 
 // Where an object is against the eyes' lines of sight (pursuit's scores).
 struct ObjectTruth {
-  double t = 0;                                      // the simulator's time of this truth
-  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  // the object's body frame, world, m
+  double t = 0;  // the simulator's time of this truth
+  // The object's body frame (world, m); of an object of several parts, the centre of the part
+  // nearest the gaze (GroundTruth::objectTruth).
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   // The centre's angles off each eye's optical axis (left, right): horizontal (positive to the
   // right in the image), vertical (positive down), and the angle between axis and ray (deg).
   double horizontal_deg[2] = {NAN, NAN}, vertical_deg[2] = {NAN, NAN};
@@ -57,7 +59,9 @@ class GroundTruth {
   // Whether any pixel of an eye's image at the current pose shows an object (renders its
   // segmentation). In: the eye and the object's name. Out: true when seen; false for "".
   virtual bool objectInView(Eye eye, const std::string& object) = 0;
-  // Where a named object is now against the eyes' axes; none for an unknown name.
+  // Where a named object is now against the eyes' axes; none for an unknown name. An object of
+  // several parts (geoms: a figure's torso, head, limbs) is measured at the part the gaze is
+  // nearest to; one of a single part at its body frame.
   virtual std::optional<ObjectTruth> objectTruth(const std::string& object) const = 0;
 };
 

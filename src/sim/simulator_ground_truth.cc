@@ -1,5 +1,7 @@
 #include "sim/simulator_ground_truth.h"
 
+#include <mujoco/mujoco.h>
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core.hpp>
@@ -42,6 +44,26 @@ std::optional<ObjectTruth> SimulatorGroundTruth::objectTruth(const std::string& 
     t.t = world_.time();
     t.centre = world_.bodyPosition(o.id);
     const Eigen::Isometry3d pose[2] = {world_.cameraPose(Eye::Left), world_.cameraPose(Eye::Right)};
+    const Eigen::Vector3d mid = 0.5 * (pose[0].translation() + pose[1].translation());
+    const Eigen::Vector3d gaze = (pose[0].linear().col(2) + pose[1].linear().col(2)).normalized();
+    // An object of several parts (a figure's torso, head and limbs): the part the gaze is
+    // nearest to, by the angle off the cyclopean line of sight to its geom's centre.
+    const mjModel* m = world_.model();
+    const mjData* data = world_.data();
+    double best = INFINITY;
+    int parts = 0;
+    for (int g = 0; g < m->ngeom; ++g) {
+      if (m->body_rootid[m->geom_bodyid[g]] != o.id) continue;
+      ++parts;
+      const Eigen::Vector3d c(data->geom_xpos[3 * g], data->geom_xpos[3 * g + 1],
+                              data->geom_xpos[3 * g + 2]);
+      const double angle = std::acos(std::clamp((c - mid).normalized().dot(gaze), -1.0, 1.0));
+      if (angle < best) {
+        best = angle;
+        t.centre = c;
+      }
+    }
+    if (parts <= 1) t.centre = world_.bodyPosition(o.id);
     for (int e = 0; e < 2; ++e) {
       const Eigen::Vector3d c = pose[e].inverse() * t.centre;  // x right, y down, z forward
       t.horizontal_deg[e] = kDeg * std::atan2(c.x(), c.z());
@@ -51,11 +73,9 @@ std::optional<ObjectTruth> SimulatorGroundTruth::objectTruth(const std::string& 
     t.vergence_error_deg = t.horizontal_deg[0] - t.horizontal_deg[1];
     // Azimuth and elevation in the head base's frame (+x forward, +y left, +z up).
     const Eigen::Isometry3d base = world_.worldTbase();
-    const Eigen::Vector3d mid = 0.5 * (pose[0].translation() + pose[1].translation());
     t.distance_m = (t.centre - mid).norm();
     const Eigen::Vector3d d = base.linear().transpose() * (t.centre - mid);
-    const Eigen::Vector3d g = base.linear().transpose() *
-                              (pose[0].linear().col(2) + pose[1].linear().col(2)).normalized();
+    const Eigen::Vector3d g = base.linear().transpose() * gaze;
     t.azimuth_deg = kDeg * std::atan2(d.y(), d.x());
     t.elevation_deg = kDeg * std::atan2(d.z(), std::hypot(d.x(), d.y()));
     t.gaze_azimuth_deg = kDeg * std::atan2(g.y(), g.x());

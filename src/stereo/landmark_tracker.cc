@@ -78,7 +78,8 @@ bool LandmarkTracker::start(const std::array<cv::Mat, 2>& images, const StereoLa
 }
 
 bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,
-                                     const std::array<cv::Point2d, 2>& at, int max_half) {
+                                     const std::array<cv::Point2d, 2>& at, int max_half,
+                                     bool to_blob) {
   if (mode_ != Mode::Template) return false;
   const int mi = static_cast<int>(master), si = 1 - mi;
   const int half_min = static_cast<int>(std::lround(scaled(params_.template_half_min)));
@@ -90,6 +91,7 @@ bool LandmarkTracker::reanchorInside(const std::array<cv::Mat, 2>& images, Eye m
   // An inside smaller than the smallest template (a far ball) holds no template without
   // background: its face's blob is all there is to follow (the loop above does not run).
   if (patch.empty() || patchContrast(patch) < params_.template_min_contrast) {
+    if (!to_blob) return false;
     // A plain inside: the object's face is a blob, tracked by its centroid in each eye.
     const Blob master_blob = blobs_.find(images[mi], at[mi]);
     const Blob slave_blob = blobs_.find(images[si], at[si]);

@@ -55,9 +55,10 @@ class LandmarkTracker {
   // unchanged, in blob mode, when neither is found, or when the template has no structure along
   // a direction (TrackerParams::reanchor_max_self_ncc). A template on a near object's silhouette is
   // half background: its match in the slave is a compromise between the two disparities, pixels off
-  // the object's.
+  // the object's. With to_blob false a plain inside is not taken (false): a template track stays
+  // one.
   bool reanchorInside(const std::array<cv::Mat, 2>& images, Eye master,
-                      const std::array<cv::Point2d, 2>& at, int max_half);
+                      const std::array<cv::Point2d, 2>& at, int max_half, bool to_blob = true);
 
   // A target that moves changes its size in the image (approaching, it grows fourfold from 2.5
   // to 1.2 m): after every frame it is found in, a blob track takes that frame's blob (the

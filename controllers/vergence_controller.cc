@@ -266,8 +266,6 @@ struct VergenceController::Impl {
     verge(state);
   }
 
-  // The tracked point in 3-D, from the tracked features at joints q (unchanged where the lines of
-  // sight do not meet): where the landmark is looked for next frame.
   // A template cut since the last frame (a re-aim, a move inside) was cut at about this depth.
   void noteTemplateCut() {
     if (tracker.templateCuts() == template_cuts) return;
@@ -275,6 +273,8 @@ struct VergenceController::Impl {
     template_depth_m = depth_estimate;
   }
 
+  // The tracked point in 3-D, from the tracked features at joints q (unchanged where the lines of
+  // sight do not meet): where the landmark is looked for next frame.
   void estimateFromFeatures(const JointVector& q) {
     const StereoPoint tracked =
         triangulateLandmark(kinematics, q, camera(), toContinuousPixel(aim.feature[0]),
@@ -295,7 +295,7 @@ struct VergenceController::Impl {
     const bool found = tracker.update(color, predicted);
     const double ncc[2] = {tracker.score(0), tracker.score(1)};
     const double worst_ncc = std::min(ncc[0], ncc[1]);
-    times.track_ms = msSince(t0);
+    times.track_ms += msSince(t0);  // after the watch's, if any
     if (!found) {
       if (gazePanSpeedRadS(state.velocities) > params.tracker.coast_min_gaze_speed_rad_s &&
           coasted < params.tracker.coast_max_frames) {
@@ -475,7 +475,7 @@ struct VergenceController::Impl {
     const JointVector& q = state.angles;
     auto t0 = Clock::now();
     const bool found = tracker.update(color, predictedFeatures(q));
-    times.track_ms = msSince(t0);
+    times.track_ms += msSince(t0);  // after the watch's, if any
     --hold_left;
     if (!found) return endHold(state);
     aim.follow(tracker);
@@ -509,7 +509,7 @@ struct VergenceController::Impl {
     ++frames;
     if (depth_estimate > 0) tracker.setTemplateScale(template_depth_m / depth_estimate);
     target_seen = tracker.update(color, predictedFeatures(q));
-    times.track_ms = msSince(t0);
+    times.track_ms += msSince(t0);  // after the watch's, if any
     if (target_seen) {
       aim.follow(tracker);
       const StereoPoint p =

@@ -100,7 +100,8 @@ void TargetFilter::fitted(double& az_rate, double& el_rate, double& range_rate,
   sigma_per_noise = 1 / std::sqrt(stt);
 }
 
-void TargetFilter::scatter(double& direction_deg, double& range_m) const {
+void TargetFilter::scatter(double az_rate, double el_rate, double range_rate, double& direction_deg,
+                           double& range_m) const {
   direction_deg = range_m = 0;
   const int n = window_size_;
   if (n < 3) return;
@@ -113,10 +114,9 @@ void TargetFilter::scatter(double& direction_deg, double& range_m) const {
   }
   mean_t /= n;
   for (double& m : mean) m /= n;
-  double a, e, r, k;
-  fitted(a, e, r, k);
   const double c = std::max(1e-6, std::cos(el_.x));
-  const double rate[3] = {a / c, e, r};  // fitted() scales the azimuth's rate by cos(el)
+  // fitted() scales the azimuth's rate by cos(el).
+  const double rate[3] = {az_rate / c, el_rate, range_rate};
   double ss_dir = 0, ss_range = 0;
   for (int i = 0; i < n; ++i) {
     const double dt = window_[i].t - mean_t;
@@ -225,7 +225,7 @@ bool TargetFilter::movingNow() const {
   // The points' own scatter about the fitted line where it is larger than the assumed noise: a
   // target tracked far off the axes (FixationWatch), or a track that slides, scatters more.
   double scatter_deg, scatter_m;
-  scatter(scatter_deg, scatter_m);
+  scatter(a, e, r, scatter_deg, scatter_m);
   const double angular_sigma_deg = k * std::max(params_.direction_sigma_deg, scatter_deg);
   const double range_sigma =
       k * std::max(params_.range_sigma_per_m2 * range_.x * range_.x, scatter_m);

@@ -88,9 +88,11 @@ class TargetFilter {
   // the slope's standard deviation per unit of measurement noise.
   void fitted(double& az_rate, double& el_rate, double& range_rate, double& sigma_per_noise,
               int from = 0, int to = -1) const;
-  // The scatter of the window's points about that line: the standard deviation of a direction
-  // (deg, both axes pooled) and of the range (m); zero with fewer than three points.
-  void scatter(double& direction_deg, double& range_m) const;
+  // The scatter of the window's points about that line (its rates from fitted()): the standard
+  // deviation of a direction (deg, both axes pooled) and of the range (m); zero with fewer than
+  // three points.
+  void scatter(double az_rate, double el_rate, double range_rate, double& direction_deg,
+               double& range_m) const;
   // Whether the two halves of the window move alike (same direction, speeds within a factor of
   // three, each at least half the minimum): a track that jumps once (sliding onto another
   // object, a blob that leaks) makes one half steep and the other flat.

@@ -187,76 +187,83 @@ GaitSpec parseGait(std::string_view data, const std::string& where) {
   return g;
 }
 
+// Calls f(body, where, data) for each custom text named "PREFIX BODY": the body's name (trimmed),
+// the text for error messages (file and text name), its data.
+template <typename F>
+void forEachText(const mjModel* m, std::string_view prefix, const std::filesystem::path& file,
+                 F&& f) {
+  for (int i = 0; i < m->ntext; ++i) {
+    const char* raw = mj_id2name(m, mjOBJ_TEXT, i);
+    const std::string_view name = raw ? raw : "";
+    if (!name.starts_with(prefix)) continue;
+    f(std::string(trim(name.substr(prefix.size()))),
+      fmt::format("{}: custom text '{}'", file.string(), name),
+      std::string_view(m->text_data + m->text_adr[i]));
+  }
+}
+
 SceneMotion::SceneMotion(const mjModel* m, const std::filesystem::path& file) {
   std::set<int> bodies;
-  for (int i = 0; i < m->ntext; ++i) {
-    const char* raw = mj_id2name(m, mjOBJ_TEXT, i);
-    const std::string_view name = raw ? raw : "";
-    if (!name.starts_with(kTrajectoryPrefix)) continue;
-    const std::string where = fmt::format("{}: custom text '{}'", file.string(), name);
-    const std::string body(trim(name.substr(kTrajectoryPrefix.size())));
-    if (body.empty())
-      throw SmartError(where +
-                       ": names no body, expected \"trajectory:BODY\" with the name of "
-                       "the mocap body that moves");
-    const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
-    if (b < 0) throw SmartError(where + ": no body named '" + body + "'");
-    if (m->body_mocapid[b] < 0 || m->body_parentid[b] != 0)
-      throw SmartError(where + ": body '" + body +
-                       "' must be a top-level mocap body (<body mocap=\"true\"> in the "
-                       "worldbody) to follow a trajectory");
-    if (!bodies.insert(b).second)
-      throw SmartError(where + ": body '" + body + "' already has a trajectory");
-    movers_.push_back(
-        {b, m->body_mocapid[b], body, parseTrajectory(m->text_data + m->text_adr[i], where)});
-  }
-  for (int i = 0; i < m->ntext; ++i) {
-    const char* raw = mj_id2name(m, mjOBJ_TEXT, i);
-    const std::string_view name = raw ? raw : "";
-    if (!name.starts_with(kGaitPrefix)) continue;
-    const std::string where = fmt::format("{}: custom text '{}'", file.string(), name);
-    const std::string body(trim(name.substr(kGaitPrefix.size())));
-    Walker w;
-    for (size_t k = 0; k < movers_.size(); ++k)
-      if (movers_[k].name == body) w.mover = static_cast<int>(k);
-    if (w.mover < 0)
-      throw SmartError(where + ": '" + body +
-                       "' has no trajectory (a gait walks a body along its \"trajectory:" + body +
-                       "\")");
-    w.gait = parseGait(m->text_data + m->text_adr[i], where);
-    for (size_t j = 0; j < kGaitJoints.size(); ++j) {
-      const std::string joint = body + "_" + std::string(kGaitJoints[j]);
-      const int id = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
-      if (id < 0 || m->jnt_type[id] != mjJNT_HINGE)
-        throw SmartError(where + ": the walker needs a hinge joint named '" + joint + "'");
-      w.qpos[j] = m->jnt_qposadr[id];
-      w.dof[j] = m->jnt_dofadr[id];
-    }
-    // The tables: the distance walked (the trapezoid rule on the speed) and the heading.
-    const KeyframePath& path = movers_[w.mover].path;
-    const double t0 = path.keys().front().t, t1 = path.keys().back().t;
-    const int n = static_cast<int>(std::ceil((t1 - t0) / kTableStepS)) + 1;
-    double heading = NAN, speed_before = 0, walked = 0;
-    for (int k = 0; k < n; ++k) {
-      const Eigen::Vector3d v = path.velocity(t0 + k * kTableStepS);
-      const double speed = v.norm(), ground = std::hypot(v.x(), v.y());
-      if (k > 0) walked += 0.5 * (speed + speed_before) * kTableStepS;
-      speed_before = speed;
-      if (ground > kHeadingMinSpeed) {
-        const double h = std::atan2(v.y(), v.x());
-        heading = std::isnan(heading) ? h : heading + std::remainder(h - heading, 2 * M_PI);
-      }
-      w.distance.push_back(walked);
-      w.heading.push_back(heading);
-    }
-    // Before it first moves it faces the way it will go.
-    const auto moving =
-        std::find_if(w.heading.begin(), w.heading.end(), [](double h) { return !std::isnan(h); });
-    const double first = moving == w.heading.end() ? 0.0 : *moving;
-    for (double& h : w.heading)
-      if (std::isnan(h)) h = first;
-    walkers_.push_back(std::move(w));
-  }
+  forEachText(m, kTrajectoryPrefix, file,
+              [&](const std::string& body, const std::string& where, std::string_view data) {
+                if (body.empty())
+                  throw SmartError(where +
+                                   ": names no body, expected \"trajectory:BODY\" with the name of "
+                                   "the mocap body that moves");
+                const int b = mj_name2id(m, mjOBJ_BODY, body.c_str());
+                if (b < 0) throw SmartError(where + ": no body named '" + body + "'");
+                if (m->body_mocapid[b] < 0 || m->body_parentid[b] != 0)
+                  throw SmartError(where + ": body '" + body +
+                                   "' must be a top-level mocap body (<body mocap=\"true\"> in the "
+                                   "worldbody) to follow a trajectory");
+                if (!bodies.insert(b).second)
+                  throw SmartError(where + ": body '" + body + "' already has a trajectory");
+                movers_.push_back({b, m->body_mocapid[b], body, parseTrajectory(data, where)});
+              });
+  forEachText(
+      m, kGaitPrefix, file,
+      [&](const std::string& body, const std::string& where, std::string_view data) {
+        Walker w;
+        for (size_t k = 0; k < movers_.size(); ++k)
+          if (movers_[k].name == body) w.mover = static_cast<int>(k);
+        if (w.mover < 0)
+          throw SmartError(
+              where + ": '" + body +
+              "' has no trajectory (a gait walks a body along its \"trajectory:" + body + "\")");
+        w.gait = parseGait(data, where);
+        for (size_t j = 0; j < kGaitJoints.size(); ++j) {
+          const std::string joint = body + "_" + std::string(kGaitJoints[j]);
+          const int id = mj_name2id(m, mjOBJ_JOINT, joint.c_str());
+          if (id < 0 || m->jnt_type[id] != mjJNT_HINGE)
+            throw SmartError(where + ": the walker needs a hinge joint named '" + joint + "'");
+          w.qpos[j] = m->jnt_qposadr[id];
+          w.dof[j] = m->jnt_dofadr[id];
+        }
+        // The tables: the distance walked (the trapezoid rule on the speed) and the heading.
+        const KeyframePath& path = movers_[w.mover].path;
+        const double t0 = path.keys().front().t, t1 = path.keys().back().t;
+        const int n = static_cast<int>(std::ceil((t1 - t0) / kTableStepS)) + 1;
+        double heading = NAN, speed_before = 0, walked = 0;
+        for (int k = 0; k < n; ++k) {
+          const Eigen::Vector3d v = path.velocity(t0 + k * kTableStepS);
+          const double speed = v.norm(), ground = std::hypot(v.x(), v.y());
+          if (k > 0) walked += 0.5 * (speed + speed_before) * kTableStepS;
+          speed_before = speed;
+          if (ground > kHeadingMinSpeed) {
+            const double h = std::atan2(v.y(), v.x());
+            heading = std::isnan(heading) ? h : heading + std::remainder(h - heading, 2 * M_PI);
+          }
+          w.distance.push_back(walked);
+          w.heading.push_back(heading);
+        }
+        // Before it first moves it faces the way it will go.
+        const auto moving = std::find_if(w.heading.begin(), w.heading.end(),
+                                         [](double h) { return !std::isnan(h); });
+        const double first = moving == w.heading.end() ? 0.0 : *moving;
+        for (double& h : w.heading)
+          if (std::isnan(h)) h = first;
+        walkers_.push_back(std::move(w));
+      });
 }
 
 void SceneMotion::tableIndex(const Walker& w, double t, int& i, double& frac, int& periods) const {

@@ -1,10 +1,16 @@
 #include "controllers/landmark_search.h"
 
+#include <spdlog/spdlog.h>
+
 namespace smart {
 
 LandmarkSearch::LandmarkSearch(const SaliencyParams& saliency, const SearchParams& search,
                                const LandmarkParams& landmark, RegionModulator* topdown)
-    : saliency_(saliency), params_(search), topdown_(topdown), selector_(landmark) {
+    : saliency_(saliency),
+      params_(search),
+      topdown_(topdown),
+      motion_{MotionConspicuity(saliency.motion), MotionConspicuity(saliency.motion)},
+      selector_(landmark) {
   builders_.emplace_back(saliency);
   builders_.emplace_back(saliency);
 }
@@ -13,8 +19,25 @@ void LandmarkSearch::attend(const std::array<cv::Mat, 2>& color, const HeadIor& 
                             const JointVector& q, const PinholeCamera& camera) {
   for (int e = 0; e < 2; ++e) {
     builders_[e].compute(color[e], maps_[e]);
+    if (saliency_.motion.enabled) {
+      const double change = motion_[e].compute(maps_[e].motion);
+      if (change > 0 && spdlog::should_log(spdlog::level::debug)) {
+        cv::Point at;
+        cv::minMaxLoc(maps_[e].motion, nullptr, nullptr, nullptr, &at);
+        const cv::Point2d px = maps_[e].mapToImage(cv::Point2d(at));
+        spdlog::debug(
+            "motion map, {} eye: strongest change {:.3f} above the floors, M peaks at "
+            "({:.0f}, {:.0f}) px",
+            e == 0 ? "left" : "right", change, px.x, px.y);
+      }
+      if (maps_[e].motion.size() == maps_[e].saliency.size())
+        cv::scaleAdd(maps_[e].motion, saliency_.motion.weight, maps_[e].saliency,
+                     maps_[e].saliency);
+    }
     scans_[e].reset(maps_[e], saliency_.scan_path, topdown_);
     ior.inhibit(scans_[e], static_cast<Eye>(e), q, camera);
+    if (saliency_.motion.enabled && maps_[e].motion.size() == maps_[e].saliency.size())
+      scans_[e].keepThroughIor(maps_[e].motion, saliency_.motion.weight);
     regions_[e].regions.clear();
     for (int k = 0; k < params_.regions; ++k) {
       auto r = scans_[e].next();
@@ -22,6 +45,19 @@ void LandmarkSearch::attend(const std::array<cv::Mat, 2>& color, const HeadIor& 
       regions_[e].regions.push_back(*r);
     }
   }
+}
+
+void LandmarkSearch::observe(const std::array<cv::Mat, 2>& color, const HeadKinematics& kinematics,
+                             const JointVector& q, const PinholeCamera& camera, double time,
+                             bool sharp) {
+  if (!saliency_.motion.enabled) return;
+  for (int e = 0; e < 2; ++e)
+    motion_[e].addFrame(color[e], kinematics.baseTcamera(static_cast<Eye>(e), q), camera, time,
+                        sharp);
+}
+
+void LandmarkSearch::clearMotion() {
+  for (MotionConspicuity& m : motion_) m.clear();
 }
 
 double LandmarkSearch::iorRadiusPx(const PinholeCamera& camera) const {

@@ -12,6 +12,7 @@
 
 #include "controllers/head_ior.h"
 #include "controllers/vergence_params.h"
+#include "saliency/motion_conspicuity.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path.h"
 #include "stereo/landmark_selector.h"
@@ -24,8 +25,18 @@ class LandmarkSearch {
   LandmarkSearch(const SaliencyParams& saliency, const SearchParams& search,
                  const LandmarkParams& landmark, RegionModulator* topdown);
 
+  // With the motion map on (SaliencyParams::motion), every frame's images are kept with the
+  // cameras' orientation at the joints q they were taken at, time in seconds; sharp: the gaze was
+  // slow enough for unsmeared images. Without it, nothing is done.
+  void observe(const std::array<cv::Mat, 2>& color, const HeadKinematics& kinematics,
+               const JointVector& q, const PinholeCamera& camera, double time, bool sharp);
+  // Forgets the frames observe() kept.
+  void clearMotion();
   // The maps and scan paths of both eyes (CV_8UC3 images taken at joints q, the IOR projected
-  // at q): the first SearchParams::regions regions of each.
+  // at q): the first SearchParams::regions regions of each. With the motion map on, SM has
+  // weight * M added, M of the last frame observe() was given (these images); over the first
+  // 2 baseline_s after the start or a reset M is zeros (nothing to compare with), and the
+  // search does not wait for it.
   void attend(const std::array<cv::Mat, 2>& color, const HeadIor& ior, const JointVector& q,
               const PinholeCamera& camera);
   // The landmark chosen among the regions attend() found, or the reasons there is none.
@@ -46,6 +57,7 @@ class LandmarkSearch {
   SearchParams params_;
   RegionModulator* topdown_;
   std::vector<SaliencyMapBuilder> builders_;  // one per eye (each keeps its own buffers)
+  std::array<MotionConspicuity, 2> motion_;
   std::array<SaliencyMaps, 2> maps_;
   std::array<ScanPath, 2> scans_;
   std::array<EyeRegions, 2> regions_;

@@ -212,7 +212,7 @@ struct VergenceController::Impl {
     auto t0 = Clock::now();
     ior.expire(state.time);
     search.attend(color, ior, q, camera());
-    times.saliency_ms = msSince(t0);
+    times.saliency_ms += msSince(t0);
     t0 = Clock::now();
     const LandmarkSelection selection = search.select(color, kinematics, q, camera());
     for (const RejectedCandidate& r : selection.rejected) {
@@ -647,6 +647,10 @@ struct VergenceController::Impl {
     }
     for (int e = 0; e < 2; ++e) color[e] = frame.eye(static_cast<Eye>(e)).color;
     times.grab_ms = msSince(t0);
+    t0 = Clock::now();
+    search.observe(color, kinematics, state.angles, camera(), image_time,
+                   gazeSpeedRadS(state.velocities) <= params.pursuit.measure_max_gaze_speed_rad_s);
+    times.saliency_ms = msSince(t0);
     const bool was_verging = phase == Phase::Verge;
     neck.countFrame();
     const bool was_pursuing = phase == Phase::Pursue;
@@ -762,6 +766,7 @@ void VergenceController::reset() {
   s.frames = 0;
   s.neck.reset();
   s.watch.stop();
+  s.search.clearMotion();
   s.started = false;
 }
 

@@ -34,6 +34,23 @@ void visitScanPath(ParamVisitor& v, ScanPathParams& p) {
             "top-down: strongest candidates whose gains are asked first", 0, 100);
 }
 
+void visitMotion(ParamVisitor& v, MotionParams& p) {
+  v.flag("enabled", p.enabled, "add the motion map M to SM (closed loop only)");
+  v.number("weight", p.weight, "SM += weight * M", 0, 10);
+  v.number("baseline_s", p.baseline_s, "compare with the newest frames at least 1 and 2 of it old",
+           0.005, 1);
+  v.number("max_age_s", p.max_age_s, "and at most this old (>= 2 baseline_s), else no motion map",
+           0.01, 5);
+  v.number("min_difference", p.min_difference, "intensity change taken for noise and shading", 0,
+           1);
+  v.number("registration_px", p.registration_px,
+           "misregistration (map pixels) whose change at an edge is not motion", 0, 10);
+  v.number("max_translation_m", p.max_translation_m,
+           "a frame taken farther from the optical centre (parallax) is no reference", 0, 1);
+  v.number("full_difference", p.full_difference,
+           "change above min_difference that gives the full map", 1e-3, 1);
+}
+
 void visitSaliency(ParamVisitor& v, SaliencyParams& p) {
   std::string model(saliencyModelName(p.model));
   v.text("model", model, "integration of the maps (Fig. 11): I+C+O, +S, or ICA filters (Eq. 1)",
@@ -46,6 +63,9 @@ void visitSaliency(ParamVisitor& v, SaliencyParams& p) {
          "gate the symmetry axes by figure and ground (not in the paper)");
   v.enter("scan_path", "the IOR scan path (section 2.2)");
   visitScanPath(v, p.scan_path);
+  v.leave();
+  v.enter("motion", "the motion conspicuity map (not in the paper): what moves draws attention");
+  visitMotion(v, p.motion);
   v.leave();
 }
 

@@ -10,6 +10,7 @@ add_library(smart_saliency
   ica_integration.cc
   ica_training.cc
   saliency_map_builder.cc
+  motion_conspicuity.cc
   scan_path.cc
   scan_path_drawing.cc
 )

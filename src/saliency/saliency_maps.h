@@ -20,6 +20,9 @@ struct SaliencyMaps {
   cv::Mat orientation;  // O (Gabor 0/45/90/135 degrees)
   cv::Mat symmetry;     // S (Fukushima-style symmetry axis network); zeros when model is Ico
   cv::Mat saliency;     // SM
+  // M, the motion conspicuity map (MotionConspicuity), already added into SM; empty when the
+  // motion map is off or the maps are of a single image.
+  cv::Mat motion;
   SaliencyModel model = SaliencyModel::IcosIca;
   cv::Size image_size;  // the input image's size in pixels
   // The input image as given (a header sharing its pixels, no copy): colour patches of attended

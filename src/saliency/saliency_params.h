@@ -54,6 +54,32 @@ struct ScanPathParams {
   int modulation_candidates = 8;
 };
 
+// The motion conspicuity map (not in the paper; docs/SALIENCY.md): how much the image changed over
+// the last baseline_s once the eyes' and the neck's own rotation is undone, centre-surround
+// differenced and normalised like the other features, and added to SM so that a moving object
+// draws attention. Off by default (issue 5's figures are of the paper's static map).
+struct MotionParams {
+  bool enabled = false;
+  // SM += weight * M (M in [0, 1], as the other conspicuity maps).
+  double weight = 1.0;
+  // The frames compared with are the newest at least baseline_s and 2 baseline_s older than the
+  // current one, at most max_age_s older; without them there is no motion map (zeros).
+  double baseline_s = 0.1;
+  double max_age_s = 0.3;
+  // Intensity changes (of the [0, 1] intensity) up to this are noise and shading, and up to
+  // registration_px map pixels times the intensity gradient what the rotation's undoing leaves
+  // at edges (resampling, the neck's parallax, aliasing): both are subtracted before the CSD&N.
+  double min_difference = 0.03;
+  double registration_px = 0.5;
+  // The head's neck and tilt move the eyes' optical centres, and a pure rotation cannot undo the
+  // parallax that leaves between near and far things (1 cm makes 0.5 degree between 0.8 and 3 m):
+  // a frame taken farther than this from the current optical centre is no reference.
+  double max_translation_m = 0.002;
+  // A change this much above min_difference, or more, gives the full map; a smaller one scales
+  // it down in proportion (N(.) alone would make the faintest change a peak of 1).
+  double full_difference = 0.15;
+};
+
 struct SaliencyParams {
   SaliencyModel model = SaliencyModel::IcosIca;
   // ICA filter file for IcosIca; empty = defaultIcaFilterFile() (models/ica_filters_default.json).
@@ -62,6 +88,7 @@ struct SaliencyParams {
   // paper; off by default. The shipped ICA filters are learned on ungated maps (docs/SALIENCY.md).
   bool symmetry_figure_gate = false;
   ScanPathParams scan_path;
+  MotionParams motion;
 };
 
 }  // namespace smart

@@ -211,6 +211,18 @@ void ScanPath::inhibit(cv::Point2d center_image_px, double radius_image_px) {
             0.0f);
 }
 
+void ScanPath::keepThroughIor(const cv::Mat& map, double weight) {
+  require(maps_ != nullptr, "ScanPath::keepThroughIor: no maps (construct or reset first)");
+  require(map.type() == CV_32FC1 && map.size() == inhibited_.size(),
+          "ScanPath::keepThroughIor: the map must be CV_32FC1 of the SM's size");
+  const float w = static_cast<float>(weight);
+  for (int y = 0; y < map.rows; ++y) {
+    const float* m = map.ptr<float>(y);
+    float* out = inhibited_.ptr<float>(y);
+    for (int x = 0; x < map.cols; ++x) out[x] = std::max(out[x], w * m[x]);
+  }
+}
+
 void ScanPath::patch(const AttendedRegion& region, FeaturePatch& out) const {
   require(maps_ != nullptr, "ScanPath::patch: no maps (construct or reset first)");
   // The square around the IOR disc, unclipped (border values repeat), so every patch has the

@@ -69,6 +69,10 @@ class ScanPath {
   std::optional<AttendedRegion> next();
   // Masks a disc given from outside (e.g. the converged region projected into this image).
   void inhibit(cv::Point2d center_image_px, double radius_image_px);
+  // The inhibited SM becomes at least weight * map (CV_32FC1, map scale) everywhere: what map
+  // holds stays attendable through the discs masked so far. The motion map's use: IOR masks
+  // places, and an object moving through the place of a still one fixated before is not that one.
+  void keepThroughIor(const cv::Mat& map, double weight);
 
   // The feature and colour patch of a region (of this scan path's maps).
   void patch(const AttendedRegion& region, FeaturePatch& out) const;

@@ -11,6 +11,7 @@
 #include "saliency/feature_extraction.h"
 #include "saliency/gaussian_pyramid.h"
 #include "saliency/ica_integration.h"
+#include "saliency/motion_conspicuity.h"
 #include "saliency/saliency_map_builder.h"
 #include "saliency/scan_path.h"
 #include "saliency/symmetry_map.h"
@@ -153,12 +154,38 @@ void BM_SaliencyStage_ScanPath5(benchmark::State& state) {
     for (int i = 0; i < 5; ++i) benchmark::DoNotOptimize(path.next());
   }
 }
+// The motion map of one eye (not in the paper): a frame kept per control frame (two pyrDowns and
+// the grey), and the map of a search frame against two references turned 1 and 2 degrees away.
+void BM_MotionMap_AddFrame(benchmark::State& state) {
+  const cv::Mat image = benchImage(320, 240);
+  const PinholeCamera camera = PinholeCamera::fromVerticalFov(0.67, 320, 240);
+  MotionConspicuity motion;
+  double t = 0;
+  for (auto _ : state) {
+    motion.addFrame(image, Eigen::Isometry3d::Identity(), camera, t);
+    t += 0.02;
+  }
+}
+void BM_MotionMap_Compute(benchmark::State& state) {
+  const cv::Mat image = benchImage(320, 240);
+  const PinholeCamera camera = PinholeCamera::fromVerticalFov(0.67, 320, 240);
+  MotionConspicuity motion;
+  for (int k = 0; k < 3; ++k) {
+    Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+    pose.linear() = Eigen::AngleAxisd(0.0175 * (2 - k), Eigen::Vector3d::UnitY()).matrix();
+    motion.addFrame(image, pose, camera, 0.1 * k);
+  }
+  cv::Mat m;
+  for (auto _ : state) benchmark::DoNotOptimize(motion.compute(m));
+}
 BENCHMARK(BM_SaliencyStage_Pyramid)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_Features)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_CenterSurroundIntensity)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_SymmetryNetwork)->Arg(0)->Arg(1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_IcaEq1)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SaliencyStage_ScanPath5)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionMap_AddFrame)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_MotionMap_Compute)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace smart

@@ -7,4 +7,5 @@ smart_add_test(convergence_test unit convergence_test.cc head_ior_test.cc neck_p
                vergence_command_test.cc target_filter_test.cc LIBS smart_controllers)
 smart_add_test(silhouette_test vergence silhouette_test.cc LIBS smart_controllers smart_test_support)
 smart_add_test(controller_images_test render fixation_acceptance_test.cc object_aim_test.cc
+               motion_map_test.cc
                LIBS smart_controllers smart_sim smart_test_support)

@@ -706,6 +706,8 @@ struct VergenceController::Impl {
       view.target_seen = target_seen;
       view.target_measured = target_measured;
       view.target_predicted = target_predicted;
+      for (int e = 0; e < 2; ++e)
+        view.base_T_camera[e] = kinematics.baseTcamera(static_cast<Eye>(e), state.angles);
       obs->onFrame(view);
     }
     ++summary.frames;

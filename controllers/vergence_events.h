@@ -81,6 +81,10 @@ struct FrameView {
   bool pursuing = false, target_seen = false;
   Eigen::Vector3d target_measured = Eigen::Vector3d::Zero();
   Eigen::Vector3d target_predicted = Eigen::Vector3d::Zero();
+  // Each eye's camera pose in the head base at the angles the images were taken at (camera
+  // frame, OpenCV axes -> head base): what viewers project head-base points with.
+  std::array<Eigen::Isometry3d, 2> base_T_camera = {Eigen::Isometry3d::Identity(),
+                                                    Eigen::Isometry3d::Identity()};
 };
 
 class VergenceObserver {

@@ -69,7 +69,10 @@ void HeadView::onFrame(const FrameView& v) {
   last_.images = nullptr;
   last_.maps = nullptr;
   last_.regions = nullptr;
-  for (int e = 0; e < 2; ++e) v.images->eye(static_cast<Eye>(e)).color.copyTo(images_[e]);
+  for (int e = 0; e < 2; ++e) {
+    v.images->eye(static_cast<Eye>(e)).color.copyTo(images_[e]);
+    cameras_[e] = v.images->eye(static_cast<Eye>(e)).camera;
+  }
   search_frame_ = v.maps && v.regions;
   if (search_frame_) {
     // The SM as a heat map at the eye's size: drawn once per search frame, kept while verging.
@@ -87,6 +90,43 @@ void HeadView::onFrame(const FrameView& v) {
   if (gaze_.have_estimate) gaze_.estimate = triangulateInWorld(*v.images, v.landmark);
   if (fixation_pending_) gaze_.fixated.push_back(gaze_.estimate);
   fixation_pending_ = false;
+  if (v.pursuing) {
+    if (v.target_seen) measured_.add(v.t, v.target_measured);
+    predicted_.add(v.t, v.target_predicted);
+  }
+}
+
+std::vector<HeadView::TrailPoint> HeadView::recent(const Trail& trail) const {
+  std::vector<TrailPoint> out;
+  for (int k = trail.count; k >= 1; --k) {
+    const TrailPoint& p = trail.points[(trail.next - k + kTrailPoints) % kTrailPoints];
+    if (p.t >= last_.t - kPursuitTrailS - 1e-9 && p.t <= last_.t + 1e-9) out.push_back(p);
+  }
+  return out;
+}
+
+std::optional<cv::Point2d> HeadView::projectBasePoint(Eye e,
+                                                      const Eigen::Vector3d& base_point) const {
+  if (!hasFrame()) return std::nullopt;
+  const int i = static_cast<int>(e);
+  const Eigen::Vector3d p = last_.base_T_camera[i].inverse() * base_point;
+  if (p.z() <= 1e-6) return std::nullopt;
+  const Eigen::Vector2d uv = cameras_[i].project(p);
+  return toIndexPixel(uv);
+}
+
+// The predicted path as an orange line, the measured points as green dots, the newest larger.
+void HeadView::drawTrails(cv::Mat& tile, Eye eye) const {
+  const cv::Scalar predicted_colour(0, 160, 255), measured_colour(80, 255, 80);
+  std::vector<cv::Point> line;
+  for (const TrailPoint& p : recent(predicted_))
+    if (const auto px = projectBasePoint(eye, p.base_point)) line.push_back(rounded(*px));
+  if (line.size() >= 2) cv::polylines(tile, line, false, predicted_colour, 1, cv::LINE_AA);
+  const std::vector<TrailPoint> measured = recent(measured_);
+  for (size_t k = 0; k < measured.size(); ++k)
+    if (const auto px = projectBasePoint(eye, measured[k].base_point))
+      cv::circle(tile, rounded(*px), k + 1 == measured.size() ? 3 : 1, measured_colour, cv::FILLED,
+                 cv::LINE_AA);
 }
 
 void HeadView::onFixation(const FixationEvent& f) {
@@ -106,6 +146,7 @@ void HeadView::reset() {
   last_fixation_.reset();
   last_rejection_.reset();
   fixation_pending_ = false;
+  measured_ = predicted_ = Trail{};
 }
 
 std::optional<AttendedPlace> HeadView::attended() const {
@@ -136,6 +177,7 @@ void HeadView::compose(const HeadViewOverlays& o, const cv::Mat* scene, cv::Mat&
                        eye == last_.master ? kMasterColour : kSlaveColour, cv::MARKER_CROSS, 18, 1);
       if (place && place->eye == eye)
         cv::circle(tile, rounded(place->at), 14, kAttendedColour, 1, cv::LINE_AA);
+      drawTrails(tile, eye);
     }
     if (o.labels)
       label(tile, name + " eye" + (last_.tracking && eye == last_.master ? " (master)" : ""));
@@ -160,7 +202,9 @@ void HeadView::compose(const HeadViewOverlays& o, const cv::Mat* scene, cv::Mat&
   }
 
   char line[kStatusLines][256];
-  const char* mode = last_.tracking ? "verging" : "searching";
+  const char* mode = last_.pursuing   ? "pursuing (path: green measured, orange predicted)"
+                     : last_.tracking ? "verging"
+                                      : "searching";
   if (std::isfinite(last_.depth_m) && last_.tracking)
     std::snprintf(line[0], sizeof line[0],
                   "t %.2f s  frame %d  %s (%s master)  depth estimate %.3f m  fixations %d  "

@@ -3,6 +3,7 @@
 // with the scan path, the scene from a free camera, the depth estimate and a status text.
 #pragma once
 
+#include <algorithm>
 #include <array>
 #include <opencv2/core.hpp>
 #include <optional>
@@ -16,8 +17,9 @@ namespace smart {
 
 struct HeadViewOverlays {
   bool scan_path = true;  // numbered regions on the saliency maps
-  bool landmark = true;   // landmark cross-hairs, optical axes, the attended region
-  bool labels = true;     // panel names
+  // landmark cross-hairs, optical axes, the attended region, and a pursued target's paths
+  bool landmark = true;
+  bool labels = true;  // panel names
 };
 
 // Where each panel is in the picture: eyes in the top row, their saliency maps below, the scene
@@ -48,6 +50,21 @@ class HeadView : public VergenceObserver {
   // Forgets the fixated places and the last events (the viewer's reset).
   void reset();
 
+  // A pursued target's path over the last kPursuitTrailS: the points measured (seen frames) and
+  // predicted (what the command aimed at), head base, with their times.
+  struct TrailPoint {
+    double t = 0;
+    Eigen::Vector3d base_point = Eigen::Vector3d::Zero();
+  };
+  static constexpr double kPursuitTrailS = 1.5;
+  static constexpr int kTrailPoints = 128;  // at 50 Hz, 2.5 s
+  // The trail's points no older than kPursuitTrailS before the last frame, oldest first.
+  std::vector<TrailPoint> measuredPath() const { return recent(measured_); }
+  std::vector<TrailPoint> predictedPath() const { return recent(predicted_); }
+  // Where a head-base point is in eye e's image at the last frame's angles (pixel centres at
+  // integers); nullopt behind the camera or without a frame.
+  std::optional<cv::Point2d> projectBasePoint(Eye e, const Eigen::Vector3d& base_point) const;
+
   bool hasFrame() const { return frames_ > 0; }
   const HeadViewLayout& layout() const { return layout_; }
   const GazeMarks& gaze() const { return gaze_; }
@@ -65,6 +82,7 @@ class HeadView : public VergenceObserver {
   int frames_ = 0;
   FrameView last_;  // its pointers are not kept: only the plain values
   std::array<cv::Mat, 2> images_, heat_;
+  std::array<PinholeCamera, 2> cameras_;  // the last frame's intrinsics
   std::array<std::vector<AttendedRegion>, 2> regions_;
   int saliency_frame_ = -1;  // frame of the maps shown
   bool search_frame_ = false;
@@ -74,6 +92,19 @@ class HeadView : public VergenceObserver {
   std::optional<RejectionEvent> last_rejection_;
   int fixations_ = 0, rejections_ = 0;
   std::string note_;
+  // Rings of the pursuit trails (kTrailPoints each), count and next slot.
+  struct Trail {
+    std::array<TrailPoint, kTrailPoints> points;
+    int count = 0, next = 0;
+    void add(double t, const Eigen::Vector3d& p) {
+      points[next] = {t, p};
+      next = (next + 1) % kTrailPoints;
+      count = std::min(count + 1, kTrailPoints);
+    }
+  };
+  std::vector<TrailPoint> recent(const Trail& trail) const;
+  void drawTrails(cv::Mat& tile, Eye eye) const;
+  Trail measured_, predicted_;
 };
 
 }  // namespace smart

@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <opencv2/imgproc.hpp>
 
 #include "stereo/landmark_selector.h"
@@ -88,6 +89,51 @@ TEST(HeadView, PicturePanelsHoldTheEyeImages) {
     cv::absdiff(picture(l.eye[e]), f.eye(static_cast<Eye>(e)).color, diff);
     EXPECT_EQ(cv::countNonZero(diff.reshape(1)), 0) << "eye " << e;
   }
+}
+
+// A target pursued for 2 s along a line 1 m ahead (the head base is the world here): the view
+// keeps the last 1.5 s of measured and predicted points and draws them where they project.
+TEST(HeadView, DrawsAPursuedTargetsMeasuredAndPredictedPaths) {
+  const StereoFrame f = eyesLookingAlongX();
+  HeadView view(false);
+  FrameView v;
+  v.images = &f;
+  v.tracking = v.pursuing = true;
+  for (int e = 0; e < 2; ++e) v.base_T_camera[e] = f.eye(static_cast<Eye>(e)).world_T_camera;
+  const auto along = [](double t) { return Eigen::Vector3d(1.0, 0.15 - 0.15 * t, 1.2); };
+  for (int k = 0; k <= 100; ++k) {
+    v.frame = k;
+    v.t = 0.02 * k;
+    v.target_seen = k % 10 != 5;  // a frame in ten unseen: no measured point then
+    v.target_measured = along(v.t) + Eigen::Vector3d(0, 0, 0.01);
+    v.target_predicted = along(v.t + 0.05);
+    view.onFrame(v);
+  }
+  const auto measured = view.measuredPath(), predicted = view.predictedPath();
+  ASSERT_EQ(predicted.size(), 76u) << "1.5 s at 50 Hz, both ends";
+  EXPECT_NEAR(predicted.front().t, 0.5, 1e-9);
+  EXPECT_NEAR(predicted.back().t, 2.0, 1e-9);
+  EXPECT_LT(measured.size(), predicted.size()) << "unseen frames leave no measured point";
+  EXPECT_GE(measured.size(), 67u);
+  // The newest measured point, drawn in both eye panels where it projects: green.
+  cv::Mat picture;
+  view.compose(HeadViewOverlays{false, true, false}, nullptr, picture);
+  for (int e = 0; e < 2; ++e) {
+    cv::Point2d expected[2];
+    project(f, measured.back().base_point, expected);
+    const auto px = view.projectBasePoint(static_cast<Eye>(e), measured.back().base_point);
+    ASSERT_TRUE(px.has_value());
+    EXPECT_NEAR(px->x, expected[e].x, 1e-9);
+    EXPECT_NEAR(px->y, expected[e].y, 1e-9);
+    const cv::Vec3b colour = picture(view.layout().eye[e])
+                                 .at<cv::Vec3b>(int(std::lround(px->y)), int(std::lround(px->x)));
+    EXPECT_GT(colour[1], 200) << "eye " << e;
+    EXPECT_LT(colour[2], 150) << "eye " << e;
+  }
+  // A point behind the eyes does not project.
+  EXPECT_FALSE(view.projectBasePoint(Eye::Left, Eigen::Vector3d(-1, 0, 1.2)).has_value());
+  view.reset();
+  EXPECT_TRUE(view.measuredPath().empty());
 }
 
 }  // namespace

@@ -744,9 +744,17 @@ RunSummary VergenceController::run(int fixations, int max_frames, VergenceObserv
 RunSummary VergenceController::runFor(double seconds, VergenceObserver* observer) {
   Impl& s = *impl_;
   const auto wall0 = Clock::now();
-  // Whole control frames: a run of 1 s at 20 ms is 50 frames, not 51 for the float residue.
-  const int frames = static_cast<int>(std::ceil(seconds / s.params.control_period_s - 1e-9));
-  for (int k = 0; k < frames; ++k) s.stepFrame(observer);
+  // Whole control frames: a run of 1 s at 20 ms is 50 frames, not 51 for the float residue. A
+  // head whose frames take longer than the period (the firmware's, paced by the wall clock, when
+  // the loop overruns) covers the seconds in fewer: the run ends when its clock has.
+  const double period = s.params.control_period_s;
+  const int frames = static_cast<int>(std::ceil(seconds / period - 1e-9));
+  double first = 0;
+  for (int k = 0; k < frames; ++k) {
+    s.stepFrame(observer);
+    if (k == 0) first = s.summary.head_s;
+    if (s.summary.head_s - first + period >= seconds - 1e-9) break;
+  }
   s.summary.wall_s += std::chrono::duration<double>(Clock::now() - wall0).count();
   return summary();
 }

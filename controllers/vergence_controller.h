@@ -31,8 +31,9 @@ class VergenceController {
 
   // Runs until `fixations` fixations are made or max_frames control frames have passed.
   RunSummary run(int fixations, int max_frames, VergenceObserver* observer = nullptr);
-  // Runs `seconds` of the backend's time (whole control frames), whatever the fixations: what is
-  // fixated and moves is pursued, then the search goes on.
+  // Runs `seconds` of the backend's time (whole control frames, at most seconds / period of them:
+  // fewer when the backend's frames take longer), whatever the fixations: what is fixated and
+  // moves is pursued, then the search goes on.
   RunSummary runFor(double seconds, VergenceObserver* observer = nullptr);
   // One control frame, the unit run() repeats: for viewers that pace, pause and single-step the
   // loop themselves.

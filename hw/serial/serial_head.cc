@@ -124,6 +124,7 @@ HeadState SerialHead::read() {
   }
   moved_state_.reset();
   last_angles_ = h.angles;
+  last_time_s_ = h.time;
   return h;
 }
 
@@ -155,7 +156,7 @@ void SerialHead::write(const JointVector& targets) {
 
 void SerialHead::grab(StereoFrame& frame) {
   require(cameras_ != nullptr, "serial: this head has no cameras");
-  cameras_->grab(last_angles_, frame);
+  cameras_->grab(last_angles_, last_time_s_, frame);
 }
 
 // Waits for the end of the control period: `seconds` after the end of the previous one, so the

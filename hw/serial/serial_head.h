@@ -70,6 +70,7 @@ class SerialHead final : public HeadBackend {
                     uint16_t tilt_adc);
 
   JointVector last_angles_ = JointVector::Zero();
+  double last_time_s_ = 0;  // the head's clock at the last read (the firmware's uptime)
   std::chrono::steady_clock::time_point next_tick_{};  // wait(): the end of the current period
   // MOVE's state, and when it arrived: read() uses it when it came less than
   // SerialHeadOptions::reuse_state_within ago (the loop went straight on to its next frame).

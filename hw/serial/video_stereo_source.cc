@@ -27,7 +27,7 @@ class VideoCaptureStereoSource final : public StereoSource {
     }
   }
 
-  void grab(const JointVector&, StereoFrame& frame) override {
+  void grab(const JointVector&, double, StereoFrame& frame) override {
     for (int e = 0; e < 2; ++e)
       require(captures_[e].grab(),
               "cameras: the " + std::string(kEyeNames[e]) + " camera gave no frame");

@@ -80,6 +80,25 @@ Backend withCalibration(Backend b, const BackendOptions& o) {
 
 }  // namespace
 
+BackendOptions evalBackendOptions(const std::string& scene, int width, int height, double baseline,
+                                  const CameraModelParams& camera, const std::string& calibration,
+                                  const std::string& serial_port, int baud) {
+  BackendOptions bo;
+  bo.scene = scene;
+  bo.width = width;
+  bo.height = height;
+  bo.baseline = baseline;
+  bo.camera = camera;
+  bo.calibration = calibration;
+  if (!serial_port.empty()) {
+    bo.backend = "serial";
+    bo.port = serial_port;
+    bo.baud = baud;
+    bo.cameras = "sim";
+  }
+  return bo;
+}
+
 Backend makeBackend(const BackendOptions& o) {
   if (o.backend != "sim" && o.backend != "serial")
     throw SmartError("unknown backend '" + o.backend + "' (sim or serial)");

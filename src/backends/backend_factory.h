@@ -34,6 +34,13 @@ struct BackendOptions {
   std::string calibration;
 };
 
+// The head an evaluation runs a scene on: the simulator, or (serial_port non-empty) the firmware
+// over that port (the bench's pseudo-terminal or the real head) with the scene rendered at the
+// angles and clock it reports; either way with the simulator's ground truth.
+BackendOptions evalBackendOptions(const std::string& scene, int width, int height, double baseline,
+                                  const CameraModelParams& camera, const std::string& calibration,
+                                  const std::string& serial_port, int baud);
+
 struct Backend {
   std::unique_ptr<HeadBackend> head;
   HeadKinematics kinematics;

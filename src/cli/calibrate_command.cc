@@ -130,7 +130,7 @@ BoardViews collectCameraViews(const CalibrateArgs& a, const ChessboardSpec& boar
                        "after " + cv::format("%g", a.timeout_s) +
                        " s (--timeout); nothing written");
     try {
-      cameras->grab(JointVector::Zero(), frame);
+      cameras->grab(JointVector::Zero(), t, frame);
     } catch (const SmartError& e) {
       throw SmartError(std::string(e.what()) + " after " + std::to_string(collector.kept()) +
                        " of " + std::to_string(a.views) + " views; nothing written");

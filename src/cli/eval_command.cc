@@ -320,6 +320,14 @@ void registerPopout(CLI::App* eval) {
   });
 }
 
+// --port and --baud: an evaluation through the firmware (the simavr bench or the real head).
+void addSerialPortOptions(CLI::App& cmd, std::string& port, int& baud) {
+  cmd.add_option("--port", port,
+                 "Run through the firmware on this serial port (hw bench pty or the real head), "
+                 "the scenes rendered at the angles it reports");
+  cmd.add_option("--baud", baud, "Serial baud rate")->default_val(kDefaultBaud);
+}
+
 void registerPursuit(CLI::App* eval) {
   auto* cmd = eval->add_subcommand(
       "pursuit", "Smooth pursuit and vergence in depth of moving targets (issue 27)");
@@ -345,6 +353,7 @@ void registerPursuit(CLI::App* eval) {
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
   cmd->add_flag("!--no-plots", o->plots, "Write no plots");
+  addSerialPortOptions(*cmd, o->serial_port, o->baud);
   addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
   cmd->add_option("--out", *out, "Output folder: " + evalOutputList("pursuit"))
       ->check(outputFolder())
@@ -357,6 +366,7 @@ void registerPursuit(CLI::App* eval) {
     o->out_dir = *out;
     applyEvalConfig(*cmd, *config_path, *camera, *o);
     if (!o->calibration.empty()) o->config["calibration_file"] = o->calibration;
+    if (!o->serial_port.empty()) o->config["serial_port"] = o->serial_port;
     o->validate();
     const auto result = evaluatePursuit(*o, [](int i, int n, const std::string& trial) {
       std::fprintf(stderr, "[%d/%d] %s\n", i + 1, n, trial.c_str());
@@ -408,10 +418,7 @@ void registerEvalCommand(CLI::App& app) {
       ->check(CLI::ExistingFile);
   cmd->add_option("--model", o->model, "Saliency model: ico, icos, icos-ica")
       ->default_val("icos-ica");
-  cmd->add_option("--port", o->serial_port,
-                  "Run through the firmware on this serial port (hw bench pty or the real head), "
-                  "the scenes rendered at the angles it reports");
-  cmd->add_option("--baud", o->baud, "Serial baud rate")->default_val(kDefaultBaud);
+  addSerialPortOptions(*cmd, o->serial_port, o->baud);
   addCalibrationOption(*cmd, o->calibration, "the controller sees the head through it");
   cmd->add_option("--out", *out, "Output folder: " + evalOutputList("vergence"))
       ->check(outputFolder())

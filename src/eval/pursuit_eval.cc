@@ -92,11 +92,12 @@ nlohmann::json numberOrNull(double v) {
   return std::isfinite(v) ? nlohmann::json(v) : nlohmann::json();
 }
 
-// Records each frame's ground truth of the target and the loop's pursuit events.
+// Records each frame's ground truth of the target and the loop's pursuit events, times from
+// t0 (the head's clock when the trial began: 0 in simulation, the firmware's uptime through it).
 class TrialRecorder : public VergenceObserver {
  public:
-  TrialRecorder(GroundTruth& truth, std::string target, PursuitTrialResult& out)
-      : truth_(truth), target_(std::move(target)), out_(out) {}
+  TrialRecorder(GroundTruth& truth, std::string target, PursuitTrialResult& out, double t0)
+      : truth_(truth), target_(std::move(target)), out_(out), t0_(t0) {}
 
   void onPursuit(const PursuitEvent& p) override {
     // The pursued object is the one at the aim in the master's image: a watched object that
@@ -106,12 +107,12 @@ class TrialRecorder : public VergenceObserver {
       case PursuitEvent::Kind::Start:
         if (on_target) {
           ++out_.pursuits;
-          if (std::isnan(out_.acquire_s)) out_.acquire_s = p.t;
+          if (std::isnan(out_.acquire_s)) out_.acquire_s = p.t - t0_;
         }
         pursuing_ = on_target;
         break;
       case PursuitEvent::Kind::CatchUp:
-        if (pursuing_) catch_up_times_.push_back(p.t);
+        if (pursuing_) catch_up_times_.push_back(p.t - t0_);
         break;
       case PursuitEvent::Kind::Lost:
         if (pursuing_) ++out_.losses;
@@ -127,7 +128,7 @@ class TrialRecorder : public VergenceObserver {
   void onFrame(const FrameView& v) override {
     const auto t = truth_.objectTruth(target_);
     if (!t) return;
-    out_.t.push_back(v.t);
+    out_.t.push_back(v.t - t0_);
     out_.target_az.push_back(t->azimuth_deg);
     out_.gaze_az.push_back(t->gaze_azimuth_deg);
     out_.target_el.push_back(t->elevation_deg);
@@ -181,6 +182,7 @@ class TrialRecorder : public VergenceObserver {
   GroundTruth& truth_;
   std::string target_;
   PursuitTrialResult& out_;
+  double t0_ = 0;
   bool pursuing_ = false;
   std::vector<double> vergence_, depth_share_, catch_up_times_;
 };
@@ -190,15 +192,13 @@ class TrialRecorder : public VergenceObserver {
 PursuitTrialResult runPursuitTrial(const std::filesystem::path& scene, const PursuitTrialSpec& spec,
                                    const std::string& target, double duration_s,
                                    const PursuitEvalOptions& o) {
-  BackendOptions bo;
-  bo.scene = scene.string();
-  bo.width = o.width;
-  bo.height = o.height;
-  bo.baseline = o.baseline_m;
-  bo.camera = o.camera;
-  bo.calibration = o.calibration;
-  Backend backend = makeBackend(bo);
+  Backend backend = makeBackend(evalBackendOptions(scene.string(), o.width, o.height, o.baseline_m,
+                                                   o.camera, o.calibration, o.serial_port, o.baud));
   require(backend.truth != nullptr, "eval pursuit: " + scene.string() + " has no simulator");
+  // A real head keeps its pose from one trial to the next: to the rest pose first, as every
+  // simulated trial starts (the scene's clock starts at the first frame after it).
+  if (!o.serial_port.empty())
+    backend.head->placeAt(backend.head->limits().clamp(JointVector::Zero()));
   SaliencyParams saliency = o.saliency;
   saliency.model = parseSaliencyModel(o.model);
   VergenceController controller(*backend.head, backend.kinematics, o.params, saliency);
@@ -206,7 +206,7 @@ PursuitTrialResult runPursuitTrial(const std::filesystem::path& scene, const Pur
   r.spec = spec;
   r.scene = scene.stem().string();
   r.target = target;
-  TrialRecorder recorder(*backend.truth, target, r);
+  TrialRecorder recorder(*backend.truth, target, r, backend.head->read().time);
   const RunSummary s = controller.runFor(duration_s, &recorder);
   backend.head->stop();
   recorder.score(duration_s);
@@ -424,6 +424,19 @@ std::vector<std::string> PursuitEvalResult::failures() const {
 
 bool PursuitEvalResult::passes() const { return failures().empty(); }
 
+PursuitBars PursuitBars::throughTheFirmware() {
+  PursuitBars b;
+  b.rms_deg *= 2;
+  b.max_deg *= 2;
+  b.gain_low = 1 - 2 * (1 - b.gain_low);
+  b.gain_high = 1 + 2 * (b.gain_high - 1);
+  b.phase_lag_deg *= 2;
+  b.vergence_rms_deg *= 2;
+  b.depth_rms_share *= 2;
+  b.walk_rms_deg *= 2;
+  return b;
+}
+
 nlohmann::json PursuitEvalResult::json() const {
   nlohmann::json j;
   j["trials"] = nlohmann::json::array();
@@ -440,6 +453,7 @@ nlohmann::json PursuitEvalResult::json() const {
   j["passes"] = passes();
   j["wall_s"] = wall_s;
   j["config"] = config;
+  if (!serial_port.empty()) j["serial_port"] = serial_port;
   return j;
 }
 
@@ -449,6 +463,11 @@ std::string PursuitEvalResult::markdown() const {
     << "Errors are the angle from each eye's line of sight to the target's centre (left / right), "
        "scored from one second after the target was first acquired; gain and phase lag of the "
        "gaze against the target at the motion's frequency (lag positive: the gaze behind).\n\n"
+    << (serial_port.empty()
+            ? std::string()
+            : "The head: the firmware over " + serial_port +
+                  ", each scene rendered at the angles and clock it reports; bars twice the "
+                  "simulator's.\n\n")
     << "| trial | motion | acquired at | held | RMS error, deg | max error, deg | gain | phase "
        "lag, deg | vergence RMS, deg | depth RMS | catch-ups/s | frames/s |\n"
     << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
@@ -496,6 +515,8 @@ PursuitEvalResult evaluatePursuit(
   const auto wall0 = std::chrono::steady_clock::now();
   PursuitEvalResult result;
   result.config = o.config;
+  result.serial_port = o.serial_port;
+  if (!o.serial_port.empty()) result.bars = PursuitBars::throughTheFirmware();
   const fs::path scene_dir =
       o.out_dir.empty() ? fs::temp_directory_path() / fmt::format("smart-pursuit-{}", getpid())
                         : o.out_dir / "scenes";

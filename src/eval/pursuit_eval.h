@@ -53,6 +53,10 @@ struct PursuitEvalOptions {
   SaliencyParams saliency;
   CameraModelParams camera;
   std::string calibration;
+  // Non-empty: drive the firmware over this serial port (the simavr bench's pseudo-terminal or
+  // the real head), each trial's scene rendered at the angles and clock it reports.
+  std::string serial_port;
+  int baud = kDefaultBaud;
   nlohmann::json config;          // recorded in summary.json
   std::filesystem::path out_dir;  // empty: nothing written (the scenes go to a temporary folder)
   bool plots = true;
@@ -86,6 +90,9 @@ struct PursuitBars {
   // A walking figure (a hand-made scene whose target has a gait): held this share of the time
   // after its acquisition, within walk_rms_deg RMS of its target point (the walker's body frame).
   double walk_held_share = 0.95, walk_rms_deg = 0.5;
+  // Through the firmware (issue 27: "within twice the simulator's figures"): every error bar
+  // and the gain's and phase's tolerances twice the simulator's; the held share as it is.
+  static PursuitBars throughTheFirmware();
 };
 
 struct PursuitEvalResult {
@@ -93,6 +100,7 @@ struct PursuitEvalResult {
   PursuitBars bars;
   nlohmann::json config;
   double wall_s = 0;
+  std::string serial_port;  // non-empty: the trials ran through the firmware on this port
   // Whether every trial of its kind passes its bars (sines: rms, max, gain, phase at 0.5 Hz;
   // approach: vergence and depth), and the first failure's words.
   bool passes() const;

@@ -64,20 +64,8 @@ std::vector<ScoredFixation> runVergenceScene(const std::filesystem::path& scene,
                                              const VergenceEvalOptions& o, RunSummary* summary) {
   // The head: the simulator, or the firmware over a serial link with the scene rendered at the
   // angles it reports; either way the simulator's ground truth at the frame's angles.
-  BackendOptions bo;
-  bo.scene = scene.string();
-  bo.width = o.width;
-  bo.height = o.height;
-  bo.baseline = o.baseline_m;
-  bo.camera = o.camera;
-  bo.calibration = o.calibration;
-  if (!o.serial_port.empty()) {
-    bo.backend = "serial";
-    bo.port = o.serial_port;
-    bo.baud = o.baud;
-    bo.cameras = "sim";
-  }
-  Backend backend = makeBackend(bo);
+  Backend backend = makeBackend(evalBackendOptions(scene.string(), o.width, o.height, o.baseline_m,
+                                                   o.camera, o.calibration, o.serial_port, o.baud));
   require(backend.truth != nullptr, "eval: " + scene.string() + " has no simulator behind it");
   HeadBackend& head = *backend.head;
   // A real head keeps its pose from one scene to the next: bring it to the rest pose first, as

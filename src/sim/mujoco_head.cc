@@ -197,6 +197,12 @@ void MujocoHead::reset() {
   mj_forward(model_.get(), data_.get());
 }
 
+void MujocoHead::setSceneTime(double t) {
+  data_->time = t;
+  motion_.apply(data_.get(), data_->time);
+  mj_forward(model_.get(), data_.get());
+}
+
 Eigen::Vector3d MujocoHead::bodyPosition(int body_id) const {
   require(body_id >= 0 && body_id < model_->nbody,
           "bodyPosition: no body " + std::to_string(body_id));

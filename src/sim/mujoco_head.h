@@ -54,6 +54,9 @@ class MujocoHead {
   double timestep() const;
   // Back to the model's initial state (time 0, joints at 0, targets 0).
   void reset();
+  // Sets the simulation's clock to t (s) and the scene's moving bodies to where they are then,
+  // without stepping physics: a scene rendered at a hardware head's clock (SimStereoSource).
+  void setSceneTime(double t);
 
   // Joints, radians, HeadJoint order.
   JointVector jointAngles() const;

@@ -3,6 +3,7 @@
 // (`--cameras sim --scene FILE`). In: joint angles (rad). Out: colour images, as real cameras.
 #pragma once
 
+#include <cmath>
 #include <filesystem>
 #include <memory>
 
@@ -19,7 +20,8 @@ class SimStereoSource final : public StereoSource {
   SimStereoSource(const std::filesystem::path& scene, int width, int height, double baseline,
                   const CameraModelParams& camera = {});
   ~SimStereoSource() override;
-  void grab(const JointVector& head_angles, StereoFrame& frame) override;
+  // The scene's time is head_time_s less the first grab's: its moving bodies start with the run.
+  void grab(const JointVector& head_angles, double head_time_s, StereoFrame& frame) override;
 
   // For the backend factory and tests: the world behind the images (posed at the last grab's
   // angles) and its renderer, for the ground truth and the free camera view.
@@ -30,6 +32,7 @@ class SimStereoSource final : public StereoSource {
  private:
   MujocoHead head_;
   std::unique_ptr<SimulatedCameras> cameras_;
+  double first_head_time_s_ = NAN;  // the head's clock at the first grab
 };
 
 }  // namespace smart

@@ -57,6 +57,11 @@ target_compile_definitions(hw_serial_head_test PRIVATE SMART_HW_BENCH_PATH="$<TA
 smart_add_test(hw_hil_vergence_test hil_nosan hil_vergence_test.cc bench_process.cc LIBS smart_eval)
 add_dependencies(hw_hil_vergence_test smart_hw_bench smart_firmware)
 target_compile_definitions(hw_hil_vergence_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
+# Pursuit through the firmware: a slow sine, 5 s of the firmware's clock (hil_nosan as above).
+smart_add_test(hw_hil_pursuit_test hil_nosan hil_pursuit_test.cc bench_process.cc
+               LIBS smart_eval smart_test_support)
+add_dependencies(hw_hil_pursuit_test smart_hw_bench smart_firmware)
+target_compile_definitions(hw_hil_pursuit_test PRIVATE SMART_HW_BENCH_PATH="$<TARGET_FILE:smart_hw_bench>")
 
 # The head calibration through the firmware (renders with EGL; the bench paces at real time).
 smart_add_test(hw_live_head_calibration_test hil live_head_calibration_test.cc bench_process.cc

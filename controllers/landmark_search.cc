@@ -3,6 +3,21 @@
 #include <spdlog/spdlog.h>
 
 namespace smart {
+namespace {
+
+// At debug level: how strong the eye's motion map's change was and where M peaks.
+void logMotionPeak(Eye eye, double change, const SaliencyMaps& maps) {
+  if (change <= 0 || !spdlog::should_log(spdlog::level::debug)) return;
+  cv::Point at;
+  cv::minMaxLoc(maps.motion, nullptr, nullptr, nullptr, &at);
+  const cv::Point2d px = maps.mapToImage(cv::Point2d(at));
+  spdlog::debug(
+      "motion map, {} eye: strongest change {:.3f} above the floors, M peaks at "
+      "({:.0f}, {:.0f}) px",
+      kEyeNames[static_cast<int>(eye)], change, px.x, px.y);
+}
+
+}  // namespace
 
 LandmarkSearch::LandmarkSearch(const SaliencyParams& saliency, const SearchParams& search,
                                const LandmarkParams& landmark, RegionModulator* topdown)
@@ -19,25 +34,18 @@ void LandmarkSearch::attend(const std::array<cv::Mat, 2>& color, const HeadIor& 
                             const JointVector& q, const PinholeCamera& camera) {
   for (int e = 0; e < 2; ++e) {
     builders_[e].compute(color[e], maps_[e]);
+    bool with_motion = false;
     if (saliency_.motion.enabled) {
-      const double change = motion_[e].compute(maps_[e].motion);
-      if (change > 0 && spdlog::should_log(spdlog::level::debug)) {
-        cv::Point at;
-        cv::minMaxLoc(maps_[e].motion, nullptr, nullptr, nullptr, &at);
-        const cv::Point2d px = maps_[e].mapToImage(cv::Point2d(at));
-        spdlog::debug(
-            "motion map, {} eye: strongest change {:.3f} above the floors, M peaks at "
-            "({:.0f}, {:.0f}) px",
-            e == 0 ? "left" : "right", change, px.x, px.y);
-      }
-      if (maps_[e].motion.size() == maps_[e].saliency.size())
+      logMotionPeak(static_cast<Eye>(e), motion_[e].compute(maps_[e].motion), maps_[e]);
+      // M has the SM's size once a frame was observed (empty before: nothing to add).
+      with_motion = maps_[e].motion.size() == maps_[e].saliency.size();
+      if (with_motion)
         cv::scaleAdd(maps_[e].motion, saliency_.motion.weight, maps_[e].saliency,
                      maps_[e].saliency);
     }
     scans_[e].reset(maps_[e], saliency_.scan_path, topdown_);
     ior.inhibit(scans_[e], static_cast<Eye>(e), q, camera);
-    if (saliency_.motion.enabled && maps_[e].motion.size() == maps_[e].saliency.size())
-      scans_[e].keepThroughIor(maps_[e].motion, saliency_.motion.weight);
+    if (with_motion) scans_[e].keepThroughIor(maps_[e].motion, saliency_.motion.weight);
     regions_[e].regions.clear();
     for (int k = 0; k < params_.regions; ++k) {
       auto r = scans_[e].next();

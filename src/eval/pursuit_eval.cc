@@ -267,6 +267,13 @@ std::vector<PursuitTrialSpec> pursuitTrials(int seeds, uint64_t first_seed) {
   return out;
 }
 
+std::filesystem::path writePursuitScene(const std::filesystem::path& dir,
+                                        const PursuitTrialSpec& trial) {
+  const std::filesystem::path file = dir / (trial.name + ".xml");
+  writeTextAtomically(file, pursuitSceneXml(trial, headIncludePathFor(file, headModelFile())));
+  return file;
+}
+
 std::string pursuitSceneXml(const PursuitTrialSpec& s, const std::string& head_include) {
   std::mt19937_64 rng(s.seed * 1000 + std::hash<std::string>{}(s.name) % 1000);
   auto uniform = [&](double lo, double hi) {
@@ -525,8 +532,7 @@ PursuitEvalResult evaluatePursuit(
   const int n = static_cast<int>(trials.size() + o.scenes.size());
   int i = 0;
   for (const PursuitTrialSpec& spec : trials) {
-    const fs::path file = scene_dir / (spec.name + ".xml");
-    writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+    const fs::path file = writePursuitScene(scene_dir, spec);
     if (progress) progress(i, n, spec.name);
     result.trials.push_back(runPursuitTrial(
         file, spec, "ball_target", o.duration_s > 0 ? o.duration_s : defaultDuration(spec), o));

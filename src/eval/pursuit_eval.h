@@ -37,6 +37,10 @@ struct PursuitTrialSpec {
 std::vector<PursuitTrialSpec> pursuitTrials(int seeds, uint64_t first_seed);
 // The MJCF text of a trial's scene (head_include: the head model's path from the scene file).
 std::string pursuitSceneXml(const PursuitTrialSpec& trial, const std::string& head_include);
+// Writes a trial's scene as dir/NAME.xml (atomically, the head model included by its path from
+// there) and returns the file.
+std::filesystem::path writePursuitScene(const std::filesystem::path& dir,
+                                        const PursuitTrialSpec& trial);
 
 struct PursuitEvalOptions {
   int seeds = 2;  // trial sets (5 trials each)

@@ -43,6 +43,18 @@ class CenterSurround {
   void normalize(cv::Mat& map);
   // acc += map interpolated to acc's size (Itti's across-scale addition).
   void addAtScale(const cv::Mat& map, cv::Mat& acc);
+  // acc += sum over the pairs (c, c + delta) of N(|F(c) - F(s)|), F(level) the feature at a
+  // pyramid level (kCenterLevels, kSurroundDeltas); scratch holds each difference.
+  template <typename Feature>
+  void addAcrossScales(const Feature& feature, cv::Mat& scratch, cv::Mat& acc) {
+    for (int c : kCenterLevels) {
+      for (int delta : kSurroundDeltas) {
+        difference(feature(c), feature(c + delta), scratch);
+        normalize(scratch);
+        addAtScale(scratch, acc);
+      }
+    }
+  }
 
  private:
   cv::Mat resized_;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <algorithm>
+#include <opencv2/core/eigen.hpp>
 #include <opencv2/imgproc.hpp>
 #include <string>
 
@@ -10,9 +11,9 @@
 namespace smart {
 namespace {
 
-// The pinhole camera of the map scale: pyrDown twice maps input pixel centre 4i + 1.5 to i.
-Eigen::Matrix3d mapIntrinsics(const PinholeCamera& c, cv::Size map, cv::Size image) {
-  const double sx = double(map.width) / image.width, sy = double(map.height) / image.height;
+// The pinhole camera c at the map scale: pyrDown twice maps input pixel centre 4i + 1.5 to i.
+Eigen::Matrix3d mapIntrinsics(const PinholeCamera& c, cv::Size map) {
+  const double sx = double(map.width) / c.width, sy = double(map.height) / c.height;
   Eigen::Matrix3d k;
   k << c.fx * sx, 0, (c.cx + 0.5) * sx - 0.5, 0, c.fy * sy, (c.cy + 0.5) * sy - 0.5, 0, 0, 1;
   return k;
@@ -27,8 +28,7 @@ MotionConspicuity::MotionConspicuity(const MotionParams& params) : params_(param
   require(params.weight >= 0 && params.min_difference >= 0 && params.registration_px >= 0 &&
               params.max_translation_m >= 0 && params.full_difference > 0,
           "saliency.motion: weight, min_difference, registration_px and max_translation_m must "
-          "be >= 0 and "
-          "full_difference > 0");
+          "be >= 0 and full_difference > 0");
 }
 
 void MotionConspicuity::clear() {
@@ -81,17 +81,13 @@ const MotionConspicuity::Frame* MotionConspicuity::referenceOlderThan(double age
 void MotionConspicuity::changeSince(const Frame& ref, cv::Mat& change) {
   const Frame& now = frames_[newest_];
   const cv::Size map = now.intensity.size();
-  const Eigen::Matrix3d k_now =
-      mapIntrinsics(now.camera, map, cv::Size(now.camera.width, now.camera.height));
-  const Eigen::Matrix3d k_ref =
-      mapIntrinsics(ref.camera, map, cv::Size(ref.camera.width, ref.camera.height));
   // A direction d_ref in the reference camera is base_R_ref d_ref in the base and
   // now_R_base base_R_ref d_ref in the current camera: the rotation's homography.
-  const Eigen::Matrix3d h =
-      k_now * now.base_T_camera.linear().transpose() * ref.base_T_camera.linear() * k_ref.inverse();
+  const Eigen::Matrix3d h = mapIntrinsics(now.camera, map) *
+                            now.base_T_camera.linear().transpose() * ref.base_T_camera.linear() *
+                            mapIntrinsics(ref.camera, map).inverse();
   cv::Matx33d hm;
-  for (int r = 0; r < 3; ++r)
-    for (int c = 0; c < 3; ++c) hm(r, c) = h(r, c);
+  cv::eigen2cv(h, hm);
   ref.intensity.convertTo(reference_, CV_32F, 1.0 / 255);
   cv::warpPerspective(reference_, warped_, hm, map, cv::INTER_LINEAR, cv::BORDER_REPLICATE);
   change.create(map, CV_32FC1);
@@ -154,17 +150,12 @@ double MotionConspicuity::compute(cv::Mat& out) {
   cv::min(difference_, older_change_, difference_);
   double strongest_change = 0;
   cv::minMaxLoc(difference_, nullptr, &strongest_change);
-  const float strongest = static_cast<float>(strongest_change);
+  const float strongest = static_cast<float>(strongest_change);  // the change map's precision
   if (strongest <= 0) return 0;
   // Itti's flicker channel: the sum over (c, s) of N(|F(c) - F(s)|), F the change's pyramid.
   pyramid_.build(difference_, kCoarsestSurround - kMapLevel + 1);
-  for (int c : kCenterLevels) {
-    for (int delta : kSurroundDeltas) {
-      csdn_.difference(pyramid_[c - kMapLevel], pyramid_[c + delta - kMapLevel], csd_);
-      csdn_.normalize(csd_);
-      csdn_.addAtScale(csd_, out);
-    }
-  }
+  csdn_.addAcrossScales([&](int level) -> const cv::Mat& { return pyramid_[level - kMapLevel]; },
+                        csd_, out);
   // The sum is scaled to a maximum of 1, not N(.)'d again: a moving object's leading and
   // trailing edges are two peaks of about one height, which N(.) would take for clutter.
   double peak = 0;

@@ -30,13 +30,7 @@ struct SaliencyMapBuilder::Impl {
   void conspicuity(const Feature& feature, cv::Mat& out, bool normalize_result = true) {
     out.create(features[kMapLevel].intensity.size(), CV_32FC1);
     out.setTo(0);
-    for (int c : kCenterLevels) {
-      for (int delta : kSurroundDeltas) {
-        csdn.difference(feature(c), feature(c + delta), difference);
-        csdn.normalize(difference);
-        csdn.addAtScale(difference, out);
-      }
-    }
+    csdn.addAcrossScales(feature, difference, out);
     if (normalize_result) csdn.normalize(out);
   }
 

@@ -34,8 +34,7 @@ TEST(PursuitScores, GainAndPhaseOfAKnownSine) {
 TEST(PursuitScenes, GeneratedTrialsMoveTheBallAsSpecified) {
   const std::filesystem::path dir = test::makeTempDir("pursuit-scenes");
   for (const PursuitTrialSpec& spec : pursuitTrials(1, 7)) {
-    const std::filesystem::path file = dir / (spec.name + ".xml");
-    writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+    const std::filesystem::path file = writePursuitScene(dir, spec);
     MujocoHead head(file);
     ASSERT_EQ(head.motion().movers().size(), 1u) << spec.name;
     const KeyframePath& path = head.motion().movers()[0].path;
@@ -79,8 +78,7 @@ TEST(PursuitRegression, PlainBallsOnSinesArePursuedWithinTheBars) {
   int ran = 0;
   for (const PursuitTrialSpec& spec : pursuitTrials(1, 1)) {
     if (spec.kind != "sine_azimuth" || spec.textured) continue;
-    const std::filesystem::path file = dir / (spec.name + ".xml");
-    writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+    const std::filesystem::path file = writePursuitScene(dir, spec);
     const PursuitTrialResult r = runPursuitTrial(file, spec, "ball_target", 4.0, o);
     EXPECT_THAT(pursuitTrialFailures(r), ::testing::IsEmpty()) << r.json().dump();
     EXPECT_GE(r.held_share, 0.95) << spec.name;
@@ -117,8 +115,7 @@ TEST(PursuitRegression, ABallApproachingAndRecedingMeetsTheDepthBars) {
   const std::filesystem::path dir = test::makeTempDir("pursuit-approach");
   const PursuitTrialSpec spec = pursuitTrials(1, 1).back();
   ASSERT_EQ(spec.kind, "approach");
-  const std::filesystem::path file = dir / (spec.name + ".xml");
-  writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+  const std::filesystem::path file = writePursuitScene(dir, spec);
   const PursuitTrialResult r =
       runPursuitTrial(file, spec, "ball_target", 6.0, PursuitEvalOptions{});
   EXPECT_THAT(pursuitTrialFailures(r), ::testing::IsEmpty()) << r.json().dump();

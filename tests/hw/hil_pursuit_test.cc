@@ -9,10 +9,7 @@
 #include <filesystem>
 
 #include "bench_process.h"
-#include "core/atomic_file.h"
-#include "core/image_io.h"
 #include "eval/pursuit_eval.h"
-#include "sim/scene_generator.h"
 #include "support/run_smart.h"
 
 namespace smart {
@@ -30,10 +27,14 @@ TEST(HilPursuit, ASlowSineThroughTheFirmwareMeetsTwiceTheSimulationBars) {
   const PursuitTrialSpec spec = pursuitTrials(1, 1).front();
   ASSERT_EQ(spec.kind, "sine_azimuth");
   ASSERT_EQ(spec.frequency_hz, 0.2);
-  const std::filesystem::path file = dir / (spec.name + ".xml");
-  writeTextAtomically(file, pursuitSceneXml(spec, headIncludePathFor(file, headModelFile())));
+  const std::filesystem::path file = writePursuitScene(dir, spec);
   const PursuitTrialResult r = runPursuitTrial(file, spec, "ball_target", 5.0, o);
   std::printf("through the bench: %s\n", r.json().dump().c_str());
+  // The bench runs the firmware in real time: a host too loaded to run the loop at 20 frames a
+  // second (a third of its speed when this test was written) measures the host, not pursuit.
+  if (r.frames_per_wall_s < 20)
+    GTEST_SKIP() << "the loop ran at " << r.frames_per_wall_s
+                 << " frames per wall second, under the 20 a real-time pursuit needs";
   ASSERT_FALSE(std::isnan(r.acquire_s)) << "the ball is pursued through the firmware";
   EXPECT_LT(r.acquire_s, 2.0) << "from the trial's start, not the firmware's uptime";
   const auto failures = pursuitTrialFailures(r, PursuitBars::throughTheFirmware());

@@ -132,6 +132,10 @@ void visitTracker(ParamVisitor& v, TrackerParams& p) {
            "a landmark lost while a gaze turns faster is coasted on", 0, kUnbounded);
   v.integer("coast_max_frames", p.coast_max_frames, "frames in a row a lost landmark is coasted", 0,
             100);
+  v.number("blob_reseed_box_share", p.blob_reseed_box_share,
+           "a blob not found at its prediction is looked for this share of its box around it "
+           "(0: not)",
+           0, 2);
   v.enter("blob", "plain faces tracked as blobs");
   visitBlob(v, p.blob);
   v.leave();

@@ -10,7 +10,7 @@ double LandmarkTracker::scaled(int px) const { return px * width_ / 320.0; }
 
 void LandmarkTracker::startBlob(const Blob& master_blob, const Blob& slave_blob, int mi) {
   mode_ = Mode::Blob;
-  reference_blob_ = master_blob;
+  reference_blob_ = anchor_blob_ = master_blob;
   reference_eye_ = mi;
   std::array<Blob, 2> blobs;
   blobs[mi] = master_blob;
@@ -124,6 +124,7 @@ void LandmarkTracker::copyStateFrom(const LandmarkTracker& other) {
   adaptive_ = other.adaptive_;
   reference_eye_ = other.reference_eye_;
   reference_blob_ = other.reference_blob_;
+  anchor_blob_ = other.anchor_blob_;
   other.template_.copyTo(template_);
   other.scaled_template_.copyTo(scaled_template_);
   template_scale_ = other.template_scale_;
@@ -141,16 +142,41 @@ bool LandmarkTracker::update(const std::array<cv::Mat, 2>& images,
   return mode_ == Mode::Blob ? updateBlob(images, predicted) : updateTemplate(images, predicted);
 }
 
+bool LandmarkTracker::isReferenceFace(const Blob& b) const {
+  return blobsAgree(b, reference_blob_) || (adaptive_ && blobsAgree(b, anchor_blob_));
+}
+
+Blob LandmarkTracker::findReferenceBlob(const cv::Mat& image, cv::Point2d predicted,
+                                        cv::Point2d last) {
+  // Seed where the landmark should be now; failing that, where it was.
+  Blob b = blobs_.find(image, predicted);
+  if (isReferenceFace(b)) return b;
+  b = blobs_.find(image, last);
+  if (isReferenceFace(b)) return b;
+  Blob best;
+  const double share = params_.blob_reseed_box_share;
+  if (share <= 0) return best;
+  const double dx = share * reference_blob_.box.width, dy = share * reference_blob_.box.height;
+  double best_d2 = INFINITY;
+  for (int j = -1; j <= 1; ++j)
+    for (int i = -1; i <= 1; ++i) {
+      if (i == 0 && j == 0) continue;
+      b = blobs_.find(image, predicted + cv::Point2d(i * dx, j * dy));
+      if (!isReferenceFace(b)) continue;
+      const cv::Point2d d = b.centroid - predicted;
+      if (d.dot(d) < best_d2) best_d2 = d.dot(d), best = b;
+    }
+  return best;
+}
+
 bool LandmarkTracker::updateBlob(const std::array<cv::Mat, 2>& images,
                                  const std::array<cv::Point2d, 2>& predicted) {
   std::array<Blob, 2> blobs;
   bool ok = true;
   for (int e = 0; e < 2; ++e) {
-    // Seed where the landmark should be now; failing that, where it was.
     Blob& b = blobs[e];
-    b = blobs_.find(images[e], predicted[e]);
-    if (!blobsAgree(b, reference_blob_)) b = blobs_.find(images[e], position_[e]);
-    score_[e] = blobsAgree(b, reference_blob_) ? 1 : 0;
+    b = findReferenceBlob(images[e], predicted[e], position_[e]);
+    score_[e] = b.valid ? 1 : 0;
     ok = ok && score_[e] > 0;
   }
   if (!ok) {

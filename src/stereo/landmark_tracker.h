@@ -29,6 +29,11 @@ struct TrackerParams {
   // turn, as vision is suppressed during a saccade) for at most coast_max_frames in a row.
   double coast_min_gaze_speed_rad_s = 0.5;
   int coast_max_frames = 3;
+  // A blob track whose face is not where it should be (its blob there is another face: an arm
+  // that swings in front of a walker's torso, its lit side cut from the rest by a shading step)
+  // looks for it at the eight points this share of the reference blob's box around the
+  // prediction, and takes the agreeing blob nearest the prediction. 0: not.
+  double blob_reseed_box_share = 0.25;
   BlobParams blob;
 };
 
@@ -64,7 +69,13 @@ class LandmarkTracker {
   // to 1.2 m): after every frame it is found in, a blob track takes that frame's blob (the
   // reference eye's) as the reference the next is compared with. A template track is left as
   // it is (a re-cut template drifts). Off (the default) while verging on a still landmark.
-  void setAdaptive(bool on) { adaptive_ = on; }
+  // An adaptive blob track also keeps the blob it had when it was made adaptive (the anchor): a
+  // face an occluder cut down frame by frame (a walker behind a bottle) comes out whole again
+  // at once, and agrees with the anchor where it no longer agrees with the last cut blob.
+  void setAdaptive(bool on) {
+    if (on && !adaptive_) anchor_blob_ = reference_blob_;
+    adaptive_ = on;
+  }
 
   // A template track of a target that moves in depth: its template is matched at `scale` times
   // the size it was cut at (cut at 1.7 m, the target now at 2.3 m: 0.74), resized from the cut
@@ -92,6 +103,9 @@ class LandmarkTracker {
   void startBlob(const Blob& master_blob, const Blob& slave_blob, int mi);
   bool updateBlob(const std::array<cv::Mat, 2>& images,
                   const std::array<cv::Point2d, 2>& predicted);
+  // The face near `predicted` in image: the blob there, at the last position, or around it
+  // (TrackerParams::blob_reseed_box_share); invalid when none agrees with the reference.
+  Blob findReferenceBlob(const cv::Mat& image, cv::Point2d predicted, cv::Point2d last);
   bool updateTemplate(const std::array<cv::Mat, 2>& images,
                       const std::array<cv::Point2d, 2>& predicted);
 
@@ -101,6 +115,9 @@ class LandmarkTracker {
   bool adaptive_ = false;
   int reference_eye_ = 0;
   Blob reference_blob_;
+  Blob anchor_blob_;  // setAdaptive
+  // Whether b is the face tracked: it agrees with the reference (or, adaptive, the anchor).
+  bool isReferenceFace(const Blob& b) const;
   cv::Mat template_;
   cv::Mat scaled_template_;  // template_ at template_scale_ (setTemplateScale), when not 1
   double template_scale_ = 1;

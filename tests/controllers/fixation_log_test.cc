@@ -1,7 +1,7 @@
 // The closed loop's log on table_top is the one committed in tests/data/table_top_run.jsonl (made
-// by `smart run --scene scenes/table_top.xml --fixations 5 --log`, last when a track re-anchored
-// inside its object came to be looked for where its new point projects, and not re-anchored
-// where the inside cannot localise it): the same fixations and rejections, in the
+// by `smart run --scene scenes/table_top.xml --fixations 5 --log`, last when a blob track came
+// to look around its prediction for a face another covers there, session 27: mug_blue is then
+// fixated at 2.12 s where its verge was lost before): the same fixations and rejections, in the
 // same order, numbers to 1e-9. A change of
 // behaviour fails here, so that it is made on purpose (and the log regenerated with it).
 #include <gtest/gtest.h>

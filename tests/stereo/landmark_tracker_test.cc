@@ -172,6 +172,45 @@ TEST(LandmarkTrackerInside, AStructurelessInsideIsNotAnchoredOn) {
                                    {cv::Point2d(151.5, 120), cv::Point2d(131.5, 120)}, 7));
 }
 
+// A walker's torso as an eye sees it: a plain red face 40 x 90 px on a grey wall, its middle at
+// x; with an arm, a brighter red bar 8 px wide down its middle (its lit side, cut from the torso
+// by a shading step the blob's fill does not cross).
+cv::Mat torso(int x, bool arm) {
+  cv::Mat image(240, 320, CV_8UC3, cv::Scalar(180, 182, 185));
+  image(cv::Rect(x - 20, 60, 40, 90)).setTo(cv::Scalar(30, 30, 145));
+  if (arm) image(cv::Rect(x - 4, 70, 8, 70)).setTo(cv::Scalar(36, 36, 170));
+  return image;
+}
+
+// The arm swings in front of the torso's middle, where the track predicts the torso: the blob
+// there is the arm's (a fifth of the area: not the face tracked). Looked for around the
+// prediction, the torso is found, its centroid within a pixel of the face's middle; without
+// the search around (blob_reseed_box_share 0), the track is lost.
+TEST(LandmarkTrackerBlob, AFaceCoveredAtItsPredictionByAnotherIsFoundAroundIt) {
+  const std::array<cv::Mat, 2> standing = {torso(150, false), torso(140, false)};
+  StereoLandmark landmark;
+  landmark.master = Eye::Left;
+  landmark.position[0] = {150, 105};
+  landmark.position[1] = {140, 105};
+  LandmarkTracker tracker;
+  std::string reason;
+  ASSERT_TRUE(tracker.start(standing, landmark, &reason)) << reason;
+  ASSERT_EQ(tracker.mode(), LandmarkTracker::Mode::Blob);
+  TrackerParams no_reseed;
+  no_reseed.blob_reseed_box_share = 0;
+  LandmarkTracker plain(no_reseed);
+  ASSERT_TRUE(plain.start(standing, landmark, &reason)) << reason;
+
+  const std::array<cv::Mat, 2> walking = {torso(154, true), torso(144, true)};
+  const std::array<cv::Point2d, 2> predicted = {cv::Point2d(154, 105), cv::Point2d(144, 105)};
+  ASSERT_TRUE(tracker.update(walking, predicted));
+  // The torso less the arm: its middle column is gone, the centroid stays at the face's middle.
+  EXPECT_NEAR(tracker.position(0).x, 153.5, 1.0);
+  EXPECT_NEAR(tracker.position(1).x, 143.5, 1.0);
+  EXPECT_NEAR(tracker.position(0).y, 104.5, 1.0);
+  EXPECT_FALSE(plain.update(walking, predicted));
+}
+
 // A grey image with a textured disc of radius 24 * scale px at its centre: the same texture seen
 // from 1 / scale times as far.
 cv::Mat texturedDisc(double scale) {

@@ -339,6 +339,12 @@ void registerPursuit(CLI::App* eval) {
       ->default_val(o->seeds)
       ->check(CLI::Range(0, 1000));
   cmd->add_option("--seed", o->seed, "Seed of the first trial set")->default_val(1);
+  cmd->add_option("--walkers", o->walkers,
+                  "Generated walking-person trials per trial set (a person crossing the room, "
+                  "stopping, turning, walking back past a table object), run until it stands at "
+                  "its end")
+      ->default_val(o->walkers)
+      ->check(CLI::Range(0, 10));
   cmd->add_option("--duration", o->duration_s,
                   "Simulated seconds per generated trial (0: 1.5 s plus two periods, at least "
                   "3 s; an approach there and back)")

@@ -1,4 +1,5 @@
-// `smart scene`: writes a procedurally generated cluttered scene (same seed, same file).
+// `smart scene`: writes a procedurally generated cluttered scene, or a walking person's (same
+// seed, same file).
 #include <iostream>
 
 #include "cli/commands.h"
@@ -6,6 +7,7 @@
 #include "core/atomic_file.h"
 #include "core/image_io.h"
 #include "sim/scene_generator.h"
+#include "sim/walker_scene.h"
 
 namespace smart::cli {
 
@@ -26,9 +28,21 @@ void registerSceneCommand(CLI::App& app) {
                 "Lower checkered wall with sky above, checkered floor, pillars (Table 1 scenes)");
   cmd->add_flag("--one-target", options->one_target,
                 "Object 1 is the Table 2 target (class \"lips\"), the others distractors");
+  auto walker = std::make_shared<bool>(false);
+  cmd->add_flag("--walker", *walker,
+                "A walking person instead (issue 27): crossing the room 1.5-4 m away at "
+                "0.5-1.5 m/s, stopping, turning and walking back past a table's tall object "
+                "(the body \"person\"; the other options do not apply)");
   cmd->add_option("--out", *out, "Output MJCF file")->required()->check(outputFile());
-  cmd->callback([options, out] {
+  cmd->callback([options, out, walker] {
     options->head_include = headIncludePathFor(*out, headModelFile());
+    if (*walker) {
+      const WalkerSceneSpec w = drawWalkerScene(options->seed);
+      writeTextAtomically(*out, walkerSceneXml(w, options->head_include));
+      std::cout << "wrote " << *out << " (a walking person, seed " << options->seed << ", "
+                << w.walk_end_s << " s of walk)\n";
+      return;
+    }
     writeTextAtomically(*out, generateScene(*options));
     std::cout << "wrote " << *out << " (" << options->objects << " objects, seed " << options->seed
               << ")\n";

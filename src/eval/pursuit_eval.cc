@@ -20,6 +20,7 @@
 #include "eval/gnuplot.h"
 #include "sim/mujoco_head.h"
 #include "sim/scene_generator.h"
+#include "sim/walker_scene.h"
 
 namespace smart {
 namespace {
@@ -147,6 +148,7 @@ class TrialRecorder : public VergenceObserver {
     if (std::isnan(r.acquire_s)) return;
     std::vector<double> e[2], verg, depth, t, x, y;
     int after = 0, held = 0;
+    r.longest_unheld_s = longestUnheldS(r.t, r.error_l, r.error_r, r.acquire_s);
     const bool elevation = r.spec.kind == "sine_elevation";
     for (size_t i = 0; i < r.t.size(); ++i) {
       if (r.t[i] < r.acquire_s) continue;
@@ -188,6 +190,23 @@ class TrialRecorder : public VergenceObserver {
 };
 
 }  // namespace
+
+double longestUnheldS(const std::vector<double>& t, const std::vector<double>& error_l,
+                      const std::vector<double>& error_r, double from_s) {
+  double longest = 0, since = NAN;
+  for (size_t i = 0; i < t.size(); ++i) {
+    if (t[i] < from_s) continue;
+    const bool held = error_l[i] < kHeldWithinDeg && error_r[i] < kHeldWithinDeg;
+    // A stretch runs from its first frame not held to the next held one, or the last frame.
+    if (held || i + 1 == t.size()) {
+      if (std::isfinite(since)) longest = std::max(longest, t[i] - since);
+      since = NAN;
+    } else if (std::isnan(since)) {
+      since = t[i];
+    }
+  }
+  return longest;
+}
 
 PursuitTrialResult runPursuitTrial(const std::filesystem::path& scene, const PursuitTrialSpec& spec,
                                    const std::string& target, double duration_s,
@@ -352,6 +371,7 @@ void gainAndPhase(const std::vector<double>& t, const std::vector<double>& x,
 void PursuitEvalOptions::validate() const {
   require(seeds >= 0 && seeds <= 1000, "eval pursuit: --seeds must be in [0, 1000]");
   require(seeds > 0 || !scenes.empty(), "eval pursuit: nothing to run (--seeds 0, no --scene)");
+  require(walkers >= 0 && walkers <= 10, "eval pursuit: --walkers must be in [0, 10]");
   require(duration_s >= 0 && duration_s <= 3600, "eval pursuit: --duration must be in [0, 3600] s");
   require(scene_duration_s > 0 && scene_duration_s <= 3600,
           "eval pursuit: --scene-duration must be in (0, 3600] s");
@@ -368,6 +388,7 @@ nlohmann::json PursuitTrialResult::json() const {
           {"duration_s", duration_s},
           {"acquire_s", numberOrNull(acquire_s)},
           {"held_share", held_share},
+          {"longest_unheld_s", numberOrNull(longest_unheld_s)},
           {"rms_error_deg", {numberOrNull(rms_error_deg[0]), numberOrNull(rms_error_deg[1])}},
           {"max_error_deg", {numberOrNull(max_error_deg[0]), numberOrNull(max_error_deg[1])}},
           {"gain", numberOrNull(gain)},
@@ -407,6 +428,9 @@ std::vector<std::string> pursuitTrialFailures(const PursuitTrialResult& r,
                          100 * bars.walk_held_share));
       if (!(worst_rms <= bars.walk_rms_deg))
         fail(fmt::format("RMS error {:.3f} deg > {}", worst_rms, bars.walk_rms_deg));
+      if (!(r.longest_unheld_s <= bars.walk_reacquire_s))
+        fail(fmt::format("not held for {:.2f} s in a row > {} s", r.longest_unheld_s,
+                         bars.walk_reacquire_s));
       return out;
     }
     if (r.spec.kind.empty()) return out;  // a hand-made scene: reported, no bar
@@ -455,7 +479,8 @@ nlohmann::json PursuitEvalResult::json() const {
                {"vergence_rms_deg", bars.vergence_rms_deg},
                {"depth_rms_share", bars.depth_rms_share},
                {"walk_held_share", bars.walk_held_share},
-               {"walk_rms_deg", bars.walk_rms_deg}};
+               {"walk_rms_deg", bars.walk_rms_deg},
+               {"walk_reacquire_s", bars.walk_reacquire_s}};
   j["failures"] = failures();
   j["passes"] = passes();
   j["wall_s"] = wall_s;
@@ -475,9 +500,9 @@ std::string PursuitEvalResult::markdown() const {
             : "The head: the firmware over " + serial_port +
                   ", each scene rendered at the angles and clock it reports; bars twice the "
                   "simulator's.\n\n")
-    << "| trial | motion | acquired at | held | RMS error, deg | max error, deg | gain | phase "
-       "lag, deg | vergence RMS, deg | depth RMS | catch-ups/s | frames/s |\n"
-    << "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+    << "| trial | motion | acquired at | held | longest not held | RMS error, deg | max error, "
+       "deg | gain | phase lag, deg | vergence RMS, deg | depth RMS | catch-ups/s | frames/s |\n"
+    << "|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   auto f = [](double v, const char* spec = "{:.3f}") {
     return std::isfinite(v) ? fmt::format(fmt::runtime(spec), v) : std::string("-");
   };
@@ -490,11 +515,12 @@ std::string PursuitEvalResult::markdown() const {
       motion += fmt::format(" {}-{} m at {} m/s", r.spec.near_m, r.spec.far_m, r.spec.speed_m_s);
     if (r.spec.textured) motion += ", checkered";
     m << "| " << r.scene << " | " << motion << " | " << f(r.acquire_s, "{:.2f} s") << " | "
-      << f(100 * r.held_share, "{:.0f} %") << " | " << f(r.rms_error_deg[0]) << " / "
-      << f(r.rms_error_deg[1]) << " | " << f(r.max_error_deg[0]) << " / " << f(r.max_error_deg[1])
-      << " | " << f(r.gain) << " | " << f(r.phase_lag_deg, "{:.2f}") << " | "
-      << f(r.vergence_rms_deg) << " | " << f(100 * r.depth_rms_share, "{:.2f} %") << " | "
-      << f(r.catch_ups_per_s, "{:.2f}") << " | " << f(r.frames_per_wall_s, "{:.0f}") << " |\n";
+      << f(100 * r.held_share, "{:.0f} %") << " | " << f(r.longest_unheld_s, "{:.2f} s") << " | "
+      << f(r.rms_error_deg[0]) << " / " << f(r.rms_error_deg[1]) << " | " << f(r.max_error_deg[0])
+      << " / " << f(r.max_error_deg[1]) << " | " << f(r.gain) << " | "
+      << f(r.phase_lag_deg, "{:.2f}") << " | " << f(r.vergence_rms_deg) << " | "
+      << f(100 * r.depth_rms_share, "{:.2f} %") << " | " << f(r.catch_ups_per_s, "{:.2f}") << " | "
+      << f(r.frames_per_wall_s, "{:.0f}") << " |\n";
   }
   m << "\nBars (issue 27): sines RMS <= " << bars.rms_deg << " deg, maximum <= " << bars.max_deg
     << " deg, gain " << bars.gain_low << "-" << bars.gain_high
@@ -502,8 +528,9 @@ std::string PursuitEvalResult::markdown() const {
     << " deg at 0.5 Hz; approach and recede: vergence RMS <= " << bars.vergence_rms_deg
     << " deg, depth within " << 100 * bars.depth_rms_share
     << " % RMS; a walking person: held >= " << 100 * bars.walk_held_share
-    << " %, RMS <= " << bars.walk_rms_deg
-    << " deg. Other hand-made scenes are reported without bars.\n\n";
+    << " %, RMS <= " << bars.walk_rms_deg << " deg, held again within " << bars.walk_reacquire_s
+    << " s after every loss (the longest stretch not held). Other hand-made scenes are reported "
+       "without bars.\n\n";
   const auto failed = failures();
   if (failed.empty()) {
     m << "**Every trial passes its bars.**\n";
@@ -529,13 +556,28 @@ PursuitEvalResult evaluatePursuit(
                         : o.out_dir / "scenes";
   fs::create_directories(scene_dir);
   const std::vector<PursuitTrialSpec> trials = pursuitTrials(o.seeds, o.seed);
-  const int n = static_cast<int>(trials.size() + o.scenes.size());
+  const int walkers = o.seeds * o.walkers;
+  const int n = static_cast<int>(trials.size() + walkers + o.scenes.size());
   int i = 0;
   for (const PursuitTrialSpec& spec : trials) {
     const fs::path file = writePursuitScene(scene_dir, spec);
     if (progress) progress(i, n, spec.name);
     result.trials.push_back(runPursuitTrial(
         file, spec, "ball_target", o.duration_s > 0 ? o.duration_s : defaultDuration(spec), o));
+    ++i;
+  }
+  for (int k = 0; k < walkers; ++k) {
+    // A generated walker: seeds 1000 apart per walker of a trial set, so the sets do not share.
+    PursuitTrialSpec spec;
+    spec.kind = "walk";
+    spec.seed = o.seed + k / o.walkers + 1000 * (k % o.walkers);
+    spec.name = fmt::format("walker_s{}", spec.seed);
+    const WalkerSceneSpec walk = drawWalkerScene(spec.seed);
+    const fs::path file = scene_dir / (spec.name + ".xml");
+    writeTextAtomically(file, walkerSceneXml(walk, headIncludePathFor(file, headModelFile())));
+    if (progress) progress(i, n, spec.name);
+    result.trials.push_back(runPursuitTrial(
+        file, spec, "person", o.duration_s > 0 ? o.duration_s : walk.walk_end_s + 0.5, o));
     ++i;
   }
   for (const std::string& scene : o.scenes) {

@@ -48,6 +48,10 @@ struct PursuitEvalOptions {
   // Simulated seconds per trial; 0: 1.5 s plus two periods of the motion (at least 3 s; an
   // approach: one way there and back).
   double duration_s = 0;
+  // Generated walking-person trials per seed (sim/walker_scene.h: WalkerScene), after the
+  // balls, each run until its walker stands at its end (plus half a second), scored by the
+  // walking person's bars.
+  int walkers = 1;
   std::vector<std::string> scenes;  // hand-made motion scenes run too (their movers the targets)
   double scene_duration_s = 8;
   std::string model = "icos-ica";
@@ -75,6 +79,9 @@ struct PursuitTrialResult {
   double duration_s = 0;
   double acquire_s = NAN;  // time of the first pursuit start on the target
   double held_share = 0;   // of the frames after acquisition, those with both eyes within 1 deg
+  // The longest stretch after acquisition with the target not held (s): every loss, an
+  // occlusion's included, was made up within this (the walker's re-acquisition bar).
+  double longest_unheld_s = NAN;
   double rms_error_deg[2] = {NAN, NAN}, max_error_deg[2] = {NAN, NAN};  // per eye, scored window
   double gain = NAN, phase_lag_deg = NAN;  // sines: gaze against target at the frequency
   double vergence_rms_deg = NAN;           // on the target's surface (FixationTruth)
@@ -92,8 +99,9 @@ struct PursuitBars {
   double phase_lag_deg = 5;  // at 0.5 Hz
   double vergence_rms_deg = 0.2, depth_rms_share = 0.03;
   // A walking figure (a hand-made scene whose target has a gait): held this share of the time
-  // after its acquisition, within walk_rms_deg RMS of its target point (the walker's body frame).
-  double walk_held_share = 0.95, walk_rms_deg = 0.5;
+  // after its acquisition, within walk_rms_deg RMS of its target point (the walker's body frame),
+  // and held again within walk_reacquire_s after every loss (an occlusion by a table object's).
+  double walk_held_share = 0.95, walk_rms_deg = 0.5, walk_reacquire_s = 0.5;
   // Through the firmware (issue 27: "within twice the simulator's figures"): every error bar
   // and the gain's and phase's tolerances twice the simulator's; the held share as it is.
   static PursuitBars throughTheFirmware();
@@ -120,6 +128,11 @@ PursuitTrialResult runPursuitTrial(const std::filesystem::path& scene, const Pur
                                    const std::string& target, double duration_s,
                                    const PursuitEvalOptions& options);
 // failures() of one trial alone.
+// The longest stretch (s) from time from_s on with either eye's error (deg, per frame at t) 1
+// degree or more: from its first frame not held to the next held one, or to the last frame.
+double longestUnheldS(const std::vector<double>& t, const std::vector<double>& error_l,
+                      const std::vector<double>& error_r, double from_s);
+
 std::vector<std::string> pursuitTrialFailures(const PursuitTrialResult& trial,
                                               const PursuitBars& bars = {});
 

@@ -11,6 +11,7 @@ add_library(smart_sim
   scene_generator.cc
   scene_values.cc
   scene_motion.cc
+  walker_scene.cc
   simulated_cameras.cc
   calibration_board.cc
   simulated_calibration.cc

@@ -31,6 +31,35 @@ TEST(PursuitScores, GainAndPhaseOfAKnownSine) {
   EXPECT_NEAR(lag, 4, 1e-9);
 }
 
+// Frames every 0.1 s: the left eye 2 degrees off at 0.3 and 0.4 s (held again at 0.5), the
+// right one 1.5 degrees off from 0.7 s to the last frame at 1.0. A walker that stays unheld
+// longer than its bar fails, naming the stretch.
+TEST(PursuitScores, TheLongestStretchNotHeldRunsToTheNextHeldFrameOrTheEnd) {
+  std::vector<double> t, left, right;
+  for (int i = 0; i <= 10; ++i) {
+    t.push_back(0.1 * i);
+    left.push_back(i == 3 || i == 4 ? 2.0 : 0.2);
+    right.push_back(i >= 7 ? 1.5 : 0.3);
+  }
+  EXPECT_NEAR(longestUnheldS(t, left, right, 0), 0.3, 1e-9);
+  EXPECT_NEAR(longestUnheldS(t, left, right, 0.8), 0.2, 1e-9) << "counted from 0.8 s";
+  right.assign(right.size(), 0.3);
+  EXPECT_NEAR(longestUnheldS(t, left, right, 0), 0.2, 1e-9);
+  EXPECT_EQ(longestUnheldS(t, right, right, 0), 0) << "always held";
+
+  PursuitTrialResult walk;
+  walk.spec.kind = "walk";
+  walk.acquire_s = 0.5;
+  walk.scored_frames = 100;
+  walk.held_share = 0.97;
+  walk.rms_error_deg[0] = walk.rms_error_deg[1] = 0.3;
+  walk.longest_unheld_s = 0.4;
+  EXPECT_THAT(pursuitTrialFailures(walk), ::testing::IsEmpty());
+  walk.longest_unheld_s = 0.62;
+  EXPECT_THAT(pursuitTrialFailures(walk),
+              ::testing::ElementsAre(::testing::HasSubstr("not held for 0.62 s")));
+}
+
 TEST(PursuitScenes, GeneratedTrialsMoveTheBallAsSpecified) {
   const std::filesystem::path dir = test::makeTempDir("pursuit-scenes");
   for (const PursuitTrialSpec& spec : pursuitTrials(1, 7)) {

@@ -8,9 +8,12 @@
 
 #include <cmath>
 
+#include "core/atomic_file.h"
 #include "core/error.h"
 #include "core/image_io.h"
 #include "sim/mujoco_head.h"
+#include "sim/scene_generator.h"
+#include "sim/walker_scene.h"
 #include "support/run_smart.h"
 #include "support/scene_files.h"
 
@@ -167,6 +170,53 @@ TEST(SceneMotion, TheHandMadeMovingScenesLoad) {
     MujocoHead head(projectDataDir() / "scenes" / name);
     EXPECT_FALSE(head.motion().empty()) << name;
   }
+}
+
+// A generated walker (smart scene --walker): the same seed writes the same text; the scene loads
+// with a walker on its first mover, "person"; the walk keeps to issue 27's ranges (crossing at
+// 1.5-4 m, 0.5-1.5 m/s; the path at most 10 % faster than the faster stretch), stands
+// still at the stop for its time, and ends where it was drawn to; the tall table object lies on
+// the line of sight to the way back's middle.
+TEST(WalkerScene, AGeneratedWalkerCrossesStopsAndWalksBackWithinItsRanges) {
+  const std::filesystem::path dir = test::makeTempDir("walker-scene-test");
+  for (uint64_t seed : {3u, 4u, 5u, 6u, 7u, 8u}) {
+    const WalkerSceneSpec w = drawWalkerScene(seed);
+    EXPECT_GE(w.cross_distance_m, 1.5);
+    EXPECT_LE(w.cross_distance_m, 4.0);
+    EXPECT_GE(std::min(w.cross_speed_m_s, w.back_speed_m_s), 0.5);
+    EXPECT_LE(std::max(w.cross_speed_m_s, w.back_speed_m_s), 1.5);
+    const std::string text = walkerSceneXml(w, headIncludePathFor(dir / "w.xml", headModelFile()));
+    EXPECT_EQ(text, walkerSceneXml(drawWalkerScene(seed),
+                                   headIncludePathFor(dir / "w.xml", headModelFile())));
+    const std::filesystem::path file = dir / ("walker_" + std::to_string(seed) + ".xml");
+    writeTextAtomically(file, text);
+    MujocoHead head(file);
+    ASSERT_EQ(head.motion().walkers().size(), 1u);
+    EXPECT_EQ(head.motion().walkers()[0].mover, 0);
+    const SceneMotion::Mover& person = head.motion().movers()[0];
+    EXPECT_EQ(person.name, "person");
+    const KeyframePath& path = person.path;
+    const double fastest = std::max(w.cross_speed_m_s, w.back_speed_m_s);
+    double stood = 0;
+    for (double t = 0; t < w.walk_end_s; t += 0.01) {
+      const double speed = path.velocity(t).norm();
+      EXPECT_LE(speed, fastest * 1.1) << "seed " << seed << " t " << t;
+      stood += speed < 1e-9 ? 0.01 : 0;
+      EXPECT_GT(path.position(t).x(), 1.4) << "seed " << seed << " t " << t;
+    }
+    EXPECT_NEAR(stood, w.stand_s, 0.03) << "seed " << seed;
+    EXPECT_LT((path.position(w.walk_end_s + 1).head<2>() - w.end).norm(), 1e-3);
+    const double start_azimuth =
+        std::atan2(path.position(0).y(), path.position(0).x()) * 180 / M_PI;
+    EXPECT_NEAR(start_azimuth, w.start_side * w.start_azimuth_deg, 0.01);
+    int vase = -1;
+    for (const SceneObject& o : head.objects())
+      if (o.name == "vase_tall") vase = o.id;
+    ASSERT_GE(vase, 0);
+    const Eigen::Vector3d v = head.bodyPosition(vase);
+    EXPECT_NEAR(std::atan2(v.y(), v.x()) * 180 / M_PI, w.occluder_azimuth_deg, 0.01);
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(Gait, PairsInAnyOrderAndBadWordsNamed) {

@@ -66,10 +66,20 @@ void addStretch(std::vector<Key>& keys, const Eigen::Vector2d& from, const Eigen
   key(kKeyStepS, ramp);
 }
 
-std::vector<Key> walkKeys(const WalkerSceneSpec& w) {
+// Where the crossing starts and where the walker stops (on its line x = cross_distance_m).
+Eigen::Vector2d crossingAt(const WalkerSceneSpec& w, double side, double azimuth_deg) {
   const double d = w.cross_distance_m;
-  const Eigen::Vector2d start(d, w.start_side * d * std::tan(w.start_azimuth_deg * kDeg));
-  const Eigen::Vector2d stop(d, -w.start_side * d * std::tan(w.stop_azimuth_deg * kDeg));
+  return {d, side * d * std::tan(azimuth_deg * kDeg)};
+}
+Eigen::Vector2d startOf(const WalkerSceneSpec& w) {
+  return crossingAt(w, w.start_side, w.start_azimuth_deg);
+}
+Eigen::Vector2d stopOf(const WalkerSceneSpec& w) {
+  return crossingAt(w, -w.start_side, w.stop_azimuth_deg);
+}
+
+std::vector<Key> walkKeys(const WalkerSceneSpec& w) {
+  const Eigen::Vector2d start = startOf(w), stop = stopOf(w);
   std::vector<Key> keys = {{0, start}};
   addStretch(keys, start, stop, w.cross_speed_m_s);
   keys.push_back({keys.back().t + w.stand_s, stop});  // the rest: a key at the same place
@@ -96,12 +106,8 @@ WalkerSceneSpec drawWalkerScene(uint64_t seed) {
   w.back_speed_m_s = uniform(0.5, 1.5);
   const double end_distance = uniform(1.5, 4.0), end_azimuth = w.start_side * uniform(5, 20);
   w.end = end_distance * Eigen::Vector2d(1, std::tan(end_azimuth * kDeg));
-  const std::vector<Key> keys = walkKeys(w);
-  w.walk_end_s = keys.back().t;
-  // The middle of the way back: its keys run from the rest at the stop to the end.
-  const Eigen::Vector2d stop(
-      w.cross_distance_m, -w.start_side * w.cross_distance_m * std::tan(w.stop_azimuth_deg * kDeg));
-  const Eigen::Vector2d middle = 0.5 * (stop + w.end);
+  w.walk_end_s = walkKeys(w).back().t;
+  const Eigen::Vector2d middle = 0.5 * (stopOf(w) + w.end);  // of the way back
   w.occluder_azimuth_deg = std::atan2(middle.y(), middle.x()) / kDeg;
   return w;
 }
@@ -113,7 +119,8 @@ std::string walkerSceneXml(const WalkerSceneSpec& w, const std::string& head_inc
     return std::uniform_real_distribution<double>(lo, hi)(rng);
   };
   std::string trajectory;
-  for (const Key& k : walkKeys(w))
+  const std::vector<Key> keys = walkKeys(w);
+  for (const Key& k : keys)
     trajectory += fmt::format("{}{} {} {} {}", trajectory.empty() ? "" : "; ", num(k.t),
                               num(k.p.x()), num(k.p.y()), num(kTorsoZ));
   const std::string shirt = rgbText(hueColour(uniform(0, 1), uniform(0.6, 0.95)));
@@ -204,9 +211,8 @@ std::string walkerSceneXml(const WalkerSceneSpec& w, const std::string& head_inc
         "<geom type=\"capsule\" fromto=\"0 0 0 0 0 {4}\" size=\"{5}\" rgba=\"{6} 1\"/>",
         name, pos, joint, axis, num(-length), num(radius), rgb);
   };
-  const Key first = walkKeys(w).front();
-  x << "    <body name=\"person\" mocap=\"true\" pos=\"" << num(first.p.x()) << " "
-    << num(first.p.y()) << " " << num(kTorsoZ) << "\">\n"
+  x << "    <body name=\"person\" mocap=\"true\" pos=\"" << num(keys.front().p.x()) << " "
+    << num(keys.front().p.y()) << " " << num(kTorsoZ) << "\">\n"
     << "      <geom name=\"torso\" type=\"capsule\" fromto=\"0 0 -0.22 0 0 0.18\" size=\"0.16\" "
        "rgba=\""
     << shirt << " 1\"/>\n"

@@ -35,14 +35,14 @@ void registerSceneCommand(CLI::App& app) {
                 "(the body \"person\"; the other options do not apply)");
   cmd->add_option("--out", *out, "Output MJCF file")->required()->check(outputFile());
   cmd->callback([options, out, walker] {
-    options->head_include = headIncludePathFor(*out, headModelFile());
     if (*walker) {
       const WalkerSceneSpec w = drawWalkerScene(options->seed);
-      writeTextAtomically(*out, walkerSceneXml(w, options->head_include));
+      writeWalkerScene(*out, w);
       std::cout << "wrote " << *out << " (a walking person, seed " << options->seed << ", "
                 << w.walk_end_s << " s of walk)\n";
       return;
     }
+    options->head_include = headIncludePathFor(*out, headModelFile());
     writeTextAtomically(*out, generateScene(*options));
     std::cout << "wrote " << *out << " (" << options->objects << " objects, seed " << options->seed
               << ")\n";

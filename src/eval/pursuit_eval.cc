@@ -574,7 +574,7 @@ PursuitEvalResult evaluatePursuit(
     spec.name = fmt::format("walker_s{}", spec.seed);
     const WalkerSceneSpec walk = drawWalkerScene(spec.seed);
     const fs::path file = scene_dir / (spec.name + ".xml");
-    writeTextAtomically(file, walkerSceneXml(walk, headIncludePathFor(file, headModelFile())));
+    writeWalkerScene(file, walk);
     if (progress) progress(i, n, spec.name);
     result.trials.push_back(runPursuitTrial(
         file, spec, "person", o.duration_s > 0 ? o.duration_s : walk.walk_end_s + 0.5, o));

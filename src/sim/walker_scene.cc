@@ -8,6 +8,10 @@
 #include <sstream>
 #include <vector>
 
+#include "core/atomic_file.h"
+#include "core/image_io.h"
+#include "sim/scene_generator.h"
+
 namespace smart {
 namespace {
 
@@ -233,6 +237,10 @@ std::string walkerSceneXml(const WalkerSceneSpec& w, const std::string& head_inc
   }
   x << "    </body>\n  </worldbody>\n</mujoco>\n";
   return x.str();
+}
+
+void writeWalkerScene(const std::filesystem::path& file, const WalkerSceneSpec& spec) {
+  writeTextAtomically(file, walkerSceneXml(spec, headIncludePathFor(file, headModelFile())));
 }
 
 }  // namespace smart

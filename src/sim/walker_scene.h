@@ -5,6 +5,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <filesystem>
 #include <string>
 
 namespace smart {
@@ -37,5 +38,8 @@ WalkerSceneSpec drawWalkerScene(uint64_t seed);
 // trajectory keys every 0.5 s along each straight stretch (docs/PURSUIT.md, "Motion in
 // scenes"). head_include: the head model's path from the scene file.
 std::string walkerSceneXml(const WalkerSceneSpec& spec, const std::string& head_include);
+
+// Writes the scene to file (atomically, the head model included by its path from there).
+void writeWalkerScene(const std::filesystem::path& file, const WalkerSceneSpec& spec);
 
 }  // namespace smart
